@@ -1,0 +1,119 @@
+//! The command line: one file per subcommand.
+//!
+//! Raw flags (clap) are turned into validated settings, the library is called,
+//! and the answer is printed. Exit codes: 0 answered yes, 1 answered no,
+//! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
+
+use clap::{Parser, Subcommand, ValueEnum};
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// What a subcommand answered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// The question was answered yes (partition found, sequence found, file written): exit 0.
+    Yes,
+    /// The question was answered no (not partitionable, no sequence): exit 1.
+    No,
+}
+
+impl Outcome {
+    /// The process exit code.
+    pub fn code(self) -> u8 {
+        match self {
+            Outcome::Yes => 0,
+            Outcome::No => 1,
+        }
+    }
+    /// `Yes` when `b`.
+    pub fn from_bool(b: bool) -> Outcome {
+        if b { Outcome::Yes } else { Outcome::No }
+    }
+}
+
+/// An error reported to the user on one line, exit code 2.
+#[derive(Debug)]
+pub struct Error {
+    /// The whole message (names the file, the part and the problem).
+    pub message: String,
+}
+
+impl Error {
+    /// An error with a message.
+    pub fn new(message: impl Into<String>) -> Error {
+        Error {
+            message: message.into(),
+        }
+    }
+    /// An error about a file.
+    pub fn file(path: &Path, message: impl fmt::Display) -> Error {
+        Error {
+            message: format!("{}: {}", path.display(), message),
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// The kernel flag.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
+pub enum KernelChoice {
+    /// Exact integer arithmetic (machine integers, big integers beyond 2^61): the oracle.
+    #[default]
+    Exact,
+    /// f64 coordinates with adaptive exact predicates (Shewchuk, `robust` crate).
+    Robust,
+    /// Plain f64 with a relative epsilon of 1e-9.
+    Naive,
+}
+
+#[derive(Parser, Debug)]
+#[command(name = "apart", version, about = "Exact assembly partitioning and sequencing", long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {}
+
+/// Runs the command line on `args` (including the program name).
+pub fn run<I, T>(args: I) -> Result<Outcome, Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                print!("{e}");
+                return Ok(Outcome::Yes);
+            }
+            return Err(Error::new(e.to_string().trim_end().to_string()));
+        }
+    };
+    match cli.command {}
+}
+
+/// Writes `text` to `path`, or to stdout when `path` is `-`.
+pub fn write_output(path: &Path, text: &str) -> Result<(), Error> {
+    if path == Path::new("-") {
+        print!("{text}");
+        Ok(())
+    } else {
+        std::fs::write(path, text).map_err(|e| Error::file(path, format!("cannot write: {e}")))
+    }
+}
+
+/// Reads a whole input file.
+pub fn read_input(path: &PathBuf) -> Result<String, Error> {
+    std::fs::read_to_string(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))
+}

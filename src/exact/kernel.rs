@@ -1,0 +1,492 @@
+//! Kernels: the number types and predicates the planners are generic over.
+//!
+//! A kernel is a zero-sized type parameter in the style of CGAL's
+//! `Epick`/`Epeck`. The same planner code runs on every kernel; that is how we
+//! compare exact planning with floating-point planning and count the wrong
+//! answers the float kernels give on degenerate contacts.
+//!
+//! | kernel | coordinates | predicates | exact? |
+//! |---|---|---|---|
+//! | [`Exact`] | `i64` grid integers, `|X| < 2^61` (checked once per model) | `i128` products, no overflow possible | yes |
+//! | [`ExactBig`] | `BigInt` grid integers (models beyond the `i64` bound) | big-integer products | yes |
+//! | [`RobustF64`] | the input rounded to `f64` | Shewchuk's adaptive predicates (`robust` crate), exact on the rounded values | on its rounded input only |
+//! | [`NaiveF64`] | the input rounded to `f64` | plain `f64` with a relative epsilon of `1e-9`; directions ordered by `atan2` | no |
+//!
+//! The bound of [`Exact`]: grid coordinates `|X| < 2^61`, so differences of
+//! two coordinates (edge vectors, Minkowski-difference vertices) are below
+//! `2^62`, a sum of two such vectors is below `2^63` (fits `i64`), and a 2×2
+//! determinant of two such vectors is below `2·2^124 = 2^125` (fits `i128`).
+//! Epsilons exist only inside [`NaiveF64`].
+
+use crate::exact::Sign;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{FromPrimitive, Signed, ToPrimitive, Zero};
+use std::cmp::Ordering;
+use std::fmt::Debug;
+
+/// Grid coordinates of models run on [`Exact`] must be below `2^EXACT_I64_BITS` in absolute value.
+pub const EXACT_I64_BITS: u64 = 61;
+
+/// Largest magnitude accepted by the `f64` kernels (`2^500`): products of two
+/// coordinates stay finite, so no predicate sees an infinity.
+pub const F64_MAX_MAGNITUDE: f64 = 3.273390607896142e150;
+
+/// Relative tolerance of [`NaiveF64`].
+pub const NAIVE_EPS: f64 = 1e-9;
+
+/// A coordinate could not be represented in a kernel.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct KernelError {
+    /// The kernel's name.
+    pub kernel: &'static str,
+    /// What went wrong.
+    pub message: String,
+}
+
+impl std::fmt::Display for KernelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "kernel {}: {}", self.kernel, self.message)
+    }
+}
+
+impl std::error::Error for KernelError {}
+
+/// The predicates and constructions the planners need, and no more.
+///
+/// Vectors are `[Coord; 2]`. Sign conventions:
+/// - [`Kernel::cross_sign`]`(u, v)` is the sign of `u.x·v.y − u.y·v.x`: positive when `v` is
+///   counter-clockwise of `u` (by less than π);
+/// - [`Kernel::orient2d`]`(a, b, c)` is `cross_sign(b − a, c − a)`: positive for a left turn;
+/// - [`Kernel::dot_sign`]`(u, v)` is the sign of `u·v`;
+/// - [`Kernel::dir_cmp`] is a total order of the directions of nonzero vectors, counter-clockwise
+///   (for the exact kernels: starting at +x inclusive).
+pub trait Kernel: Copy + Default + Debug + Send + Sync + 'static {
+    /// The coordinate type (the field type of constructions).
+    type Coord: Clone + Debug + PartialEq + Send + Sync;
+    /// The name used on the command line and in bench ids.
+    const NAME: &'static str;
+    /// Whether every predicate is exact on the model's coordinates.
+    const EXACT: bool;
+
+    /// The kernel coordinate of a model coordinate, given as its grid integer and its exact value.
+    fn coord(grid: &BigInt, value: &BigRational) -> Result<Self::Coord, KernelError>;
+    /// The exact value of a kernel coordinate, on the kernel's own scale (grid units for the
+    /// exact kernels, the value of the `f64` for the float kernels).
+    fn to_rational(c: &Self::Coord) -> BigRational;
+    /// `a − b` (exact for the integer kernels within their bounds, rounded for floats).
+    fn sub(a: &Self::Coord, b: &Self::Coord) -> Self::Coord;
+    /// `a + b`.
+    fn add(a: &Self::Coord, b: &Self::Coord) -> Self::Coord;
+    /// `−a` (exact in every kernel).
+    fn neg(a: &Self::Coord) -> Self::Coord;
+    /// Sign of a coordinate.
+    fn sign(a: &Self::Coord) -> Sign;
+    /// Sign of the cross product `u × v`.
+    fn cross_sign(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> Sign;
+
+    /// Orientation of the triangle `a, b, c`: positive when counter-clockwise.
+    fn orient2d(a: &[Self::Coord; 2], b: &[Self::Coord; 2], c: &[Self::Coord; 2]) -> Sign {
+        Self::cross_sign(&Self::sub2(b, a), &Self::sub2(c, a))
+    }
+
+    /// Sign of the dot product `u · v` (computed as `u × rot90(v)`, exact where the cross is).
+    fn dot_sign(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> Sign {
+        Self::cross_sign(u, &[Self::neg(&v[1]), v[0].clone()])
+    }
+
+    /// Total counter-clockwise order of directions, starting at +x (inclusive).
+    fn dir_cmp(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> Ordering {
+        let hu = Self::upper_half(u);
+        let hv = Self::upper_half(v);
+        if hu != hv {
+            return if hu {
+                Ordering::Less
+            } else {
+                Ordering::Greater
+            };
+        }
+        match Self::cross_sign(u, v) {
+            Sign::Positive => Ordering::Less,
+            Sign::Negative => Ordering::Greater,
+            Sign::Zero => Ordering::Equal,
+        }
+    }
+
+    /// Whether two nonzero vectors point in the same direction.
+    fn dir_same(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> bool {
+        Self::dir_cmp(u, v) == Ordering::Equal
+    }
+
+    /// `true` for directions with angle in `[0, π)`.
+    fn upper_half(u: &[Self::Coord; 2]) -> bool {
+        match Self::sign(&u[1]) {
+            Sign::Positive => true,
+            Sign::Negative => false,
+            Sign::Zero => Self::sign(&u[0]).is_positive(),
+        }
+    }
+
+    /// `a − b` for vectors.
+    fn sub2(a: &[Self::Coord; 2], b: &[Self::Coord; 2]) -> [Self::Coord; 2] {
+        [Self::sub(&a[0], &b[0]), Self::sub(&a[1], &b[1])]
+    }
+
+    /// `a + b` for vectors.
+    fn add2(a: &[Self::Coord; 2], b: &[Self::Coord; 2]) -> [Self::Coord; 2] {
+        [Self::add(&a[0], &b[0]), Self::add(&a[1], &b[1])]
+    }
+
+    /// `−a` for vectors.
+    fn neg2(a: &[Self::Coord; 2]) -> [Self::Coord; 2] {
+        [Self::neg(&a[0]), Self::neg(&a[1])]
+    }
+
+    /// Whether a vector is exactly zero in this kernel.
+    fn is_zero2(a: &[Self::Coord; 2]) -> bool {
+        Self::sign(&a[0]).is_zero() && Self::sign(&a[1]).is_zero()
+    }
+
+    /// The direction of a nonzero vector as a primitive integer vector (exact).
+    fn primitive_direction(u: &[Self::Coord; 2]) -> [BigInt; 2] {
+        primitive(&Self::to_rational(&u[0]), &Self::to_rational(&u[1]))
+    }
+}
+
+/// The primitive integer vector (gcd 1) with the direction of `(x, y)`, for `(x, y) ≠ 0`.
+pub fn primitive(x: &BigRational, y: &BigRational) -> [BigInt; 2] {
+    let d = x.denom().lcm(y.denom());
+    let xi = x.numer() * (&d / x.denom());
+    let yi = y.numer() * (&d / y.denom());
+    let g = xi.gcd(&yi);
+    if g.is_zero() {
+        return [BigInt::zero(), BigInt::zero()];
+    }
+    [xi / &g, yi / &g]
+}
+
+/// The exact kernel on machine integers: `i64` grid coordinates below `2^61`, `i128` predicates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Exact;
+
+/// The exact kernel on big integers, for models whose grid exceeds [`Exact`]'s bound.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ExactBig;
+
+/// `f64` coordinates with Shewchuk's adaptive predicates (the `robust` crate).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RobustF64;
+
+/// Plain `f64` with a relative epsilon: the baseline of typical planners.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct NaiveF64;
+
+impl Kernel for Exact {
+    type Coord = i64;
+    const NAME: &'static str = "exact";
+    const EXACT: bool = true;
+
+    fn coord(grid: &BigInt, _value: &BigRational) -> Result<i64, KernelError> {
+        match grid.to_i64() {
+            Some(v) if v.unsigned_abs() < (1u64 << EXACT_I64_BITS) => Ok(v),
+            _ => Err(KernelError {
+                kernel: "exact",
+                message: format!(
+                    "grid coordinate {grid} is beyond 2^{EXACT_I64_BITS} (use ExactBig)"
+                ),
+            }),
+        }
+    }
+    fn to_rational(c: &i64) -> BigRational {
+        BigRational::from_integer((*c).into())
+    }
+    #[inline]
+    fn sub(a: &i64, b: &i64) -> i64 {
+        a - b
+    }
+    #[inline]
+    fn add(a: &i64, b: &i64) -> i64 {
+        a + b
+    }
+    #[inline]
+    fn neg(a: &i64) -> i64 {
+        -a
+    }
+    #[inline]
+    fn sign(a: &i64) -> Sign {
+        Sign::from_ordering(a.cmp(&0))
+    }
+    #[inline]
+    fn cross_sign(u: &[i64; 2], v: &[i64; 2]) -> Sign {
+        let l = u[0] as i128 * v[1] as i128;
+        let r = u[1] as i128 * v[0] as i128;
+        Sign::from_ordering(l.cmp(&r))
+    }
+    #[inline]
+    fn orient2d(a: &[i64; 2], b: &[i64; 2], c: &[i64; 2]) -> Sign {
+        // differences of two grid coordinates are below 2^62: no overflow
+        Self::cross_sign(&[b[0] - a[0], b[1] - a[1]], &[c[0] - a[0], c[1] - a[1]])
+    }
+    #[inline]
+    fn dot_sign(u: &[i64; 2], v: &[i64; 2]) -> Sign {
+        let s = u[0] as i128 * v[0] as i128 + u[1] as i128 * v[1] as i128;
+        Sign::of_i128(s)
+    }
+}
+
+impl Kernel for ExactBig {
+    type Coord = BigInt;
+    const NAME: &'static str = "exact";
+    const EXACT: bool = true;
+
+    fn coord(grid: &BigInt, _value: &BigRational) -> Result<BigInt, KernelError> {
+        Ok(grid.clone())
+    }
+    fn to_rational(c: &BigInt) -> BigRational {
+        BigRational::from_integer(c.clone())
+    }
+    fn sub(a: &BigInt, b: &BigInt) -> BigInt {
+        a - b
+    }
+    fn add(a: &BigInt, b: &BigInt) -> BigInt {
+        a + b
+    }
+    fn neg(a: &BigInt) -> BigInt {
+        -a
+    }
+    fn sign(a: &BigInt) -> Sign {
+        Sign::of(a)
+    }
+    fn cross_sign(u: &[BigInt; 2], v: &[BigInt; 2]) -> Sign {
+        Sign::from_ordering((&u[0] * &v[1]).cmp(&(&u[1] * &v[0])))
+    }
+    fn dot_sign(u: &[BigInt; 2], v: &[BigInt; 2]) -> Sign {
+        Sign::of(&(&u[0] * &v[0] + &u[1] * &v[1]))
+    }
+}
+
+fn f64_coord(kernel: &'static str, value: &BigRational) -> Result<f64, KernelError> {
+    let v = value.to_f64().unwrap_or(f64::NAN);
+    if v.is_finite() && v.abs() <= F64_MAX_MAGNITUDE {
+        Ok(v)
+    } else {
+        Err(KernelError {
+            kernel,
+            message: format!("coordinate {value} is beyond the f64 range of this kernel"),
+        })
+    }
+}
+
+fn f64_to_rational(c: f64) -> BigRational {
+    BigRational::from_f64(c).unwrap_or_else(BigRational::zero)
+}
+
+#[inline]
+fn f64_sign(x: f64) -> Sign {
+    if x > 0.0 {
+        Sign::Positive
+    } else if x < 0.0 {
+        Sign::Negative
+    } else {
+        Sign::Zero
+    }
+}
+
+impl Kernel for RobustF64 {
+    type Coord = f64;
+    const NAME: &'static str = "robust";
+    const EXACT: bool = false;
+
+    fn coord(_grid: &BigInt, value: &BigRational) -> Result<f64, KernelError> {
+        f64_coord(Self::NAME, value)
+    }
+    fn to_rational(c: &f64) -> BigRational {
+        f64_to_rational(*c)
+    }
+    fn sub(a: &f64, b: &f64) -> f64 {
+        a - b
+    }
+    fn add(a: &f64, b: &f64) -> f64 {
+        a + b
+    }
+    fn neg(a: &f64) -> f64 {
+        -a
+    }
+    fn sign(a: &f64) -> Sign {
+        f64_sign(*a)
+    }
+    fn cross_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
+        let o = robust::Coord { x: 0.0, y: 0.0 };
+        f64_sign(robust::orient2d(
+            o,
+            robust::Coord { x: u[0], y: u[1] },
+            robust::Coord { x: v[0], y: v[1] },
+        ))
+    }
+    fn orient2d(a: &[f64; 2], b: &[f64; 2], c: &[f64; 2]) -> Sign {
+        f64_sign(robust::orient2d(
+            robust::Coord { x: a[0], y: a[1] },
+            robust::Coord { x: b[0], y: b[1] },
+            robust::Coord { x: c[0], y: c[1] },
+        ))
+    }
+}
+
+impl NaiveF64 {
+    fn angle(u: &[f64; 2]) -> f64 {
+        u[1].atan2(u[0])
+    }
+}
+
+impl Kernel for NaiveF64 {
+    type Coord = f64;
+    const NAME: &'static str = "naive";
+    const EXACT: bool = false;
+
+    fn coord(_grid: &BigInt, value: &BigRational) -> Result<f64, KernelError> {
+        f64_coord(Self::NAME, value)
+    }
+    fn to_rational(c: &f64) -> BigRational {
+        f64_to_rational(*c)
+    }
+    fn sub(a: &f64, b: &f64) -> f64 {
+        a - b
+    }
+    fn add(a: &f64, b: &f64) -> f64 {
+        a + b
+    }
+    fn neg(a: &f64) -> f64 {
+        -a
+    }
+    fn sign(a: &f64) -> Sign {
+        if a.abs() <= NAIVE_EPS {
+            Sign::Zero
+        } else {
+            f64_sign(*a)
+        }
+    }
+    fn cross_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
+        let det = u[0] * v[1] - u[1] * v[0];
+        let scale = u[0].abs().max(u[1].abs()) * v[0].abs().max(v[1].abs());
+        if det.abs() <= NAIVE_EPS * scale {
+            Sign::Zero
+        } else {
+            f64_sign(det)
+        }
+    }
+    fn dot_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
+        let dot = u[0] * v[0] + u[1] * v[1];
+        let scale = u[0].abs().max(u[1].abs()) * v[0].abs().max(v[1].abs());
+        if dot.abs() <= NAIVE_EPS * scale {
+            Sign::Zero
+        } else {
+            f64_sign(dot)
+        }
+    }
+    /// Orders directions by `atan2` (what typical planners do).
+    fn dir_cmp(u: &[f64; 2], v: &[f64; 2]) -> Ordering {
+        Self::angle(u).total_cmp(&Self::angle(v))
+    }
+    /// Two directions are the same when their angles differ by at most the epsilon.
+    fn dir_same(u: &[f64; 2], v: &[f64; 2]) -> bool {
+        let d = (Self::angle(u) - Self::angle(v)).abs();
+        d <= NAIVE_EPS || d >= 2.0 * std::f64::consts::PI - NAIVE_EPS
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn order_check<K: Kernel>(dirs: &[[K::Coord; 2]]) {
+        for (i, a) in dirs.iter().enumerate() {
+            for (j, b) in dirs.iter().enumerate() {
+                assert_eq!(K::dir_cmp(a, b), i.cmp(&j), "{} {a:?} {b:?}", K::NAME);
+            }
+        }
+    }
+
+    #[test]
+    fn ccw_order_from_plus_x() {
+        let d = [
+            [1, 0],
+            [5, 1],
+            [1, 1],
+            [0, 3],
+            [-1, 1],
+            [-1, 0],
+            [-2, -1],
+            [0, -1],
+            [3, -1],
+        ];
+        order_check::<Exact>(&d);
+        let db: Vec<[BigInt; 2]> = d.iter().map(|v| [v[0].into(), v[1].into()]).collect();
+        order_check::<ExactBig>(&db);
+        let df: Vec<[f64; 2]> = d.iter().map(|v| [v[0] as f64, v[1] as f64]).collect();
+        order_check::<RobustF64>(&df);
+        assert!(Exact::dir_same(&[2, 4], &[1, 2]));
+        assert!(!Exact::dir_same(&[2, 4], &[-1, -2]));
+    }
+
+    #[test]
+    fn exact_at_the_bound() {
+        let m = (1i64 << 62) - 1; // largest difference of two grid coordinates
+        assert_eq!(
+            Exact::cross_sign(&[m, m - 1], &[m - 1, m - 2]),
+            Sign::Negative
+        );
+        let big = |v: i64| BigInt::from(v);
+        assert_eq!(
+            ExactBig::cross_sign(&[big(m), big(m - 1)], &[big(m - 1), big(m - 2)]),
+            Sign::Negative
+        );
+        // f64 cannot see it: both products round to the same value
+        let f = m as f64;
+        assert_eq!(
+            NaiveF64::cross_sign(&[f, f - 1.0], &[f - 1.0, f - 2.0]),
+            Sign::Zero
+        );
+        assert!(Exact::coord(&BigInt::from(1i64 << 61), &BigRational::zero()).is_err());
+        assert!(Exact::coord(&BigInt::from((1i64 << 61) - 1), &BigRational::zero()).is_ok());
+    }
+
+    #[test]
+    fn robust_is_exact_on_its_inputs_naive_is_not() {
+        // three collinear points with coordinates not representable in binary
+        let a = [0.1f64, 0.1];
+        let b = [0.2f64, 0.2];
+        let c = [0.30000000000000004f64, 0.30000000000000004];
+        let exact = RobustF64::orient2d(&a, &b, &c);
+        let naive = NaiveF64::orient2d(&a, &b, &c);
+        assert_eq!(naive, Sign::Zero);
+        // robust reports the true sign of the rounded values (here zero too, since they are exactly collinear)
+        assert_eq!(exact, Sign::Zero);
+        let c2 = [0.3f64, 0.30000000000000004];
+        assert_eq!(NaiveF64::orient2d(&a, &b, &c2), Sign::Zero);
+        assert_eq!(RobustF64::orient2d(&a, &b, &c2), Sign::Positive);
+    }
+
+    #[test]
+    fn primitive_directions() {
+        assert_eq!(
+            Exact::primitive_direction(&[6, -4]),
+            [BigInt::from(3), BigInt::from(-2)]
+        );
+        assert_eq!(
+            RobustF64::primitive_direction(&[0.5, 0.25]),
+            [BigInt::from(2), BigInt::from(1)]
+        );
+        assert_eq!(
+            Exact::primitive_direction(&[0, -7]),
+            [BigInt::from(0), BigInt::from(-1)]
+        );
+    }
+
+    #[test]
+    fn f64_range() {
+        let huge = BigRational::from_integer(BigInt::from(10).pow(200));
+        assert!(RobustF64::coord(&BigInt::zero(), &huge).is_err());
+        assert!(NaiveF64::coord(&BigInt::zero(), &BigRational::new(1.into(), 3.into())).is_ok());
+    }
+}

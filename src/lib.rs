@@ -1,0 +1,6 @@
+//! # apart — exact assembly partitioning and sequencing
+pub mod blocking;
+pub mod cli;
+pub mod exact;
+pub mod io;
+pub mod plan;
