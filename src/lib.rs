@@ -1,4 +1,5 @@
 //! # apart — exact assembly partitioning and sequencing
+pub mod arrangement;
 pub mod blocking;
 pub mod cli;
 pub mod exact;
