@@ -3,5 +3,6 @@ pub mod arrangement;
 pub mod blocking;
 pub mod cli;
 pub mod exact;
+pub mod geom2;
 pub mod io;
 pub mod plan;

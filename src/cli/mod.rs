@@ -4,6 +4,10 @@
 //! and the answer is printed. Exit codes: 0 answered yes, 1 answered no,
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
+pub mod common;
+mod partition;
+mod sequence;
+
 use clap::{Parser, Subcommand, ValueEnum};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -64,7 +68,7 @@ impl std::error::Error for Error {}
 /// The kernel flag.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
 pub enum KernelChoice {
-    /// Exact integer arithmetic (machine integers, big integers beyond 2^61): the oracle.
+    /// Exact integer arithmetic (machine integers, big integers beyond 2^60): the oracle.
     #[default]
     Exact,
     /// f64 coordinates with adaptive exact predicates (Shewchuk, `robust` crate).
@@ -81,7 +85,12 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// One split (or all splits) of an assembly by a single translation.
+    Partition(partition::PartitionArgs),
+    /// A full disassembly sequence, and the number of assembly trees.
+    Sequence(sequence::SequenceArgs),
+}
 
 /// Runs the command line on `args` (including the program name).
 pub fn run<I, T>(args: I) -> Result<Outcome, Error>
@@ -100,7 +109,10 @@ where
             return Err(Error::new(e.to_string().trim_end().to_string()));
         }
     };
-    match cli.command {}
+    match cli.command {
+        Command::Partition(a) => partition::run(&a),
+        Command::Sequence(a) => sequence::run(&a),
+    }
 }
 
 /// Writes `text` to `path`, or to stdout when `path` is `-`.

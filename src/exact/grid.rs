@@ -7,7 +7,7 @@
 //! direction, so answers on the grid are answers on the input. The size bound
 //! (how many bits the largest grid coordinate has) is measured once, when the
 //! model is built; it decides whether the model runs on the machine-integer
-//! kernel ([`crate::exact::Exact`], `|X| < 2^61`) or on big integers
+//! kernel ([`crate::exact::Exact`], `|X| < 2^60`) or on big integers
 //! ([`crate::exact::ExactBig`]).
 
 use num_bigint::BigInt;

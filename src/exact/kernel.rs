@@ -7,15 +7,16 @@
 //!
 //! | kernel | coordinates | predicates | exact? |
 //! |---|---|---|---|
-//! | [`Exact`] | `i64` grid integers, `|X| < 2^61` (checked once per model) | `i128` products, no overflow possible | yes |
+//! | [`Exact`] | `i64` grid integers, `|X| < 2^60` (checked once per model) | `i128` products, no overflow possible | yes |
 //! | [`ExactBig`] | `BigInt` grid integers (models beyond the `i64` bound) | big-integer products | yes |
 //! | [`RobustF64`] | the input rounded to `f64` | Shewchuk's adaptive predicates (`robust` crate), exact on the rounded values | on its rounded input only |
 //! | [`NaiveF64`] | the input rounded to `f64` | plain `f64` with a relative epsilon of `1e-9`; directions ordered by `atan2` | no |
 //!
-//! The bound of [`Exact`]: grid coordinates `|X| < 2^61`, so differences of
-//! two coordinates (edge vectors, Minkowski-difference vertices) are below
-//! `2^62`, a sum of two such vectors is below `2^63` (fits `i64`), and a 2×2
-//! determinant of two such vectors is below `2·2^124 = 2^125` (fits `i128`).
+//! The bound of [`Exact`]: grid coordinates `|X| < 2^60`, so a
+//! Minkowski-difference vertex `q − p` is below `2^61`, an edge of a Minkowski
+//! difference (a difference of two such vertices) below `2^62`, a sum of two
+//! such vectors below `2^63` (fits `i64`), and a 2×2 determinant of two such
+//! vectors below `2·2^124 = 2^125` (fits `i128`).
 //! Epsilons exist only inside [`NaiveF64`].
 
 use crate::exact::Sign;
@@ -27,7 +28,7 @@ use std::cmp::Ordering;
 use std::fmt::Debug;
 
 /// Grid coordinates of models run on [`Exact`] must be below `2^EXACT_I64_BITS` in absolute value.
-pub const EXACT_I64_BITS: u64 = 61;
+pub const EXACT_I64_BITS: u64 = 60;
 
 /// Largest magnitude accepted by the `f64` kernels (`2^500`): products of two
 /// coordinates stay finite, so no predicate sees an infinity.
@@ -96,8 +97,10 @@ pub trait Kernel: Copy + Default + Debug + Send + Sync + 'static {
         Self::cross_sign(u, &[Self::neg(&v[1]), v[0].clone()])
     }
 
-    /// Total counter-clockwise order of directions, starting at +x (inclusive).
-    fn dir_cmp(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> Ordering {
+    /// Counter-clockwise polar order of directions starting at +x (inclusive), by half-plane
+    /// and cross sign. Geometric constructions (Minkowski merges) use this order in every
+    /// kernel; [`Kernel::dir_cmp`] is the order a kernel sorts critical directions by.
+    fn polar_cmp(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> Ordering {
         let hu = Self::upper_half(u);
         let hv = Self::upper_half(v);
         if hu != hv {
@@ -114,9 +117,25 @@ pub trait Kernel: Copy + Default + Debug + Send + Sync + 'static {
         }
     }
 
+    /// Total counter-clockwise order of directions used to sort critical directions
+    /// (the exact kernels: [`Kernel::polar_cmp`]; [`NaiveF64`]: by `atan2`).
+    fn dir_cmp(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> Ordering {
+        Self::polar_cmp(u, v)
+    }
+
     /// Whether two nonzero vectors point in the same direction.
     fn dir_same(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> bool {
-        Self::dir_cmp(u, v) == Ordering::Equal
+        Self::polar_cmp(u, v) == Ordering::Equal
+    }
+
+    /// Whether two points are equal in this kernel.
+    fn same_point(a: &[Self::Coord; 2], b: &[Self::Coord; 2]) -> bool {
+        Self::is_zero2(&Self::sub2(a, b))
+    }
+
+    /// Compares two coordinates (`sign(a − b)`).
+    fn cmp_coord(a: &Self::Coord, b: &Self::Coord) -> Ordering {
+        Self::sign(&Self::sub(a, b)).to_ordering()
     }
 
     /// `true` for directions with angle in `[0, π)`.
@@ -166,7 +185,7 @@ pub fn primitive(x: &BigRational, y: &BigRational) -> [BigInt; 2] {
     [xi / &g, yi / &g]
 }
 
-/// The exact kernel on machine integers: `i64` grid coordinates below `2^61`, `i128` predicates.
+/// The exact kernel on machine integers: `i64` grid coordinates below `2^60`, `i128` predicates.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Exact;
 
@@ -225,7 +244,8 @@ impl Kernel for Exact {
     }
     #[inline]
     fn orient2d(a: &[i64; 2], b: &[i64; 2], c: &[i64; 2]) -> Sign {
-        // differences of two grid coordinates are below 2^62: no overflow
+        // every point the planners pass is below 2^61 (grid points, Minkowski vertices):
+        // differences are below 2^62, products below 2^124
         Self::cross_sign(&[b[0] - a[0], b[1] - a[1]], &[c[0] - a[0], c[1] - a[1]])
     }
     #[inline]
@@ -431,7 +451,7 @@ mod tests {
 
     #[test]
     fn exact_at_the_bound() {
-        let m = (1i64 << 62) - 1; // largest difference of two grid coordinates
+        let m = (1i64 << 62) - 1; // beyond the largest vector the planners build
         assert_eq!(
             Exact::cross_sign(&[m, m - 1], &[m - 1, m - 2]),
             Sign::Negative
@@ -447,8 +467,8 @@ mod tests {
             NaiveF64::cross_sign(&[f, f - 1.0], &[f - 1.0, f - 2.0]),
             Sign::Zero
         );
-        assert!(Exact::coord(&BigInt::from(1i64 << 61), &BigRational::zero()).is_err());
-        assert!(Exact::coord(&BigInt::from((1i64 << 61) - 1), &BigRational::zero()).is_ok());
+        assert!(Exact::coord(&BigInt::from(1i64 << 60), &BigRational::zero()).is_err());
+        assert!(Exact::coord(&BigInt::from((1i64 << 60) - 1), &BigRational::zero()).is_ok());
     }
 
     #[test]

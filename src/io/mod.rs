@@ -2,4 +2,9 @@
 //!
 //! May depend on every module below it; nothing here prints.
 
+mod assembly2;
 pub mod json;
+
+pub use assembly2::{
+    InputError, assembly2_from_json, assembly2_to_json, parse_json, parts_from_json, read_assembly2,
+};

@@ -3,8 +3,17 @@
 //! Partitioners (translation in 2D and 3D, infinitesimal rigid motion) and
 //! sequencing on top of them: recursive disassembly, the AND/OR graph of all
 //! disassemblies, counting assembly trees. Written against the
-//! [`crate::blocking`] abstractions so every motion space shares one code path.
+//! [`crate::blocking::Ndbg`] abstraction so every motion space shares one code
+//! path. May depend on `exact`, `geom2`/`geom3`, `arrangement`, `blocking`.
 
 mod andor;
+mod andor_build;
+mod disassemble;
+mod partition;
+mod translate2;
 
 pub use andor::{AndOrGraph, AssemblyTree, Hyperarc, dot_escape};
+pub use andor_build::{AndOrLimits, LimitExceeded, and_or_graph};
+pub use disassemble::{Step, Stuck, disassemble};
+pub use partition::{AllSplits, CellSplit, partition_all, partition_one};
+pub use translate2::{FreeDirections, S1Cell, S1FreeSet, TranslationNdbg2};

@@ -1,0 +1,52 @@
+//! The non-directional blocking graph, abstracted over motion spaces.
+//!
+//! Wilson & Latombe; Latombe, Wilson & Cazals (`002`, Section 3): the NDBG is
+//! the set of cells of a motion space (directions of S¹, S², twists of S⁵ …)
+//! with one DBG per cell. Partitioning and sequencing ([`crate::plan`]) are
+//! written once against this trait; each motion space implements it.
+
+use super::{Dbg, PartSet};
+use std::fmt::Debug;
+use std::ops::ControlFlow;
+
+/// A motion space with its cells and their blocking graphs.
+///
+/// The key operation is [`Ndbg::visit`]: for a subassembly `sub`, call the visitor on the
+/// DBG (restricted to `sub`) of enough cells that every subassembly free in *some* cell of
+/// `sub`'s NDBG is free in a visited one. Because blocked sets are open, the DBG of a cell
+/// contains the DBGs of the cells in its closure, so implementations may skip every cell
+/// whose DBG contains another's (on S¹: visit only the local minima among the critical
+/// directions).
+pub trait Ndbg {
+    /// A cell of the arrangement (a direction, an arc, a ray of twists …).
+    type Cell: Copy + Debug + PartialEq;
+    /// The exact set of motions along which one side of a split can leave the other.
+    type FreeSet: Clone + Debug;
+    /// One motion, e.g. a direction.
+    type Motion: Clone + Debug;
+
+    /// Number of parts of the assembly.
+    fn part_count(&self) -> usize;
+
+    /// Number of cells of the whole arrangement.
+    fn cell_count(&self) -> usize;
+
+    /// Visits sufficient cells of the NDBG restricted to `sub` (see the trait docs). The DBG
+    /// passed has one local node per part of `sub`, in increasing global order
+    /// ([`Dbg::parts`] maps back). The visitor returns `Break` to stop.
+    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(Self::Cell, &Dbg) -> ControlFlow<()>);
+
+    /// The exact set of motions along which `moving` translates away from `rest`
+    /// (the other parts of the assembly are ignored).
+    fn free_set(&self, moving: &PartSet, rest: &PartSet) -> Self::FreeSet;
+
+    /// Whether a free set is empty.
+    fn free_set_is_empty(&self, free: &Self::FreeSet) -> bool;
+
+    /// A representative motion of a nonempty free set (implementations prefer simple ones:
+    /// axis directions when free).
+    fn pick_motion(&self, free: &Self::FreeSet) -> Option<Self::Motion>;
+
+    /// A motion of a cell, reversed when `reversed` (the other side moves).
+    fn cell_motion(&self, cell: Self::Cell, reversed: bool) -> Self::Motion;
+}

@@ -1,0 +1,221 @@
+//! The planar assembly JSON format.
+//!
+//! ```json
+//! {"name": "peg in a slot",
+//!  "parts": [{"name": "A", "polygon": [[0, 0], [4, 0], [4, 1], [0, 1]]},
+//!            {"name": "B", "polygons": [[[0, 1], ["1/2", 1], ["0.5", "1.5e0"]]]}]}
+//! ```
+//!
+//! A coordinate is a JSON number or a string (`"3/4"`, `"-0.125"`, `"1.5e-3"`), read
+//! exactly. A part has `"polygon"` (one vertex ring) or `"polygons"` (several). Unknown
+//! keys are ignored. Errors name the part, the polygon and the vertex.
+
+use super::json::{json_kind, number_from_json};
+use crate::geom2::{Assembly2, AssemblyError, PartInput, RatPoint};
+use serde_json::Value;
+use std::fmt;
+
+/// An input problem, naming the part when there is one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InputError {
+    /// The message (already names the part, polygon and vertex where relevant).
+    pub message: String,
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for InputError {}
+
+impl From<AssemblyError> for InputError {
+    fn from(e: AssemblyError) -> InputError {
+        InputError {
+            message: e.to_string(),
+        }
+    }
+}
+
+fn err(message: impl Into<String>) -> InputError {
+    InputError {
+        message: message.into(),
+    }
+}
+
+/// Parses JSON text, with the line and column of a syntax error.
+pub fn parse_json(text: &str) -> Result<Value, InputError> {
+    serde_json::from_str(text).map_err(|e| err(format!("invalid JSON: {e}")))
+}
+
+fn point(v: &Value, at: &dyn Fn() -> String) -> Result<RatPoint, InputError> {
+    let a = v.as_array().ok_or_else(|| {
+        err(format!(
+            "{}: a vertex must be [x, y], found {}",
+            at(),
+            json_kind(v)
+        ))
+    })?;
+    if a.len() != 2 {
+        return Err(err(format!(
+            "{}: a vertex must have 2 coordinates, found {}",
+            at(),
+            a.len()
+        )));
+    }
+    let c = |k: usize| number_from_json(&a[k]).map_err(|e| err(format!("{}: {e}", at())));
+    Ok([c(0)?, c(1)?])
+}
+
+fn ring(v: &Value, part: &str, k: usize) -> Result<Vec<RatPoint>, InputError> {
+    let a = v.as_array().ok_or_else(|| {
+        err(format!(
+            "part \"{part}\": polygon {k} must be an array of vertices, found {}",
+            json_kind(v)
+        ))
+    })?;
+    a.iter()
+        .enumerate()
+        .map(|(i, p)| point(p, &|| format!("part \"{part}\": polygon {k} vertex {i}")))
+        .collect()
+}
+
+/// Reads the parts of a planar assembly from a parsed JSON document.
+pub fn parts_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput>), InputError> {
+    let obj = doc.as_object().ok_or_else(|| {
+        err(format!(
+            "the document must be an object, found {}",
+            json_kind(doc)
+        ))
+    })?;
+    let name = match obj.get("name") {
+        None | Some(Value::Null) => None,
+        Some(Value::String(s)) => Some(s.clone()),
+        Some(other) => {
+            return Err(err(format!(
+                "\"name\" must be a string, found {}",
+                json_kind(other)
+            )));
+        }
+    };
+    let parts = obj.get("parts").ok_or_else(|| err("missing \"parts\""))?;
+    let parts = parts.as_array().ok_or_else(|| {
+        err(format!(
+            "\"parts\" must be an array, found {}",
+            json_kind(parts)
+        ))
+    })?;
+    let mut out = Vec::with_capacity(parts.len());
+    for (i, p) in parts.iter().enumerate() {
+        let po = p.as_object().ok_or_else(|| {
+            err(format!(
+                "part {i} must be an object, found {}",
+                json_kind(p)
+            ))
+        })?;
+        let pname = match po.get("name") {
+            Some(Value::String(s)) => s.clone(),
+            Some(other) => {
+                return Err(err(format!(
+                    "part {i}: \"name\" must be a string, found {}",
+                    json_kind(other)
+                )));
+            }
+            None => return Err(err(format!("part {i} has no \"name\""))),
+        };
+        let polygons = match (po.get("polygon"), po.get("polygons")) {
+            (Some(r), None) => vec![ring(r, &pname, 0)?],
+            (None, Some(rs)) => {
+                let rs = rs.as_array().ok_or_else(|| {
+                    err(format!(
+                        "part \"{pname}\": \"polygons\" must be an array of polygons, found {}",
+                        json_kind(rs)
+                    ))
+                })?;
+                rs.iter()
+                    .enumerate()
+                    .map(|(k, r)| ring(r, &pname, k))
+                    .collect::<Result<_, _>>()?
+            }
+            (Some(_), Some(_)) => {
+                return Err(err(format!(
+                    "part \"{pname}\" has both \"polygon\" and \"polygons\""
+                )));
+            }
+            (None, None) => {
+                return Err(err(format!(
+                    "part \"{pname}\" has neither \"polygon\" nor \"polygons\""
+                )));
+            }
+        };
+        out.push(PartInput {
+            name: pname,
+            polygons,
+        });
+    }
+    Ok((name, out))
+}
+
+/// Reads and validates a planar assembly from JSON text.
+///
+/// ```
+/// use apart::io::read_assembly2;
+/// let a = read_assembly2(r#"{"parts": [{"name": "A", "polygon": [[0,0],[1,0],[1,1],[0,1]]},
+///                                      {"name": "B", "polygon": [[1,0],["2",0],[2,"1"],[1,1]]}]}"#).unwrap();
+/// assert_eq!(a.names(), vec!["A", "B"]);
+/// let e = read_assembly2(r#"{"parts": [{"name": "A", "polygon": [[0,0],[1,"x"],[1,1]]}]}"#).unwrap_err();
+/// assert!(e.message.contains("part \"A\": polygon 0 vertex 1"));
+/// ```
+pub fn read_assembly2(text: &str) -> Result<Assembly2, InputError> {
+    let doc = parse_json(text)?;
+    assembly2_from_json(&doc)
+}
+
+/// Validates a planar assembly from a parsed JSON document.
+pub fn assembly2_from_json(doc: &Value) -> Result<Assembly2, InputError> {
+    let (name, parts) = parts_from_json(doc)?;
+    Ok(Assembly2::new(name, parts)?)
+}
+
+/// The planar assembly format of an assembly (exact coordinates), for writing generated assemblies.
+pub fn assembly2_to_json(asm: &Assembly2) -> Value {
+    use super::json::rational_json;
+    let parts: Vec<Value> = asm
+        .parts
+        .iter()
+        .map(|p| {
+            let rings: Vec<Value> = p
+                .polygons
+                .iter()
+                .map(|r| {
+                    Value::Array(
+                        r.iter()
+                            .map(|q| {
+                                let [x, y] = asm.rational(q);
+                                Value::Array(vec![rational_json(&x), rational_json(&y)])
+                            })
+                            .collect(),
+                    )
+                })
+                .collect();
+            let mut o = serde_json::Map::new();
+            o.insert("name".into(), Value::String(p.name.clone()));
+            if rings.len() == 1 {
+                o.insert(
+                    "polygon".into(),
+                    rings.into_iter().next().expect("one ring"),
+                );
+            } else {
+                o.insert("polygons".into(), Value::Array(rings));
+            }
+            Value::Object(o)
+        })
+        .collect();
+    let mut o = serde_json::Map::new();
+    if let Some(n) = &asm.name {
+        o.insert("name".into(), Value::String(n.clone()));
+    }
+    o.insert("parts".into(), Value::Array(parts));
+    Value::Object(o)
+}

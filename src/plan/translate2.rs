@@ -1,0 +1,465 @@
+//! The NDBG of a planar assembly for single translations to infinity.
+//!
+//! Wilson et al. (`000`, Section 5) and Latombe, Wilson & Cazals (`002`,
+//! Section 3): for every ordered pair of parts `(i, j)` and every pair of their
+//! convex pieces, the blocked arc of `i`'s piece among `j`'s
+//! ([`crate::geom2::blocked_arc`] of the Minkowski difference); the arcs of
+//! `(j, i)` are the antipodal ones. All arc endpoints are sorted exactly on S¹
+//! ([`S1Arrangement`]); a sweep then maintains, per ordered pair, how many of
+//! its arcs cover the current cell, so the DBG is updated by O(1) bit flips per
+//! arc endpoint.
+//!
+//! Only some cells are handed to the planners: the DBG of a critical direction
+//! is contained in the DBGs of the two open arcs beside it (blocked arcs are
+//! open), so every free subassembly of a cell is free at a direction where the
+//! DBG is a local minimum. The sweep visits a direction only when the DBG has
+//! shrunk since the last growth and is about to grow (each minimal plateau
+//! once). Subassemblies are handled by restriction: only arcs between their own
+//! parts take part.
+//!
+//! Complexity: O(N² q²) blocked arcs for N parts of at most q convex pieces,
+//! sorted in O(A log A); each visit of a subassembly with `a` relevant arcs
+//! costs O(a log a) plus O(m²/64) per strong-connectivity test of an m-part DBG.
+
+use crate::arrangement::{S1Arrangement, in_closed_arc};
+use crate::blocking::{Dbg, Ndbg, PartSet};
+use crate::exact::{Kernel, KernelError};
+use crate::geom2::{Assembly2, Blocked, OpenArc, blocked_arc, minkowski_difference};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use std::ops::ControlFlow;
+
+/// A cell visited on S¹.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum S1Cell {
+    /// The critical direction of this index.
+    Direction(u32),
+    /// The whole circle (a subassembly without critical directions: every pair blocked everywhere).
+    Circle,
+}
+
+/// The exact set of directions along which a split separates: closed arcs and isolated
+/// directions, as indices of critical directions, counter-clockwise.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct S1FreeSet {
+    /// Closed arcs `(from, to)` running counter-clockwise; `from == to` is a single direction.
+    pub runs: Vec<(u32, u32)>,
+    /// Every direction is free (only when no arc lies between the two sides).
+    pub circle: bool,
+}
+
+/// One exact direction of the output: a free point or a closed free arc.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FreeDirections {
+    /// A single free direction (e.g. a tight slot).
+    At([BigInt; 2]),
+    /// A closed arc, counter-clockwise from `from` to `to`.
+    Arc {
+        /// Start direction (included).
+        from: [BigInt; 2],
+        /// End direction (included).
+        to: [BigInt; 2],
+    },
+    /// Every direction.
+    Circle,
+}
+
+/// The translational NDBG of a planar assembly in kernel `K`.
+#[derive(Clone, Debug)]
+pub struct TranslationNdbg2<K: Kernel> {
+    n: usize,
+    /// The arrangement of all blocked arcs; arc labels are ordered pairs `i·n + j`
+    /// (`i` moving, `j` fixed), and arcs are sorted by label.
+    pub arrangement: S1Arrangement<K>,
+    row_start: Vec<usize>,
+    full: Vec<(u32, u32)>,
+    /// Number of convex-piece pairs examined.
+    pub piece_pairs: usize,
+}
+
+impl<K: Kernel> TranslationNdbg2<K> {
+    /// Builds the NDBG of an assembly.
+    pub fn new(asm: &Assembly2) -> Result<TranslationNdbg2<K>, KernelError> {
+        Self::with_progress(asm, &mut |_, _| {})
+    }
+
+    /// Builds the NDBG, reporting `(pairs done, pairs)` of parts as it goes.
+    pub fn with_progress(
+        asm: &Assembly2,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<TranslationNdbg2<K>, KernelError> {
+        let pieces = asm.pieces_in::<K>()?;
+        let n = pieces.len();
+        let total = n * (n - 1) / 2;
+        let mut arcs: Vec<(u32, OpenArc<K::Coord>)> = Vec::with_capacity(2 * total);
+        let mut full = Vec::new();
+        let mut piece_pairs = 0usize;
+        let mut done = 0usize;
+        for i in 0..n {
+            for j in i + 1..n {
+                let mut is_full = false;
+                for pa in &pieces[i] {
+                    for pb in &pieces[j] {
+                        piece_pairs += 1;
+                        match blocked_arc::<K>(&minkowski_difference::<K>(pb, pa)).1 {
+                            Blocked::Arc(a) => {
+                                let back = a.antipodal::<K>();
+                                arcs.push(((i * n + j) as u32, a));
+                                arcs.push(((j * n + i) as u32, back));
+                            }
+                            Blocked::Full => is_full = true,
+                        }
+                    }
+                }
+                if is_full {
+                    full.push((i as u32, j as u32));
+                    full.push((j as u32, i as u32));
+                }
+                done += 1;
+                if done % 4096 == 0 {
+                    progress(done, total);
+                }
+            }
+        }
+        progress(total, total);
+        let mut arrangement = S1Arrangement::<K>::new(arcs);
+        arrangement.arcs.sort_unstable_by_key(|a| a.label);
+        let mut row_start = vec![0usize; n + 1];
+        for a in &arrangement.arcs {
+            row_start[a.label as usize / n + 1] += 1;
+        }
+        for i in 0..n {
+            row_start[i + 1] += row_start[i];
+        }
+        Ok(TranslationNdbg2 {
+            n,
+            arrangement,
+            row_start,
+            full,
+            piece_pairs,
+        })
+    }
+
+    /// The critical directions, counter-clockwise.
+    pub fn directions(&self) -> &[[K::Coord; 2]] {
+        &self.arrangement.directions
+    }
+
+    /// Ordered pairs `(i, j)` blocked in every direction (never for a valid assembly in an
+    /// exact kernel; a float kernel may see overlaps that are not there).
+    pub fn full_pairs(&self) -> &[(u32, u32)] {
+        &self.full
+    }
+
+    /// Arcs (as `(from, to)` direction indices) of parts of `a` moving among parts of `b`,
+    /// and whether some pair between them is blocked everywhere.
+    fn arcs_between(&self, a: &PartSet, b: &PartSet) -> (Vec<(u32, u32)>, bool) {
+        let n = self.n;
+        let mut out = Vec::new();
+        for i in a.iter() {
+            for arc in &self.arrangement.arcs[self.row_start[i]..self.row_start[i + 1]] {
+                if b.contains(arc.label as usize % n) {
+                    out.push((arc.from, arc.to));
+                }
+            }
+        }
+        let full = self
+            .full
+            .iter()
+            .any(|&(i, j)| a.contains(i as usize) && b.contains(j as usize));
+        (out, full)
+    }
+
+    /// The exact free directions of a free set, as primitive integer vectors.
+    pub fn describe(&self, free: &S1FreeSet) -> Vec<FreeDirections> {
+        if free.circle {
+            return vec![FreeDirections::Circle];
+        }
+        let d = |t: u32| K::primitive_direction(&self.arrangement.directions[t as usize]);
+        free.runs
+            .iter()
+            .map(|&(a, b)| {
+                if a == b {
+                    FreeDirections::At(d(a))
+                } else {
+                    FreeDirections::Arc {
+                        from: d(a),
+                        to: d(b),
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// Whether the DBG of the whole assembly is strongly connected on each cell
+    /// `0..cell_count()` (cell `2t` = direction `t`, `2t + 1` = the open arc after it).
+    pub fn cell_blocked(&self) -> Vec<bool> {
+        let k = self.arrangement.directions.len();
+        let all = PartSet::full(self.n);
+        let (mut counts, mut dbg, events) = self.sweep_state(&all);
+        if k == 0 {
+            return vec![dbg.is_strongly_connected()];
+        }
+        let mut result = vec![true; 2 * k];
+        let mut e = 0usize;
+        let m = self.n;
+        for t in 0..k as u32 {
+            while e < events.len() && events[e].0 == t && !events[e].1 {
+                let (_, _, i, j) = events[e];
+                let c = &mut counts[i as usize * m + j as usize];
+                *c -= 1;
+                if *c == 0 {
+                    dbg.remove_arc(i as usize, j as usize);
+                }
+                e += 1;
+            }
+            result[2 * t as usize] = dbg.is_strongly_connected();
+            while e < events.len() && events[e].0 == t {
+                let (_, _, i, j) = events[e];
+                let c = &mut counts[i as usize * m + j as usize];
+                *c += 1;
+                if *c == 1 {
+                    dbg.add_arc(i as usize, j as usize);
+                }
+                e += 1;
+            }
+            result[2 * t as usize + 1] = dbg.is_strongly_connected();
+        }
+        result
+    }
+
+    /// Counts, DBG of the open cell before direction 0, and sorted events
+    /// `(direction, is_start, local i, local j)` (ends before starts) for a subassembly.
+    #[allow(clippy::type_complexity)]
+    fn sweep_state(&self, sub: &PartSet) -> (Vec<u32>, Dbg, Vec<(u32, bool, u32, u32)>) {
+        let n = self.n;
+        let parts = sub.to_vec();
+        let m = parts.len();
+        let mut local = vec![u32::MAX; n];
+        for (k, &p) in parts.iter().enumerate() {
+            local[p] = k as u32;
+        }
+        let mut counts = vec![0u32; m * m];
+        let mut events = Vec::new();
+        for &i in &parts {
+            let li = local[i];
+            for arc in &self.arrangement.arcs[self.row_start[i]..self.row_start[i + 1]] {
+                let lj = local[arc.label as usize % n];
+                if lj == u32::MAX {
+                    continue;
+                }
+                events.push((arc.from, true, li, lj));
+                events.push((arc.to, false, li, lj));
+                if arc.from > arc.to {
+                    counts[li as usize * m + lj as usize] += 1;
+                }
+            }
+        }
+        for &(i, j) in &self.full {
+            let (li, lj) = (local[i as usize], local[j as usize]);
+            if li != u32::MAX && lj != u32::MAX {
+                counts[li as usize * m + lj as usize] += 1;
+            }
+        }
+        events.sort_unstable();
+        let mut dbg = Dbg::new(parts);
+        for i in 0..m {
+            for j in 0..m {
+                if counts[i * m + j] > 0 {
+                    dbg.add_arc(i, j);
+                }
+            }
+        }
+        (counts, dbg, events)
+    }
+}
+
+impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
+    type Cell = S1Cell;
+    type FreeSet = S1FreeSet;
+    type Motion = [BigInt; 2];
+
+    fn part_count(&self) -> usize {
+        self.n
+    }
+
+    fn cell_count(&self) -> usize {
+        self.arrangement.cell_count()
+    }
+
+    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(S1Cell, &Dbg) -> ControlFlow<()>) {
+        if sub.len() < 2 {
+            return;
+        }
+        let (mut counts, mut dbg, events) = self.sweep_state(sub);
+        let m = dbg.len();
+        if events.is_empty() {
+            let _ = visitor(S1Cell::Circle, &dbg);
+            return;
+        }
+        let mut pending = false;
+        let mut visited_any = false;
+        // two passes: the second only until the first growth, to close the circle
+        for pass in 0..2 {
+            let mut e = 0usize;
+            while e < events.len() {
+                let t = events[e].0;
+                let mut dropped = false;
+                while e < events.len() && events[e].0 == t && !events[e].1 {
+                    let (_, _, i, j) = events[e];
+                    let c = &mut counts[i as usize * m + j as usize];
+                    *c -= 1;
+                    if *c == 0 {
+                        dbg.remove_arc(i as usize, j as usize);
+                        dropped = true;
+                    }
+                    e += 1;
+                }
+                pending |= dropped;
+                let starts = e;
+                let mut grows = false;
+                while e < events.len() && events[e].0 == t {
+                    let (_, _, i, j) = events[e];
+                    grows |= counts[i as usize * m + j as usize] == 0;
+                    e += 1;
+                }
+                if grows && pending {
+                    pending = false;
+                    visited_any = true;
+                    if visitor(S1Cell::Direction(t), &dbg).is_break() {
+                        return;
+                    }
+                }
+                for &(_, _, i, j) in &events[starts..e] {
+                    let c = &mut counts[i as usize * m + j as usize];
+                    *c += 1;
+                    if *c == 1 {
+                        dbg.add_arc(i as usize, j as usize);
+                    }
+                }
+                if pass == 1 && grows {
+                    return;
+                }
+            }
+            if pass == 0 && !visited_any && !pending {
+                // no pair of `sub` ever changes: one DBG everywhere
+                let _ = visitor(S1Cell::Direction(events[0].0), &dbg);
+                return;
+            }
+        }
+    }
+
+    fn free_set(&self, moving: &PartSet, rest: &PartSet) -> S1FreeSet {
+        let (arcs, full) = self.arcs_between(moving, rest);
+        if full {
+            return S1FreeSet {
+                runs: Vec::new(),
+                circle: false,
+            };
+        }
+        let k = self.arrangement.directions.len() as u32;
+        if arcs.is_empty() {
+            return S1FreeSet {
+                runs: Vec::new(),
+                circle: true,
+            };
+        }
+        let len = 2 * k; // cells
+        // covered cell intervals [s, e] (inclusive, no wrap)
+        let mut iv: Vec<(u32, u32)> = Vec::with_capacity(arcs.len() + 4);
+        for (a, b) in arcs {
+            let s = 2 * a + 1;
+            let e = (2 * b + len - 1) % len;
+            if s <= e {
+                iv.push((s, e));
+            } else {
+                iv.push((s, len - 1));
+                iv.push((0, e));
+            }
+        }
+        iv.sort_unstable();
+        // uncovered runs of cells
+        let mut free_runs: Vec<(u32, u32)> = Vec::new();
+        let mut next = 0u32; // first cell not yet known covered
+        for (s, e) in iv {
+            if s > next {
+                free_runs.push((next, s - 1));
+            }
+            next = next.max(e + 1);
+        }
+        if next < len {
+            free_runs.push((next, len - 1));
+        }
+        // join a run ending at the last cell with one starting at cell 0
+        if free_runs.len() >= 2
+            && free_runs[0].0 == 0
+            && free_runs[free_runs.len() - 1].1 == len - 1
+        {
+            let last = free_runs.pop().expect("two runs");
+            free_runs[0].0 = last.0;
+        }
+        let runs = free_runs
+            .into_iter()
+            .map(|(s, e)| {
+                debug_assert!(
+                    s % 2 == 0 && e % 2 == 0,
+                    "free runs start and end at directions"
+                );
+                (s / 2, e / 2)
+            })
+            .collect();
+        S1FreeSet {
+            runs,
+            circle: false,
+        }
+    }
+
+    fn free_set_is_empty(&self, free: &S1FreeSet) -> bool {
+        !free.circle && free.runs.is_empty()
+    }
+
+    fn pick_motion(&self, free: &S1FreeSet) -> Option<[BigInt; 2]> {
+        if free.circle {
+            return Some([BigInt::from(0), BigInt::from(1)]);
+        }
+        let one = K::coord(&BigInt::from(1), &BigRational::from_integer(1.into())).ok()?;
+        let zero = K::sub(&one, &one);
+        let axes = [
+            [zero.clone(), one.clone()],
+            [one.clone(), zero.clone()],
+            [K::neg(&one), zero.clone()],
+            [zero.clone(), K::neg(&one)],
+        ];
+        let dirs = &self.arrangement.directions;
+        for axis in &axes {
+            for &(a, b) in &free.runs {
+                let (da, db) = (&dirs[a as usize], &dirs[b as usize]);
+                if (a == b && K::dir_same(da, axis)) || (a != b && in_closed_arc::<K>(da, db, axis))
+                {
+                    return Some(K::primitive_direction(axis));
+                }
+            }
+        }
+        let &(a, b) = free.runs.first()?;
+        let (da, db) = (&dirs[a as usize], &dirs[b as usize]);
+        if a == b {
+            return Some(K::primitive_direction(da));
+        }
+        let inside = match K::cross_sign(da, db) {
+            crate::exact::Sign::Positive => K::add2(da, db),
+            crate::exact::Sign::Zero => [K::neg(&da[1]), da[0].clone()],
+            crate::exact::Sign::Negative => K::neg2(&K::add2(da, db)),
+        };
+        Some(K::primitive_direction(&inside))
+    }
+
+    fn cell_motion(&self, cell: S1Cell, reversed: bool) -> [BigInt; 2] {
+        match cell {
+            S1Cell::Circle => [BigInt::from(0), BigInt::from(1)],
+            S1Cell::Direction(t) => {
+                let [x, y] = K::primitive_direction(&self.arrangement.directions[t as usize]);
+                if reversed { [-x, -y] } else { [x, y] }
+            }
+        }
+    }
+}
