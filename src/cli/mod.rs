@@ -6,6 +6,7 @@
 
 pub mod common;
 mod partition;
+mod render;
 mod sequence;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -90,6 +91,8 @@ enum Command {
     Partition(partition::PartitionArgs),
     /// A full disassembly sequence, and the number of assembly trees.
     Sequence(sequence::SequenceArgs),
+    /// An SVG picture: the assembly, and the circle of directions with its cells and free arcs.
+    Render(render::RenderArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -112,6 +115,7 @@ where
     match cli.command {
         Command::Partition(a) => partition::run(&a),
         Command::Sequence(a) => sequence::run(&a),
+        Command::Render(a) => render::run(&a),
     }
 }
 

@@ -4,6 +4,7 @@
 
 mod assembly2;
 pub mod json;
+pub mod svg;
 
 pub use assembly2::{
     InputError, assembly2_from_json, assembly2_to_json, parse_json, parts_from_json, read_assembly2,
