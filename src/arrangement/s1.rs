@@ -66,7 +66,7 @@ impl<K: Kernel> S1Arrangement<K> {
             let a = &arcs[e.0 as usize].1;
             if e.1 { &a.to } else { &a.from }
         };
-        ends.sort_unstable_by(|x, y| K::dir_cmp(dir(x), dir(y)));
+        K::sort_by_direction(&mut ends, dir);
         let mut directions: Vec<[K::Coord; 2]> = Vec::new();
         let mut index = vec![[0u32; 2]; arcs.len()];
         for e in &ends {

@@ -48,6 +48,16 @@ pub fn names_of(names: &[String], set: &PartSet) -> Vec<String> {
     set.iter().map(|i| names[i].clone()).collect()
 }
 
+/// Part names of a set for text output: `a, b, c`, abbreviated beyond 12 names.
+pub fn names_text(names: &[String], set: &PartSet) -> String {
+    let n = set.len();
+    if n <= 12 {
+        return names_of(names, set).join(", ");
+    }
+    let head: Vec<String> = set.iter().take(8).map(|i| names[i].clone()).collect();
+    format!("{}, … ({} parts)", head.join(", "), n)
+}
+
 /// An integer vector as JSON.
 pub fn vec_json(v: &[BigInt]) -> Value {
     crate::io::json::ints_json(v)

@@ -106,7 +106,7 @@ where
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-                print!("{e}");
+                print_out(&e.to_string())?;
                 return Ok(Outcome::Yes);
             }
             return Err(Error::new(e.to_string().trim_end().to_string()));
@@ -119,11 +119,21 @@ where
     }
 }
 
+/// Prints to stdout; a closed pipe (`apart … | head`) ends the output quietly.
+pub fn print_out(text: &str) -> Result<(), Error> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Error::new(format!("cannot write to stdout: {e}"))),
+    }
+}
+
 /// Writes `text` to `path`, or to stdout when `path` is `-`.
 pub fn write_output(path: &Path, text: &str) -> Result<(), Error> {
     if path == Path::new("-") {
-        print!("{text}");
-        Ok(())
+        print_out(text)
     } else {
         std::fs::write(path, text).map_err(|e| Error::file(path, format!("cannot write: {e}")))
     }

@@ -1,6 +1,8 @@
 //! `apart partition FILE [--all] [--kernel K] [--json]`: one split, or all splits, of an assembly.
 
-use super::common::{Progress, free_json, free_text, kernel_label, load_assembly2, names_of};
+use super::common::{
+    Progress, free_json, free_text, kernel_label, load_assembly2, names_of, names_text,
+};
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Kernel;
@@ -77,8 +79,8 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &PartitionArgs) -> Result<Answer, Err
         text.push_str(&format!(
             "split {}: {{{}}} moves away from {{{}}}\n",
             k + 1,
-            moving.join(", "),
-            names_of(&names, &s.rest).join(", ")
+            names_text(&names, &s.moving),
+            names_text(&names, &s.rest)
         ));
         for d in &dirs {
             text.push_str(&format!("    {}\n", free_text(d)));
@@ -113,12 +115,9 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
     let asm = load_assembly2(&args.file)?;
     let answer = crate::with_kernel!(args.kernel, asm.fits_exact_i64(), solve, &asm, args)?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&answer.json).expect("json")
-        );
+        super::print_out(&(serde_json::to_string_pretty(&answer.json).expect("json") + "\n"))?;
     } else {
-        print!("{}", answer.text);
+        super::print_out(&answer.text)?;
     }
     Ok(Outcome::from_bool(answer.yes))
 }

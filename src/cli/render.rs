@@ -1,7 +1,7 @@
 //! `apart render FILE -o out.svg [--kernel K]`: the assembly, and the circle of directions with
 //! its cells and free arcs.
 
-use super::common::{free_text, load_assembly2, names_of};
+use super::common::{free_text, load_assembly2, names_of, names_text};
 use super::{Error, KernelChoice, Outcome, write_output};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Kernel;
@@ -198,8 +198,8 @@ fn draw<K: Kernel>(asm: &Assembly2, args: &RenderArgs) -> Result<String, Error> 
             "start",
             &format!(
                 "{{{}}} leaves {{{}}}",
-                names_of(&names, &split.moving).join(", "),
-                names_of(&names, &split.rest).join(", ")
+                names_text(&names, &split.moving),
+                names_text(&names, &split.rest)
             ),
         );
         for d in &desc {

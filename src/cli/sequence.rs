@@ -1,7 +1,9 @@
 //! `apart sequence FILE [--count] [--kernel K] [--json] [--dot]`: a full disassembly, and the
 //! number of assembly trees.
 
-use super::common::{Progress, kernel_label, load_assembly2, names_of, vec_json, vec_text};
+use super::common::{
+    Progress, kernel_label, load_assembly2, names_of, names_text, vec_json, vec_text,
+};
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Kernel;
@@ -67,8 +69,8 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
             text,
             "{:>4}. {{{}}} leaves {{{}}} along {}",
             k + 1,
-            moving.join(", "),
-            rest.join(", "),
+            names_text(&names, &st.split.moving),
+            names_text(&names, &st.split.rest),
             vec_text(&d)
         );
         js_steps.push(json!({"moving": moving, "rest": rest, "direction": vec_json(&d)}));
@@ -78,7 +80,7 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
         let _ = writeln!(
             text,
             "no disassembly by single translations: {{{}}} cannot be split ({label} kernel)",
-            names_of(&names, &s.subassembly).join(", ")
+            names_text(&names, &s.subassembly)
         );
         out["stuck"] = json!(names_of(&names, &s.subassembly));
     } else {
@@ -158,6 +160,6 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
 pub fn run(args: &SequenceArgs) -> Result<Outcome, Error> {
     let asm = load_assembly2(&args.file)?;
     let (printed, yes) = crate::with_kernel!(args.kernel, asm.fits_exact_i64(), solve, &asm, args)?;
-    print!("{printed}");
+    super::print_out(&printed)?;
     Ok(Outcome::from_bool(yes))
 }

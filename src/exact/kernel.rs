@@ -123,6 +123,16 @@ pub trait Kernel: Copy + Default + Debug + Send + Sync + 'static {
         Self::polar_cmp(u, v)
     }
 
+    /// Sorts items by the direction each carries, in [`Kernel::dir_cmp`] order.
+    /// [`NaiveF64`] computes each `atan2` once (what a float planner does); the others sort
+    /// with the exact comparison.
+    fn sort_by_direction<'a, T>(items: &mut [T], dir: impl Fn(&T) -> &'a [Self::Coord; 2])
+    where
+        Self::Coord: 'a,
+    {
+        items.sort_unstable_by(|a, b| Self::dir_cmp(dir(a), dir(b)));
+    }
+
     /// Whether two nonzero vectors point in the same direction.
     fn dir_same(u: &[Self::Coord; 2], v: &[Self::Coord; 2]) -> bool {
         Self::polar_cmp(u, v) == Ordering::Equal
@@ -407,6 +417,13 @@ impl Kernel for NaiveF64 {
     /// Orders directions by `atan2` (what typical planners do).
     fn dir_cmp(u: &[f64; 2], v: &[f64; 2]) -> Ordering {
         Self::angle(u).total_cmp(&Self::angle(v))
+    }
+    fn sort_by_direction<'a, T>(items: &mut [T], dir: impl Fn(&T) -> &'a [f64; 2]) {
+        // the angle as a key in f64's total order
+        items.sort_by_cached_key(|t| {
+            let bits = Self::angle(dir(t)).to_bits() as i64;
+            bits ^ (((bits >> 63) as u64) >> 1) as i64
+        });
     }
     /// Two directions are the same when their angles differ by at most the epsilon.
     fn dir_same(u: &[f64; 2], v: &[f64; 2]) -> bool {
