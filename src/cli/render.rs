@@ -1,7 +1,7 @@
 //! `apart render FILE -o out.svg [--kernel K]`: the assembly, and the circle of directions with
 //! its cells and free arcs.
 
-use super::common::{free_text, load_assembly2, names_of, names_text};
+use super::common::{free_text, load_assembly2, names_text};
 use super::{Error, KernelChoice, Outcome, write_output};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Kernel;

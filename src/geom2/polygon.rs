@@ -85,7 +85,7 @@ pub fn segments_meet<K: Kernel>(a: &P2<K>, b: &P2<K>, c: &P2<K>, d: &P2<K>) -> b
 /// use apart::geom2::{normalize_ring, PolygonError};
 /// // clockwise square with a straight vertex on one side
 /// let sq = vec![[0, 0], [0, 2], [1, 2], [2, 2], [2, 0]];
-/// assert_eq!(normalize_ring::<Exact>(sq).unwrap(), vec![[0, 0], [2, 0], [2, 2], [0, 2]]);
+/// assert_eq!(normalize_ring::<Exact>(sq).unwrap(), vec![[2, 0], [2, 2], [0, 2], [0, 0]]);
 /// let bow = vec![[0, 0], [2, 2], [2, 0], [0, 2]];
 /// assert_eq!(normalize_ring::<Exact>(bow), Err(PolygonError::EdgesCross(0, 2)));
 /// ```
