@@ -195,6 +195,13 @@ pub fn primitive(x: &BigRational, y: &BigRational) -> [BigInt; 2] {
     [xi / &g, yi / &g]
 }
 
+/// Rationals scaled to integers by their common denominator (a positive factor).
+pub fn common_integers3(v: &[BigRational]) -> [BigInt; 3] {
+    let d = v.iter().fold(BigInt::from(1), |d, x| d.lcm(x.denom()));
+    let f = |x: &BigRational| x.numer() * (&d / x.denom());
+    [f(&v[0]), f(&v[1]), f(&v[2])]
+}
+
 /// The exact kernel on machine integers: `i64` grid coordinates below `2^60`, `i128` predicates.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Exact;

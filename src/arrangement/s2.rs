@@ -1,0 +1,909 @@
+//! The exact arrangement of great-circle arcs on the sphere of directions S².
+//!
+//! Wilson et al. (`000`, Section 5): the blocked regions of all pairs of
+//! convex pieces are open convex spherical polygons `{d : hₖ · d > 0}`; their
+//! boundary arcs cut S² into vertices (0-cells), edges (arcs of great circles)
+//! and faces, and the blocking graph is constant on each cell. Single free
+//! directions (vertices) and free arcs (edges) are cells of their own — that
+//! is where tight insertions live.
+//!
+//! Construction, every step exact on the exact kernels:
+//! 1. *Circles*: the distinct planes of all constraint normals (canonical sign).
+//! 2. *Arcs*: constraint `k` of a region bounds it along `{hₖ · d = 0, hⱼ · d ≥ 0}`,
+//!    an intersection of semicircles whose endpoints are among `±(hⱼ × hₖ)`.
+//! 3. *Vertices*: arc endpoints and the points `±(n_a × n_b)` lying on arcs of both
+//!    circles, merged by their exact identity (primitive integer vectors).
+//! 4. *Connectivity*: a face of an arrangement whose arcs form several connected
+//!    pieces would have holes. Each piece is joined to a hub (+z) by a *virtual*
+//!    connector arc; virtual arcs are no boundaries, and the faces they separate,
+//!    the edge pieces they cut and the vertices they create are merged back into
+//!    the true cells at the end.
+//! 5. *Edges* between consecutive vertices of each circle's covered parts;
+//!    *faces* by a half-edge structure (the outgoing half-edges of a vertex in
+//!    counter-clockwise order around it, `next` = clockwise neighbour of the twin);
+//!    Euler's relation `V − E + F = 2` holds for the connected graph.
+//! 6. *Blocking*: the set of regions containing each vertex is updated
+//!    incrementally along every covered run of every circle — at a vertex only the
+//!    regions whose boundary passes through it can change — and cross-checked at
+//!    vertices met from several circles.
+//!
+//! Complexity: O(C²·a) for the vertices (C circles, a arcs per circle), O(V log V)
+//! for edges and faces, plus O(Σ incidences) region updates.
+
+use super::sort::merge_sort_by;
+use crate::exact::{Kernel3, Sign};
+use std::cmp::Ordering;
+use std::collections::HashMap;
+
+/// An open convex spherical polygon `{d : h · d > 0 for every normal h}`, with a label
+/// (the caller's: e.g. the ordered pair of parts it blocks).
+#[derive(Clone, Debug)]
+pub struct SphericalRegion<D> {
+    /// The caller's label.
+    pub label: u32,
+    /// The constraint normals (inward).
+    pub normals: Vec<D>,
+}
+
+/// An arc of a great circle, counter-clockwise around the circle's canonical normal.
+#[derive(Clone, Debug)]
+pub struct CircleArc {
+    /// The circle.
+    pub circle: usize,
+    /// The region it bounds (`None`: a virtual connector).
+    pub region: Option<usize>,
+    /// Whether the region lies on the positive side of the canonical normal.
+    pub inside_positive: bool,
+    /// Start and end (counter-clockwise, closed), or `None` for the whole circle.
+    pub ends: Option<(usize, usize)>,
+}
+
+/// A vertex of the arrangement.
+#[derive(Clone, Debug)]
+pub struct S2Vertex<D> {
+    /// Its direction.
+    pub dir: D,
+    /// Whether it is a vertex of the true arrangement (an endpoint of a boundary arc, or
+    /// where boundary arcs of two circles meet), not one created by a virtual connector.
+    pub real: bool,
+    /// Real arcs through it: `(region, circle, is an endpoint of the arc)`.
+    pub incidence: Vec<(u32, u32, bool)>,
+    /// Regions containing it (sorted).
+    pub inside: Vec<u32>,
+}
+
+/// An edge between consecutive vertices of a circle, counter-clockwise around its normal.
+#[derive(Clone, Debug)]
+pub struct S2Edge {
+    /// The circle.
+    pub circle: usize,
+    /// Start vertex.
+    pub from: usize,
+    /// End vertex (equal to `from` for a whole circle with one vertex).
+    pub to: usize,
+    /// Whether a boundary arc covers it (otherwise only a virtual connector does).
+    pub real: bool,
+    /// Regions whose boundary contains it, with whether the region is on the positive side.
+    pub bounding: Vec<(u32, bool)>,
+    /// Regions containing its relative interior (sorted).
+    pub inside: Vec<u32>,
+}
+
+/// A cell of the true arrangement.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum S2CellRef {
+    /// A true vertex (index into [`S2Arrangement::vertices`]).
+    Vertex(u32),
+    /// A true edge (index into [`S2Arrangement::true_edges`]).
+    Edge(u32),
+    /// A true face (index into [`S2Arrangement::true_faces`]).
+    Face(u32),
+}
+
+/// An edge of the true arrangement: consecutive pieces along one circle.
+#[derive(Clone, Debug)]
+pub struct TrueEdge {
+    /// The circle.
+    pub circle: usize,
+    /// The pieces (indices into [`S2Arrangement::edges`]), in counter-clockwise order.
+    pub pieces: Vec<usize>,
+    /// Start and end true vertices, or `None` for a whole circle without true vertices.
+    pub ends: Option<(usize, usize)>,
+}
+
+/// A face of the true arrangement.
+#[derive(Clone, Debug)]
+pub struct TrueFace {
+    /// A half-edge of its boundary (the face is on its left): `2·edge` runs along the edge,
+    /// `2·edge + 1` against it.
+    pub boundary: usize,
+    /// Regions containing it (sorted).
+    pub inside: Vec<u32>,
+}
+
+/// The arrangement of the boundary arcs of a set of spherical regions.
+#[derive(Clone, Debug)]
+pub struct S2Arrangement<K: Kernel3> {
+    /// The regions.
+    pub regions: Vec<SphericalRegion<K::Dir>>,
+    /// Canonical normals of the circles.
+    pub circles: Vec<K::Dir>,
+    /// Arcs (boundary arcs of regions, then virtual connectors).
+    pub arcs: Vec<CircleArc>,
+    /// Vertices (true ones and virtual ones).
+    pub vertices: Vec<S2Vertex<K::Dir>>,
+    /// Edges (pieces between consecutive vertices).
+    pub edges: Vec<S2Edge>,
+    /// `next` half-edge of each half-edge around its face.
+    pub next: Vec<usize>,
+    /// Face (of the refined arrangement) of each half-edge.
+    pub face_of: Vec<usize>,
+    /// Number of faces of the refined arrangement.
+    pub refined_faces: usize,
+    /// True face of each refined face.
+    pub true_face_of: Vec<usize>,
+    /// The true edges.
+    pub true_edges: Vec<TrueEdge>,
+    /// The true faces.
+    pub true_faces: Vec<TrueFace>,
+    /// Whether every step was consistent (always, on the exact kernels; a float kernel's
+    /// contradictory signs are recorded here instead of crashing).
+    pub consistent: bool,
+}
+
+/// Counter-clockwise comparison, around normal `n`, of the angles from `base` to `a` and
+/// to `b` (all three on the circle of `n`), in `[0, 2π)`.
+pub fn ccw_cmp_on_circle<K: Kernel3>(n: &K::Dir, base: &K::Dir, a: &K::Dir, b: &K::Dir) -> Ordering {
+    let half = |x: &K::Dir| -> u8 {
+        match K::det3(n, base, x) {
+            Sign::Positive => 0,
+            Sign::Negative => 1,
+            Sign::Zero => {
+                if K::dot3(base, x).is_positive() {
+                    0
+                } else {
+                    1
+                }
+            }
+        }
+    };
+    let (ha, hb) = (half(a), half(b));
+    if ha != hb {
+        return ha.cmp(&hb);
+    }
+    match K::det3(n, a, b) {
+        Sign::Positive => Ordering::Less,
+        Sign::Negative => Ordering::Greater,
+        Sign::Zero => Ordering::Equal,
+    }
+}
+
+/// Whether `x` (on the circle of `n`) lies on the closed arc from `s` to `e`, counter-clockwise.
+pub fn on_arc<K: Kernel3>(n: &K::Dir, s: &K::Dir, e: &K::Dir, x: &K::Dir) -> bool {
+    ccw_cmp_on_circle::<K>(n, s, x, e) != Ordering::Greater
+}
+
+/// Whether a direction is in an open region.
+pub fn in_region<K: Kernel3>(normals: &[K::Dir], d: &K::Dir) -> bool {
+    normals.iter().all(|h| K::dot3(h, d) == Sign::Positive)
+}
+
+/// A direction strictly inside the arc from `a` to `b` around `n` (or, for `a == b`, the
+/// point opposite `a`).
+pub fn arc_midpoint<K: Kernel3>(n: &K::Dir, a: &K::Dir, b: &K::Dir) -> K::Dir {
+    if K::key3(a) == K::key3(b) {
+        return K::neg3(a);
+    }
+    match K::det3(n, a, b) {
+        Sign::Positive => K::add3(a, b),
+        Sign::Zero => K::cross3(n, a),
+        Sign::Negative => K::neg3(&K::add3(a, b)),
+    }
+}
+
+struct UnionFind(Vec<usize>);
+
+impl UnionFind {
+    fn new(n: usize) -> UnionFind {
+        UnionFind((0..n).collect())
+    }
+    fn find(&mut self, x: usize) -> usize {
+        let mut r = x;
+        while self.0[r] != r {
+            r = self.0[r];
+        }
+        let mut y = x;
+        while self.0[y] != r {
+            let n = self.0[y];
+            self.0[y] = r;
+            y = n;
+        }
+        r
+    }
+    fn union(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            self.0[ra] = rb;
+        }
+    }
+}
+
+struct Builder<K: Kernel3> {
+    circles: Vec<K::Dir>,
+    circle_index: HashMap<K::DirKey, usize>,
+    points: Vec<K::Dir>,
+    point_index: HashMap<K::DirKey, usize>,
+    consistent: bool,
+}
+
+impl<K: Kernel3> Builder<K> {
+    /// The circle of normal `h`, and whether `h` is its canonical normal.
+    fn circle(&mut self, h: &K::Dir) -> (usize, bool) {
+        let (k, nk) = (K::key3(h), K::key3(&K::neg3(h)));
+        let positive = k <= nk;
+        let key = if positive { k } else { nk };
+        if let Some(&c) = self.circle_index.get(&key) {
+            return (c, positive);
+        }
+        let c = self.circles.len();
+        self.circles.push(if positive { h.clone() } else { K::neg3(h) });
+        self.circle_index.insert(key, c);
+        (c, positive)
+    }
+
+    fn point(&mut self, d: K::Dir) -> usize {
+        let key = K::key3(&d);
+        if let Some(&p) = self.point_index.get(&key) {
+            return p;
+        }
+        let p = self.points.len();
+        self.points.push(d);
+        self.point_index.insert(key, p);
+        p
+    }
+}
+
+/// The boundary arc of constraint `k` of a region, counter-clockwise around `normals[k]`
+/// (`Some(None)`: the whole circle; `None`: no arc, the constraint only touches).
+fn boundary_arc<K: Kernel3>(normals: &[K::Dir], k: usize) -> Option<Option<(K::Dir, K::Dir)>> {
+    let hk = &normals[k];
+    if normals.len() == 1 {
+        return Some(None);
+    }
+    let mut starts = Vec::new();
+    let mut ends = Vec::new();
+    let mut candidates = Vec::new();
+    for (j, hj) in normals.iter().enumerate() {
+        if j == k {
+            continue;
+        }
+        let s = K::cross3(hj, hk);
+        if K::is_zero3(&s) {
+            continue;
+        }
+        candidates.push((K::neg3(&s), false));
+        candidates.push((s, true));
+    }
+    for (x, is_start) in candidates {
+        let ok = normals.iter().enumerate().all(|(i, h)| i == k || K::dot3(h, &x) != Sign::Negative);
+        if ok {
+            if is_start {
+                starts.push(x);
+            } else {
+                ends.push(x);
+            }
+        }
+    }
+    if starts.is_empty() || ends.is_empty() {
+        return None;
+    }
+    let all: Vec<&K::Dir> = starts.iter().chain(ends.iter()).collect();
+    let start = starts.iter().find(|x| all.iter().all(|y| K::det3(hk, x, y) != Sign::Negative))?;
+    let end = ends.iter().find(|y| all.iter().all(|z| K::det3(hk, z, y) != Sign::Negative))?;
+    if K::key3(start) == K::key3(end) {
+        return None;
+    }
+    Some(Some((start.clone(), end.clone())))
+}
+
+impl<K: Kernel3> S2Arrangement<K> {
+    /// Builds the arrangement of the boundaries of `regions`.
+    ///
+    /// ```
+    /// use apart::arrangement::{S2Arrangement, SphericalRegion};
+    /// use apart::exact::{Exact, Kernel3};
+    /// // the open upper hemisphere and the open half-space x > 0: two circles, 2 vertices,
+    /// // 4 edges, 4 faces
+    /// let up = SphericalRegion { label: 0, normals: vec![Exact::from_ints3([0, 0, 1])] };
+    /// let east = SphericalRegion { label: 1, normals: vec![Exact::from_ints3([1, 0, 0])] };
+    /// let arr = S2Arrangement::<Exact>::new(vec![up, east]);
+    /// let (v, e, f) = arr.cell_counts();
+    /// assert_eq!((v, e, f), (2, 4, 4));
+    /// ```
+    pub fn new(regions: Vec<SphericalRegion<K::Dir>>) -> S2Arrangement<K> {
+        let mut b = Builder::<K> {
+            circles: Vec::new(),
+            circle_index: HashMap::new(),
+            points: Vec::new(),
+            point_index: HashMap::new(),
+            consistent: true,
+        };
+        // 1–2. circles and boundary arcs
+        let mut arcs: Vec<CircleArc> = Vec::new();
+        for (r, reg) in regions.iter().enumerate() {
+            for k in 0..reg.normals.len() {
+                let Some(arc) = boundary_arc::<K>(&reg.normals, k) else { continue };
+                let (c, positive) = b.circle(&reg.normals[k]);
+                let ends = arc.map(|(s, e)| {
+                    let (s, e) = if positive { (s, e) } else { (e, s) };
+                    (b.point(s), b.point(e))
+                });
+                arcs.push(CircleArc { circle: c, region: Some(r), inside_positive: positive, ends });
+            }
+        }
+        let real_arcs = arcs.len();
+        // 3. vertices of the real arcs; 4. connectors
+        let (mut on_circle, mut endpoint_of) = Self::vertices(&mut b, &arcs);
+        let mut components = Self::components(&b, &arcs, &mut on_circle);
+        if components.len() > 1 || (components.len() == 1 && arcs.is_empty()) {
+            let hub = b.point(K::from_ints3([0, 0, 1]));
+            let anti = K::key3(&K::from_ints3([0, 0, -1]));
+            for comp in &components {
+                if comp.contains(&hub) {
+                    continue;
+                }
+                let Some(&v) = comp.iter().find(|&&v| K::key3(&b.points[v]) != anti) else { continue };
+                let n = K::cross3(&b.points[v], &b.points[hub]);
+                if K::is_zero3(&n) {
+                    continue;
+                }
+                let (c, _) = b.circle(&n);
+                let cn = b.circles[c].clone();
+                let ends = if K::det3(&cn, &b.points[v], &b.points[hub]) == Sign::Positive { (v, hub) } else { (hub, v) };
+                arcs.push(CircleArc { circle: c, region: None, inside_positive: true, ends: Some(ends) });
+            }
+            let (oc, ep) = Self::vertices(&mut b, &arcs);
+            on_circle = oc;
+            endpoint_of = ep;
+            components = Self::components(&b, &arcs, &mut on_circle);
+            if components.len() > 1 {
+                b.consistent = false;
+            }
+        }
+        let _ = endpoint_of;
+        // vertex records: incidence with real arcs, realness
+        let np = b.points.len();
+        let mut vertices: Vec<S2Vertex<K::Dir>> = b
+            .points
+            .iter()
+            .map(|d| S2Vertex { dir: d.clone(), real: false, incidence: Vec::new(), inside: Vec::new() })
+            .collect();
+        let mut arcs_on: Vec<Vec<usize>> = vec![Vec::new(); b.circles.len()];
+        for (a, arc) in arcs.iter().enumerate() {
+            arcs_on[arc.circle].push(a);
+        }
+        for (c, verts) in on_circle.iter().enumerate() {
+            let n = &b.circles[c];
+            for &v in verts {
+                for &a in &arcs_on[c] {
+                    if a >= real_arcs {
+                        continue;
+                    }
+                    let arc = &arcs[a];
+                    let (inside, is_end) = match arc.ends {
+                        None => (true, false),
+                        Some((s, e)) => {
+                            if v == s || v == e {
+                                (true, true)
+                            } else {
+                                (on_arc::<K>(n, &b.points[s], &b.points[e], &b.points[v]), false)
+                            }
+                        }
+                    };
+                    if inside {
+                        vertices[v].incidence.push((arc.region.expect("real arc") as u32, c as u32, is_end));
+                    }
+                }
+            }
+        }
+        for v in vertices.iter_mut() {
+            let mut circles: Vec<u32> = v.incidence.iter().map(|x| x.1).collect();
+            circles.sort_unstable();
+            circles.dedup();
+            v.real = v.incidence.iter().any(|x| x.2) || circles.len() >= 2;
+        }
+        // 5. edges
+        let mut edges: Vec<S2Edge> = Vec::new();
+        let mut circle_edges: Vec<Vec<usize>> = vec![Vec::new(); b.circles.len()];
+        for (c, verts) in on_circle.iter().enumerate() {
+            let n = b.circles[c].clone();
+            let m = verts.len();
+            if m == 0 {
+                continue;
+            }
+            for k in 0..m {
+                let (from, to) = (verts[k], verts[(k + 1) % m]);
+                let mid = arc_midpoint::<K>(&n, &b.points[from], &b.points[to]);
+                let mut covered = false;
+                let mut real = false;
+                let mut bounding = Vec::new();
+                for &a in &arcs_on[c] {
+                    let arc = &arcs[a];
+                    let contains = match arc.ends {
+                        None => true,
+                        Some((s, e)) => on_arc::<K>(&n, &b.points[s], &b.points[e], &mid),
+                    };
+                    if contains {
+                        covered = true;
+                        if let Some(r) = arc.region {
+                            real = true;
+                            bounding.push((r as u32, arc.inside_positive));
+                        }
+                    }
+                }
+                if covered {
+                    circle_edges[c].push(edges.len());
+                    edges.push(S2Edge { circle: c, from, to, real, bounding, inside: Vec::new() });
+                }
+            }
+        }
+        // half-edges: 2e along (from → to), 2e + 1 against
+        let nh = 2 * edges.len();
+        let origin = |h: usize| if h % 2 == 0 { edges[h / 2].from } else { edges[h / 2].to };
+        let tangent = |h: usize| -> K::Dir {
+            let e = &edges[h / 2];
+            let t = K::cross3(&b.circles[e.circle], &b.points[origin(h)]);
+            if h % 2 == 0 { t } else { K::neg3(&t) }
+        };
+        let mut out: Vec<Vec<usize>> = vec![Vec::new(); np];
+        for h in 0..nh {
+            out[origin(h)].push(h);
+        }
+        let tangents: Vec<K::Dir> = (0..nh).map(tangent).collect();
+        let mut position = vec![0usize; nh];
+        for (v, list) in out.iter_mut().enumerate() {
+            if list.len() > 1 {
+                let base = tangents[list[0]].clone();
+                let vd = b.points[v].clone();
+                merge_sort_by(list, |&x, &y| ccw_cmp_on_circle::<K>(&vd, &base, &tangents[x], &tangents[y]));
+            }
+            for (i, &h) in list.iter().enumerate() {
+                position[h] = i;
+            }
+        }
+        let mut next = vec![usize::MAX; nh];
+        for h in 0..nh {
+            let twin = h ^ 1;
+            let v = origin(twin);
+            let list = &out[v];
+            let p = position[twin];
+            next[h] = list[(p + list.len() - 1) % list.len()];
+        }
+        let mut face_of = vec![usize::MAX; nh];
+        let mut refined_faces = 0usize;
+        for h in 0..nh {
+            if face_of[h] != usize::MAX {
+                continue;
+            }
+            let mut x = h;
+            let mut steps = 0;
+            while face_of[x] == usize::MAX {
+                face_of[x] = refined_faces;
+                x = next[x];
+                steps += 1;
+                if steps > nh {
+                    b.consistent = false;
+                    break;
+                }
+            }
+            refined_faces += 1;
+        }
+        if nh == 0 {
+            refined_faces = 1;
+        }
+        let used_vertices = out.iter().filter(|l| !l.is_empty()).count();
+        if used_vertices as i64 - edges.len() as i64 + refined_faces as i64 != 2 && nh > 0 {
+            b.consistent = false;
+        }
+        // 7. true cells: faces merged across virtual edges, edges merged through non-true vertices
+        let mut fu = UnionFind::new(refined_faces);
+        for (e, edge) in edges.iter().enumerate() {
+            if !edge.real {
+                fu.union(face_of[2 * e], face_of[2 * e + 1]);
+            }
+        }
+        let mut true_face_of = vec![usize::MAX; refined_faces];
+        let mut true_faces: Vec<TrueFace> = Vec::new();
+        for f in 0..refined_faces {
+            let r = fu.find(f);
+            if true_face_of[r] == usize::MAX {
+                true_face_of[r] = true_faces.len();
+                let boundary = (0..nh).find(|&h| face_of[h] == f && edges[h / 2].real).unwrap_or(usize::MAX);
+                true_faces.push(TrueFace { boundary, inside: Vec::new() });
+            }
+            true_face_of[f] = true_face_of[r];
+            let tf = true_face_of[f];
+            if true_faces[tf].boundary == usize::MAX {
+                true_faces[tf].boundary = (0..nh).find(|&h| face_of[h] == f && edges[h / 2].real).unwrap_or(usize::MAX);
+            }
+        }
+        let mut true_edges: Vec<TrueEdge> = Vec::new();
+        for (c, list) in circle_edges.iter().enumerate() {
+            let real: Vec<usize> = list.iter().copied().filter(|&e| edges[e].real).collect();
+            if real.is_empty() {
+                continue;
+            }
+            // start each chain at a piece whose start is a true vertex, or whose predecessor
+            // on the circle is not a real piece ending at its start
+            let is_true = |v: usize| vertices[v].real;
+            let mut used = vec![false; real.len()];
+            let pos_of: HashMap<usize, usize> = real.iter().enumerate().map(|(i, &e)| (edges[e].from, i)).collect();
+            let starts: Vec<usize> = (0..real.len())
+                .filter(|&i| {
+                    let from = edges[real[i]].from;
+                    is_true(from) || !real.iter().any(|&e| edges[e].to == from && edges[e].from != edges[e].to)
+                })
+                .collect();
+            for &s in &starts {
+                if used[s] {
+                    continue;
+                }
+                let mut pieces = Vec::new();
+                let mut i = s;
+                loop {
+                    used[i] = true;
+                    pieces.push(real[i]);
+                    let to = edges[real[i]].to;
+                    if is_true(to) {
+                        break;
+                    }
+                    match pos_of.get(&to) {
+                        Some(&j) if !used[j] => i = j,
+                        _ => break,
+                    }
+                }
+                let (from, to) = (edges[pieces[0]].from, edges[pieces[pieces.len() - 1]].to);
+                true_edges.push(TrueEdge { circle: c, pieces, ends: Some((from, to)) });
+            }
+            // what remains is a whole circle without true vertices
+            let rest: Vec<usize> = (0..real.len()).filter(|&i| !used[i]).map(|i| real[i]).collect();
+            if !rest.is_empty() {
+                true_edges.push(TrueEdge { circle: c, pieces: rest, ends: None });
+            }
+        }
+        let mut arr = S2Arrangement {
+            regions,
+            circles: b.circles,
+            arcs,
+            vertices,
+            edges,
+            next,
+            face_of,
+            refined_faces,
+            true_face_of,
+            true_edges,
+            true_faces,
+            consistent: b.consistent,
+        };
+        arr.compute_membership(&on_circle);
+        arr
+    }
+
+    /// Vertices on each circle (sorted counter-clockwise, only on covered parts), and which
+    /// points are arc endpoints.
+    fn vertices(b: &mut Builder<K>, arcs: &[CircleArc]) -> (Vec<Vec<usize>>, Vec<bool>) {
+        let nc = b.circles.len();
+        let mut arcs_on: Vec<Vec<usize>> = vec![Vec::new(); nc];
+        for (a, arc) in arcs.iter().enumerate() {
+            arcs_on[arc.circle].push(a);
+        }
+        let mut on: Vec<Vec<usize>> = vec![Vec::new(); nc];
+        for arc in arcs {
+            if let Some((s, e)) = arc.ends {
+                on[arc.circle].push(s);
+                on[arc.circle].push(e);
+            }
+        }
+        let covers = |b: &Builder<K>, c: usize, x: &K::Dir| -> bool {
+            arcs_on[c].iter().any(|&a| match arcs[a].ends {
+                None => true,
+                Some((s, e)) => on_arc::<K>(&b.circles[c], &b.points[s], &b.points[e], x),
+            })
+        };
+        let with_arcs: Vec<usize> = (0..nc).filter(|&c| !arcs_on[c].is_empty()).collect();
+        for (i, &ca) in with_arcs.iter().enumerate() {
+            for &cb in &with_arcs[i + 1..] {
+                let x = K::cross3(&b.circles[ca], &b.circles[cb]);
+                if K::is_zero3(&x) {
+                    continue;
+                }
+                for p in [x.clone(), K::neg3(&x)] {
+                    if covers(b, ca, &p) && covers(b, cb, &p) {
+                        let v = b.point(p);
+                        on[ca].push(v);
+                        on[cb].push(v);
+                    }
+                }
+            }
+        }
+        // endpoints may lie on other circles' arcs (found above when both circles have arcs);
+        // a whole circle without any vertex gets a virtual one on the equator (never ±z)
+        for c in 0..nc {
+            on[c].sort_unstable();
+            on[c].dedup();
+            if on[c].is_empty() && arcs_on[c].iter().any(|&a| arcs[a].ends.is_none()) {
+                let n = b.circles[c].clone();
+                let mut x = K::cross3(&n, &K::from_ints3([0, 0, 1]));
+                if K::is_zero3(&x) {
+                    x = K::from_ints3([1, 0, 0]);
+                }
+                let v = b.point(x);
+                on[c].push(v);
+            }
+            let n = b.circles[c].clone();
+            if on[c].len() > 1 {
+                let base = b.points[on[c][0]].clone();
+                let pts = &b.points;
+                merge_sort_by(&mut on[c], |&x, &y| ccw_cmp_on_circle::<K>(&n, &base, &pts[x], &pts[y]));
+            }
+        }
+        let mut is_end = vec![false; b.points.len()];
+        for arc in arcs {
+            if let Some((s, e)) = arc.ends {
+                is_end[s] = true;
+                is_end[e] = true;
+            }
+        }
+        (on, is_end)
+    }
+
+    /// Connected components of the vertex graph (consecutive vertices on covered parts).
+    fn components(b: &Builder<K>, arcs: &[CircleArc], on: &mut [Vec<usize>]) -> Vec<Vec<usize>> {
+        let np = b.points.len();
+        let mut uf = UnionFind::new(np);
+        let mut present = vec![false; np];
+        for (c, verts) in on.iter().enumerate() {
+            let n = &b.circles[c];
+            let m = verts.len();
+            for k in 0..m {
+                present[verts[k]] = true;
+                if m < 2 {
+                    continue;
+                }
+                let (from, to) = (verts[k], verts[(k + 1) % m]);
+                let mid = arc_midpoint::<K>(n, &b.points[from], &b.points[to]);
+                let covered = arcs.iter().any(|arc| {
+                    arc.circle == c
+                        && match arc.ends {
+                            None => true,
+                            Some((s, e)) => on_arc::<K>(n, &b.points[s], &b.points[e], &mid),
+                        }
+                });
+                if covered {
+                    uf.union(from, to);
+                }
+            }
+        }
+        let mut groups: HashMap<usize, Vec<usize>> = HashMap::new();
+        for v in 0..np {
+            if present[v] {
+                let r = uf.find(v);
+                groups.entry(r).or_default().push(v);
+            }
+        }
+        let mut comps: Vec<Vec<usize>> = groups.into_values().collect();
+        comps.sort();
+        comps
+    }
+
+    /// Regions containing every vertex, edge and face, updated incrementally along circles.
+    fn compute_membership(&mut self, on_circle: &[Vec<usize>]) {
+        let nr = self.regions.len();
+        let mut incident: Vec<Vec<u32>> = self
+            .vertices
+            .iter()
+            .map(|v| {
+                let mut r: Vec<u32> = v.incidence.iter().map(|x| x.0).collect();
+                r.sort_unstable();
+                r.dedup();
+                r
+            })
+            .collect();
+        let mut done = vec![false; self.vertices.len()];
+        let mut member = vec![false; nr];
+        let direct = |regions: &[SphericalRegion<K::Dir>], d: &K::Dir| -> Vec<u32> {
+            (0..regions.len() as u32).filter(|&r| in_region::<K>(&regions[r as usize].normals, d)).collect()
+        };
+        let mut edges_by_from: HashMap<(usize, usize), usize> = HashMap::new();
+        for (e, edge) in self.edges.iter().enumerate() {
+            edges_by_from.insert((edge.circle, edge.from), e);
+        }
+        for (c, verts) in on_circle.iter().enumerate() {
+            let m = verts.len();
+            if m == 0 {
+                continue;
+            }
+            let n = self.circles[c].clone();
+            // walk covered runs: start after a vertex whose previous piece is uncovered
+            let covered = |k: usize| edges_by_from.contains_key(&(c, verts[k % m]));
+            let start = (0..m).find(|&k| covered(k) && !covered(k + m - 1)).unwrap_or(0);
+            let mut k = start;
+            let mut have = false;
+            for _ in 0..m {
+                let v = verts[k % m];
+                if have {
+                    // at vertex v: drop the regions whose boundary passes through it
+                    for &r in &incident[v] {
+                        member[r as usize] = false;
+                    }
+                    let inside: Vec<u32> = (0..nr as u32).filter(|&r| member[r as usize]).collect();
+                    if done[v] {
+                        if self.vertices[v].inside != inside {
+                            self.consistent = false;
+                        }
+                    } else {
+                        self.vertices[v].inside = inside;
+                        done[v] = true;
+                    }
+                }
+                match edges_by_from.get(&(c, v)) {
+                    Some(&e) => {
+                        let to = self.edges[e].to;
+                        let mid = arc_midpoint::<K>(&n, &self.vertices[v].dir, &self.vertices[to].dir);
+                        if !have {
+                            member.iter_mut().for_each(|x| *x = false);
+                            for r in direct(&self.regions, &mid) {
+                                member[r as usize] = true;
+                            }
+                            have = true;
+                        } else {
+                            for &r in &incident[v] {
+                                member[r as usize] = in_region::<K>(&self.regions[r as usize].normals, &mid);
+                            }
+                        }
+                        self.edges[e].inside = (0..nr as u32).filter(|&r| member[r as usize]).collect();
+                    }
+                    None => have = false,
+                }
+                k += 1;
+            }
+            // the vertex closing a fully covered circle
+            if have && covered(start) {
+                let v = verts[start % m];
+                for &r in &incident[v] {
+                    member[r as usize] = false;
+                }
+                let inside: Vec<u32> = (0..nr as u32).filter(|&r| member[r as usize]).collect();
+                if done[v] {
+                    if self.vertices[v].inside != inside {
+                        self.consistent = false;
+                    }
+                } else {
+                    self.vertices[v].inside = inside;
+                    done[v] = true;
+                }
+            }
+        }
+        for (v, d) in done.iter().enumerate() {
+            if !d {
+                self.vertices[v].inside = direct(&self.regions, &self.vertices[v].dir);
+            }
+        }
+        incident.clear();
+        // faces: an edge's regions plus the regions it bounds on the face's side
+        let nh = 2 * self.edges.len();
+        for f in 0..self.true_faces.len() {
+            let h = self.true_faces[f].boundary;
+            let inside = if h == usize::MAX {
+                // a face without real boundary: no arcs at all, or only virtual ones
+                if let Some(e) = (0..nh).find(|&x| self.true_face_of[self.face_of[x]] == f) {
+                    self.edges[e / 2].inside.clone()
+                } else {
+                    direct(&self.regions, &K::from_ints3([0, 0, 1]))
+                }
+            } else {
+                let e = &self.edges[h / 2];
+                let left_positive = h % 2 == 0;
+                let mut inside = e.inside.clone();
+                for &(r, pos) in &e.bounding {
+                    if pos == left_positive {
+                        inside.push(r);
+                    }
+                }
+                inside.sort_unstable();
+                inside.dedup();
+                inside
+            };
+            self.true_faces[f].inside = inside;
+        }
+    }
+
+    /// Numbers of true vertices, true edges and true faces.
+    pub fn cell_counts(&self) -> (usize, usize, usize) {
+        (self.vertices.iter().filter(|v| v.real).count(), self.true_edges.len(), self.true_faces.len())
+    }
+
+    /// Regions containing a true edge's relative interior.
+    pub fn edge_inside(&self, e: &TrueEdge) -> &[u32] {
+        &self.edges[e.pieces[0]].inside
+    }
+
+    /// The endpoints and normal of a true edge (`None` ends for a whole circle).
+    pub fn edge_geometry(&self, e: &TrueEdge) -> (Option<(K::Dir, K::Dir)>, K::Dir) {
+        let n = self.circles[e.circle].clone();
+        (e.ends.map(|(a, b)| (self.vertices[a].dir.clone(), self.vertices[b].dir.clone())), n)
+    }
+
+    /// A direction strictly inside a true face: from the midpoint of a boundary edge, towards
+    /// the face, stopping halfway to the first arc met.
+    pub fn face_interior(&self, f: usize) -> K::Dir {
+        let h = self.true_faces[f].boundary;
+        if h == usize::MAX {
+            return K::from_ints3([0, 0, 1]);
+        }
+        let e = &self.edges[h / 2];
+        let n = &self.circles[e.circle];
+        let m = arc_midpoint::<K>(n, &self.vertices[e.from].dir, &self.vertices[e.to].dir);
+        let side = if h % 2 == 0 { n.clone() } else { K::neg3(n) };
+        let g = K::cross3(&m, &side);
+        let mut closest = side.clone();
+        for arc in self.arcs.iter().filter(|a| a.region.is_some()) {
+            let nc = &self.circles[arc.circle];
+            let x = K::cross3(&g, nc);
+            if K::is_zero3(&x) {
+                continue;
+            }
+            for p in [x.clone(), K::neg3(&x)] {
+                let on = match arc.ends {
+                    None => true,
+                    Some((s, t)) => on_arc::<K>(nc, &self.vertices[s].dir, &self.vertices[t].dir, &p),
+                };
+                // strictly between m and the current closest point, on the way towards `side`
+                if on && K::det3(&g, &m, &p) == Sign::Positive && K::det3(&g, &p, &closest) == Sign::Positive {
+                    closest = p;
+                }
+            }
+        }
+        K::add3(&m, &closest)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::{Exact, IntVec3};
+
+    fn d(x: i64, y: i64, z: i64) -> IntVec3 {
+        Exact::from_ints3([x, y, z])
+    }
+
+    #[test]
+    fn octant_and_lune() {
+        // the open positive octant: 3 arcs, 3 vertices, 3 edges, 2 faces
+        let oct = SphericalRegion { label: 0, normals: vec![d(1, 0, 0), d(0, 1, 0), d(0, 0, 1)] };
+        let arr = S2Arrangement::<Exact>::new(vec![oct.clone()]);
+        assert!(arr.consistent);
+        assert_eq!(arr.cell_counts(), (3, 3, 2));
+        let inside: Vec<usize> = (0..arr.true_faces.len()).filter(|&f| arr.true_faces[f].inside == vec![0]).collect();
+        assert_eq!(inside.len(), 1);
+        let p = arr.face_interior(inside[0]);
+        assert!(in_region::<Exact>(&oct.normals, &p));
+        // a lune and a far small region: two components joined by a virtual connector
+        let lune = SphericalRegion { label: 1, normals: vec![d(0, 0, 1), d(1, 0, 0)] };
+        let small = SphericalRegion { label: 2, normals: vec![d(-10, 1, 0), d(-10, -1, 0), d(-10, 0, 1), d(-10, 0, -1)] };
+        let arr = S2Arrangement::<Exact>::new(vec![lune, small.clone()]);
+        assert!(arr.consistent);
+        let (v, e, f) = arr.cell_counts();
+        // lune: 2 vertices, 2 edges; small square: 4 vertices, 4 edges; faces: 2 + 1 (inside the square)
+        assert_eq!((v, e, f), (6, 6, 3));
+        for (fi, face) in arr.true_faces.iter().enumerate() {
+            let p = arr.face_interior(fi);
+            let direct: Vec<u32> = (0..arr.regions.len() as u32).filter(|&r| in_region::<Exact>(&arr.regions[r as usize].normals, &p)).collect();
+            assert_eq!(direct, face.inside, "face {fi}");
+        }
+        for v in arr.vertices.iter().filter(|v| v.real) {
+            let direct: Vec<u32> = (0..arr.regions.len() as u32).filter(|&r| in_region::<Exact>(&arr.regions[r as usize].normals, &v.dir)).collect();
+            assert_eq!(direct, v.inside);
+        }
+    }
+}

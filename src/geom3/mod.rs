@@ -1,0 +1,13 @@
+//! Three-dimensional geometry: exact convex hulls, parts made of convex pieces,
+//! blocked regions of directions on S².
+//!
+//! Generic over [`crate::exact::Kernel3`]; validation runs on an exact kernel.
+//! Depends on `exact` only.
+
+mod assembly;
+mod blocked;
+mod hull;
+
+pub use assembly::{Assembly3, Assembly3Error, Part3, PartInput3, PieceInput, RatPoint3, interior_witness3};
+pub use blocked::{Blocked3, OriginPosition3, blocked_region, minkowski_points, origin, region_contains};
+pub use hull::{Hull, HullError, HullFacet, P3};

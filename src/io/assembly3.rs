@@ -1,0 +1,186 @@
+//! Polyhedral assembly formats: JSON and Wavefront OBJ.
+//!
+//! JSON: `{"name": "...", "parts": [{"name": "A", "pieces": [{"vertices": [[x, y, z], ...]}, ...]}]}`;
+//! each piece is the convex hull of its vertices; coordinates are exact numbers (JSON
+//! numbers or strings `"3/4"`, `"0.1"`, `"1e-3"`).
+//!
+//! OBJ: `o NAME` starts a part, `g NAME` a convex piece of it; `v x y z` vertices (decimals
+//! read exactly: `6.6` is 66/10); `f i j k …` faces (1-based, `i/t/n` forms and negative
+//! indices accepted), each piece made of the vertices its faces use (or, without faces,
+//! of the vertices listed after its `g`). The declared faces are checked: planar, and
+//! supporting planes of the piece. Without any `o` line, each `g` is a part of one piece.
+//! Other statements (`vn`, `vt`, `s`, `usemtl`, `mtllib`, …) are ignored.
+
+use super::assembly2::InputError;
+use super::json::{json_kind, number_from_json};
+use crate::exact::parse_rational;
+use crate::geom3::{Assembly3, PartInput3, PieceInput, RatPoint3};
+use serde_json::Value;
+
+fn err(message: impl Into<String>) -> InputError {
+    InputError { message: message.into() }
+}
+
+/// Reads the parts of a polyhedral assembly from a parsed JSON document.
+pub fn parts3_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>), InputError> {
+    let obj = doc.as_object().ok_or_else(|| err(format!("the document must be an object, found {}", json_kind(doc))))?;
+    let name = obj.get("name").and_then(|v| v.as_str()).map(|s| s.to_string());
+    let parts = obj.get("parts").and_then(|p| p.as_array()).ok_or_else(|| err("missing \"parts\" array"))?;
+    let mut out = Vec::new();
+    for (i, p) in parts.iter().enumerate() {
+        let pname = p
+            .get("name")
+            .and_then(|n| n.as_str())
+            .ok_or_else(|| err(format!("part {i} has no \"name\" string")))?
+            .to_string();
+        let pieces = p
+            .get("pieces")
+            .and_then(|x| x.as_array())
+            .ok_or_else(|| err(format!("part \"{pname}\": \"pieces\" must be an array of pieces")))?;
+        let mut pp = Vec::new();
+        for (k, piece) in pieces.iter().enumerate() {
+            let verts = piece
+                .get("vertices")
+                .and_then(|x| x.as_array())
+                .ok_or_else(|| err(format!("part \"{pname}\": piece {k} has no \"vertices\" array")))?;
+            let mut vs = Vec::new();
+            for (vi, v) in verts.iter().enumerate() {
+                let at = || format!("part \"{pname}\": piece {k} vertex {vi}");
+                let a = v.as_array().ok_or_else(|| err(format!("{}: a vertex must be [x, y, z], found {}", at(), json_kind(v))))?;
+                if a.len() != 3 {
+                    return Err(err(format!("{}: a vertex must have 3 coordinates, found {}", at(), a.len())));
+                }
+                let c = |j: usize| number_from_json(&a[j]).map_err(|e| err(format!("{}: {e}", at())));
+                vs.push([c(0)?, c(1)?, c(2)?]);
+            }
+            let pname_k = piece.get("name").and_then(|n| n.as_str()).map(|s| s.to_string()).unwrap_or_else(|| k.to_string());
+            pp.push(PieceInput { name: pname_k, vertices: vs, faces: Vec::new() });
+        }
+        out.push(PartInput3 { name: pname, pieces: pp });
+    }
+    Ok((name, out))
+}
+
+struct ObjPiece {
+    name: String,
+    listed: Vec<usize>,
+    faces: Vec<Vec<usize>>,
+}
+
+/// Reads a polyhedral assembly from OBJ text.
+///
+/// ```
+/// use apart::io::read_obj;
+/// let obj = "o A\ng A_0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n\
+///            o B\ng B_0\nv 1 1 1\nv 2 1 1\nv 1 2 1\nv 1 1 2.5\n";
+/// let a = read_obj(obj).unwrap();
+/// assert_eq!(a.names(), vec!["A", "B"]);
+/// ```
+pub fn read_obj(text: &str) -> Result<Assembly3, InputError> {
+    let (name, parts) = parts3_from_obj(text)?;
+    Assembly3::new(name, parts).map_err(|e| err(e.to_string()))
+}
+
+/// Reads the parts of an OBJ file (see the module docs).
+pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), InputError> {
+    let mut verts: Vec<RatPoint3> = Vec::new();
+    let mut parts: Vec<(String, Vec<ObjPiece>)> = Vec::new();
+    let mut saw_o = false;
+    for (ln, raw) in text.lines().enumerate() {
+        let line = raw.split('#').next().unwrap_or("").trim();
+        let at = || format!("line {}", ln + 1);
+        let mut it = line.split_whitespace();
+        let Some(kw) = it.next() else { continue };
+        match kw {
+            "o" => {
+                saw_o = true;
+                let n: Vec<&str> = it.collect();
+                if n.is_empty() {
+                    return Err(err(format!("{}: 'o' needs a name", at())));
+                }
+                parts.push((n.join(" "), Vec::new()));
+            }
+            "g" => {
+                let n: Vec<&str> = it.collect();
+                let gname = if n.is_empty() { String::new() } else { n.join(" ") };
+                if !saw_o {
+                    let pname = if gname.is_empty() { format!("part{}", parts.len()) } else { gname.clone() };
+                    parts.push((pname, Vec::new()));
+                }
+                let Some(part) = parts.last_mut() else { return Err(err(format!("{}: 'g' before any part", at()))) };
+                let k = part.1.len();
+                part.1.push(ObjPiece { name: if gname.is_empty() { k.to_string() } else { gname }, listed: Vec::new(), faces: Vec::new() });
+            }
+            "v" => {
+                let c: Vec<&str> = it.collect();
+                if c.len() < 3 {
+                    return Err(err(format!("{}: a vertex needs 3 coordinates", at())));
+                }
+                let num = |s: &str| parse_rational(s).map_err(|e| err(format!("{}: {e}", at())));
+                let p = [num(c[0])?, num(c[1])?, num(c[2])?];
+                if c.len() >= 4 {
+                    let w = num(c[3])?;
+                    if w != num_rational::BigRational::from_integer(1.into()) {
+                        return Err(err(format!("{}: homogeneous vertex weights other than 1 are not supported", at())));
+                    }
+                }
+                verts.push(p);
+                if let Some(piece) = parts.last_mut().and_then(|p| p.1.last_mut()) {
+                    piece.listed.push(verts.len() - 1);
+                }
+            }
+            "f" => {
+                let mut face = Vec::new();
+                for tok in it {
+                    let first = tok.split('/').next().unwrap_or("");
+                    let i: i64 = first.parse().map_err(|_| err(format!("{}: bad face index '{tok}'", at())))?;
+                    let idx = if i > 0 { i - 1 } else { verts.len() as i64 + i };
+                    if idx < 0 || idx as usize >= verts.len() {
+                        return Err(err(format!("{}: face index {i} refers to no vertex", at())));
+                    }
+                    face.push(idx as usize);
+                }
+                if parts.is_empty() {
+                    parts.push(("part0".to_string(), Vec::new()));
+                }
+                let part = parts.last_mut().expect("a part");
+                if part.1.is_empty() {
+                    part.1.push(ObjPiece { name: "0".into(), listed: Vec::new(), faces: Vec::new() });
+                }
+                part.1.last_mut().expect("a piece").faces.push(face);
+            }
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for (pname, pieces) in parts {
+        let mut pp = Vec::new();
+        for piece in pieces {
+            let mut used: Vec<usize> = piece.faces.iter().flatten().copied().collect();
+            used.sort_unstable();
+            used.dedup();
+            let ids = if used.is_empty() { piece.listed.clone() } else { used };
+            let local = |g: usize| ids.iter().position(|&x| x == g).expect("vertex of the piece");
+            let faces = piece.faces.iter().map(|f| f.iter().map(|&g| local(g)).collect()).collect();
+            pp.push(PieceInput { name: piece.name, vertices: ids.iter().map(|&i| verts[i].clone()).collect(), faces });
+        }
+        if !pp.is_empty() {
+            out.push(PartInput3 { name: pname, pieces: pp });
+        }
+    }
+    Ok((None, out))
+}
+
+/// Validates a polyhedral assembly from a parsed JSON document.
+pub fn assembly3_from_json(doc: &Value) -> Result<Assembly3, InputError> {
+    let (name, parts) = parts3_from_json(doc)?;
+    Assembly3::new(name, parts).map_err(|e| err(e.to_string()))
+}
+
+/// Whether a JSON document is a polyhedral assembly (its parts have `"pieces"`).
+pub fn is_assembly3_json(doc: &Value) -> bool {
+    doc.get("parts")
+        .and_then(|p| p.as_array())
+        .and_then(|a| a.first())
+        .is_some_and(|p| p.get("pieces").is_some())
+}
