@@ -11,9 +11,11 @@ mod andor_build;
 mod disassemble;
 mod partition;
 mod translate2;
+mod translate3;
 
 pub use andor::{AndOrGraph, AssemblyTree, Hyperarc, dot_escape};
 pub use andor_build::{AndOrLimits, LimitExceeded, and_or_graph};
 pub use disassemble::{Step, Stuck, disassemble};
 pub use partition::{AllSplits, CellSplit, partition_all, partition_one};
 pub use translate2::{FreeDirections, S1Cell, S1FreeSet, TranslationNdbg2};
+pub use translate3::{FreeCell3, S2Cell, S2FreeSet, TranslationNdbg3};
