@@ -2,6 +2,7 @@
 pub mod arrangement;
 pub mod blocking;
 pub mod cli;
+pub mod cone;
 pub mod exact;
 pub mod io;
 pub mod plan;

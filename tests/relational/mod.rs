@@ -1,0 +1,4 @@
+//! Integration tests of the relational model, the cone module and the AND/OR
+//! generator (Homem de Mello & Sanderson, `001_a124ce9673c39761.txt`).
+
+mod cone_props;
