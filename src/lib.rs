@@ -6,3 +6,4 @@ pub mod cone;
 pub mod exact;
 pub mod io;
 pub mod plan;
+pub mod relational;

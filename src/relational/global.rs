@@ -1,0 +1,71 @@
+//! The optional global geometric check: when the model carries planar
+//! geometry (every part a polygon, placed by its location), a decomposition is
+//! geometrically feasible only if a planner separates the two sides.
+//!
+//! The planner is supplied by the caller through [`SeparationPlanner`] (the
+//! single-translation planner of `plan` is one); [`LocalThenGlobal`] runs the
+//! cheap local analysis first, as Section 4 suggests, and the planner only on
+//! the decompositions it does not reject.
+
+use super::bits::Bits;
+use super::feasibility::{Decomposition, DecompositionPredicate, FeasibilityError};
+use num_rational::BigRational;
+use std::sync::Arc;
+
+/// A polygon in the assembly frame, exact.
+pub type Polygon = Vec<[BigRational; 2]>;
+
+/// A planner deciding whether one set of placed polygons can be moved away from another.
+pub trait SeparationPlanner: Send + Sync {
+    /// Whether the `moving` polygons can be separated from the `fixed` ones
+    /// (brought from far apart into their assembled placement) without collision.
+    fn separable(&self, moving: &[Polygon], fixed: &[Polygon]) -> Result<bool, String>;
+    /// A short name for reports.
+    fn name(&self) -> String;
+}
+
+/// GEOMETRIC-FEASIBILITY by a global planner on the model's planar geometry.
+pub struct GlobalTranslation {
+    /// The planner.
+    pub planner: Arc<dyn SeparationPlanner>,
+}
+
+impl<B: Bits> DecompositionPredicate<B> for GlobalTranslation {
+    fn holds(&mut self, d: &Decomposition<'_, B>) -> Result<bool, FeasibilityError> {
+        let m = d.model;
+        if !m.has_planar_geometry() {
+            return Err(FeasibilityError(
+                "the global geometric check needs planar geometry: every part needs a \"shape\": {\"polygon\": …}".into(),
+            ));
+        }
+        let polys = |s: &B| -> Vec<Polygon> {
+            s.to_vec()
+                .into_iter()
+                .map(|p| m.placed_polygon(p).expect("checked above"))
+                .collect()
+        };
+        self.planner
+            .separable(&polys(d.moving), &polys(d.fixed))
+            .map_err(FeasibilityError)
+    }
+    fn describe(&self) -> String {
+        format!("global planner: {}", self.planner.name())
+    }
+}
+
+/// Both predicates, the first one first.
+pub struct LocalThenGlobal<'a, B: Bits> {
+    /// The cheap test (local analysis).
+    pub local: Box<dyn DecompositionPredicate<B> + 'a>,
+    /// The expensive one (a planner).
+    pub global: Box<dyn DecompositionPredicate<B> + 'a>,
+}
+
+impl<B: Bits> DecompositionPredicate<B> for LocalThenGlobal<'_, B> {
+    fn holds(&mut self, d: &Decomposition<'_, B>) -> Result<bool, FeasibilityError> {
+        Ok(self.local.holds(d)? && self.global.holds(d)?)
+    }
+    fn describe(&self) -> String {
+        format!("{}, then {}", self.local.describe(), self.global.describe())
+    }
+}
