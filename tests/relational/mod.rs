@@ -2,3 +2,6 @@
 //! generator (Homem de Mello & Sanderson, `001_a124ce9673c39761.txt`).
 
 mod cone_props;
+mod paper_examples;
+mod props;
+mod validation;
