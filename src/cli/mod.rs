@@ -5,6 +5,10 @@
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
 use clap::{Parser, Subcommand, ValueEnum};
+
+pub mod andor;
+pub mod cone;
+pub mod reproduce;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -81,7 +85,14 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// The AND/OR graph of all assembly sequences of a relational model (Homem de Mello & Sanderson).
+    Andor(andor::AndorArgs),
+    /// The cone of local translations left by planar contacts (SOLVE, Appendix I).
+    Cone(cone::ConeArgs),
+    /// Our numbers beside the paper's: Tables 2 and 3, Figure 22.
+    Reproduce(reproduce::ReproduceArgs),
+}
 
 /// Runs the command line on `args` (including the program name).
 pub fn run<I, T>(args: I) -> Result<Outcome, Error>
@@ -100,7 +111,11 @@ where
             return Err(Error::new(e.to_string().trim_end().to_string()));
         }
     };
-    match cli.command {}
+    match cli.command {
+        Command::Andor(a) => andor::run(a),
+        Command::Cone(a) => cone::run(a),
+        Command::Reproduce(a) => reproduce::run(a),
+    }
 }
 
 /// Writes `text` to `path`, or to stdout when `path` is `-`.

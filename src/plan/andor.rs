@@ -223,6 +223,302 @@ impl<M> AndOrGraph<M> {
     }
 }
 
+impl AssemblyTree {
+    /// The hyperarcs of the tree, children before parents (a post-order).
+    pub fn operations(&self) -> Vec<usize> {
+        let mut out = Vec::new();
+        self.post_order(&mut out);
+        out
+    }
+
+    fn post_order(&self, out: &mut Vec<usize>) {
+        for c in &self.children {
+            c.post_order(out);
+        }
+        if let Some(h) = self.hyperarc {
+            out.push(h);
+        }
+    }
+
+    /// The number of operations (joins); `n − 1` for a tree of `n` parts.
+    pub fn len(&self) -> usize {
+        usize::from(self.hyperarc.is_some())
+            + self.children.iter().map(AssemblyTree::len).sum::<usize>()
+    }
+
+    /// Whether the tree has no operation (a single part).
+    pub fn is_empty(&self) -> bool {
+        self.hyperarc.is_none()
+    }
+
+    /// The number of operations on the longest chain of dependent joins: the
+    /// steps of the assembly when joins of disjoint subassemblies run in parallel.
+    pub fn depth(&self) -> usize {
+        usize::from(self.hyperarc.is_some())
+            + self
+                .children
+                .iter()
+                .map(AssemblyTree::depth)
+                .max()
+                .unwrap_or(0)
+    }
+
+    /// The exact number of linear orders of the tree's operations in which each
+    /// join comes after the joins that built its two subassemblies (linear
+    /// extensions; hook-length formula `n! / Π subtree sizes`).
+    ///
+    /// Complexity: O(n) big-integer operations.
+    pub fn count_linear_orders(&self) -> BigUint {
+        fn walk(t: &AssemblyTree, sizes: &mut Vec<usize>) -> usize {
+            let mut n = usize::from(t.hyperarc.is_some());
+            for c in &t.children {
+                n += walk(c, sizes);
+            }
+            if t.hyperarc.is_some() {
+                sizes.push(n);
+            }
+            n
+        }
+        let mut sizes = Vec::new();
+        let n = walk(self, &mut sizes);
+        let mut num = BigUint::one();
+        for k in 2..=n {
+            num *= BigUint::from(k);
+        }
+        let mut den = BigUint::one();
+        for s in sizes {
+            den *= BigUint::from(s);
+        }
+        num / den
+    }
+
+    /// Up to `limit` linear orders of the operations (hyperarc indices, first join first),
+    /// in a deterministic order.
+    pub fn linear_orders(&self, limit: usize) -> Vec<Vec<usize>> {
+        if limit == 0 {
+            return Vec::new();
+        }
+        let Some(h) = self.hyperarc else {
+            return vec![Vec::new()];
+        };
+        let left = self.children[0].linear_orders(limit);
+        let right = self.children[1].linear_orders(limit);
+        let mut out = Vec::new();
+        for l in &left {
+            for r in &right {
+                interleave(
+                    l,
+                    r,
+                    &mut Vec::with_capacity(l.len() + r.len() + 1),
+                    &mut out,
+                    limit,
+                );
+                if out.len() >= limit {
+                    break;
+                }
+            }
+            if out.len() >= limit {
+                break;
+            }
+        }
+        for o in &mut out {
+            o.push(h);
+        }
+        out
+    }
+}
+
+/// All interleavings of `a` and `b` (each keeping its order), up to `limit` in `out`.
+fn interleave(
+    a: &[usize],
+    b: &[usize],
+    cur: &mut Vec<usize>,
+    out: &mut Vec<Vec<usize>>,
+    limit: usize,
+) {
+    if out.len() >= limit {
+        return;
+    }
+    if a.is_empty() || b.is_empty() {
+        let mut v = cur.clone();
+        v.extend_from_slice(a);
+        v.extend_from_slice(b);
+        out.push(v);
+        return;
+    }
+    cur.push(a[0]);
+    interleave(&a[1..], b, cur, out, limit);
+    cur.pop();
+    cur.push(b[0]);
+    interleave(a, &b[1..], cur, out, limit);
+    cur.pop();
+}
+
+fn binomial(n: usize, k: usize) -> BigUint {
+    let mut r = BigUint::one();
+    for i in 0..k {
+        r = r * BigUint::from(n - i) / BigUint::from(i + 1);
+    }
+    r
+}
+
+impl<M> AndOrGraph<M> {
+    /// The exact number of linear assembly sequences below every node: the sum
+    /// over its assembly trees of their linear orders. Computed without listing
+    /// trees: `S(v) = Σ_h C(|a|−1 + |b|−1, |a|−1)·S(a)·S(b)` over hyperarcs `h = (v; a, b)`.
+    ///
+    /// Complexity: O(nodes + hyperarcs) big-integer operations.
+    pub fn sequence_counts(&self) -> Vec<BigUint> {
+        let mut count = vec![BigUint::zero(); self.nodes.len()];
+        for i in self.bottom_up() {
+            if self.nodes[i].len() <= 1 {
+                count[i] = BigUint::one();
+                continue;
+            }
+            let mut c = BigUint::zero();
+            for &h in &self.out[i] {
+                let [a, b] = self.hyperarcs[h].children;
+                let (oa, ob) = (self.nodes[a].len() - 1, self.nodes[b].len() - 1);
+                c += binomial(oa + ob, oa) * &count[a] * &count[b];
+            }
+            count[i] = c;
+        }
+        count
+    }
+
+    /// The exact number of linear assembly sequences of the root.
+    pub fn count_sequences(&self) -> BigUint {
+        self.sequence_counts().swap_remove(0)
+    }
+
+    fn tree_from_choice(&self, node: usize, choice: &[Option<usize>]) -> AssemblyTree {
+        match choice[node] {
+            None => AssemblyTree {
+                node,
+                hyperarc: None,
+                children: Vec::new(),
+            },
+            Some(h) => AssemblyTree {
+                node,
+                hyperarc: Some(h),
+                children: self.hyperarcs[h]
+                    .children
+                    .iter()
+                    .map(|&c| self.tree_from_choice(c, choice))
+                    .collect(),
+            },
+        }
+    }
+
+    /// An assembly tree of least [`AssemblyTree::depth`] (most parallel joins,
+    /// fewest operations in sequence), ties broken by the first hyperarc; `None` when
+    /// the root has no tree.
+    ///
+    /// Complexity: O(nodes + hyperarcs).
+    pub fn min_depth_tree(&self) -> Option<(AssemblyTree, usize)> {
+        let mut depth: Vec<Option<usize>> = vec![None; self.nodes.len()];
+        let mut choice: Vec<Option<usize>> = vec![None; self.nodes.len()];
+        for i in self.bottom_up() {
+            if self.nodes[i].len() <= 1 {
+                depth[i] = Some(0);
+                continue;
+            }
+            for &h in &self.out[i] {
+                let [a, b] = self.hyperarcs[h].children;
+                if let (Some(x), Some(y)) = (depth[a], depth[b]) {
+                    let d = 1 + x.max(y);
+                    if depth[i].is_none_or(|e| d < e) {
+                        depth[i] = Some(d);
+                        choice[i] = Some(h);
+                    }
+                }
+            }
+        }
+        let d = depth[0]?;
+        Some((self.tree_from_choice(0, &choice), d))
+    }
+
+    /// An assembly tree of least total cost, where choosing hyperarc `h` costs
+    /// `op_cost(h)`, and building the child in `slot` (0 or 1) of `h` by hyperarc
+    /// `g` costs `link_cost(h, slot, g)` more (a transition between two operations,
+    /// e.g. a reorientation of the subassembly held in a fixture). Ties go to the
+    /// first hyperarc. `None` when the root has no tree.
+    ///
+    /// Complexity: O(Σ over hyperarcs of the hyperarcs of their children).
+    pub fn min_cost_tree(
+        &self,
+        op_cost: &dyn Fn(usize) -> u64,
+        link_cost: &dyn Fn(usize, usize, usize) -> u64,
+    ) -> Option<(AssemblyTree, u64)> {
+        // best[h]: least cost of a tree of h's parent that starts with h, and the child choices.
+        let mut best: Vec<Option<(u64, [Option<usize>; 2])>> = vec![None; self.hyperarcs.len()];
+        for i in self.bottom_up() {
+            for &h in &self.out[i] {
+                let mut total = op_cost(h);
+                let mut picks = [None, None];
+                let mut ok = true;
+                for (slot, &c) in self.hyperarcs[h].children.iter().enumerate() {
+                    if self.nodes[c].len() <= 1 {
+                        continue;
+                    }
+                    let mut b: Option<(u64, usize)> = None;
+                    for &g in &self.out[c] {
+                        if let Some((fc, _)) = best[g] {
+                            let v = fc + link_cost(h, slot, g);
+                            if b.is_none_or(|(e, _)| v < e) {
+                                b = Some((v, g));
+                            }
+                        }
+                    }
+                    match b {
+                        Some((v, g)) => {
+                            total += v;
+                            picks[slot] = Some(g);
+                        }
+                        None => ok = false,
+                    }
+                }
+                if ok {
+                    best[h] = Some((total, picks));
+                }
+            }
+        }
+        if self.nodes[0].len() <= 1 {
+            return Some((self.tree_from_choice(0, &vec![None; self.nodes.len()]), 0));
+        }
+        let (cost, h0) = self.out[0]
+            .iter()
+            .filter_map(|&h| best[h].map(|(c, _)| (c, h)))
+            .min_by_key(|&(c, h)| (c, h))?;
+        fn build<M>(
+            g: &AndOrGraph<M>,
+            h: usize,
+            best: &[Option<(u64, [Option<usize>; 2])>],
+        ) -> AssemblyTree {
+            let (_, picks) = best[h].expect("chosen hyperarcs have a cost");
+            let children = g.hyperarcs[h]
+                .children
+                .iter()
+                .enumerate()
+                .map(|(slot, &c)| match picks[slot] {
+                    Some(gh) => build(g, gh, best),
+                    None => AssemblyTree {
+                        node: c,
+                        hyperarc: None,
+                        children: Vec::new(),
+                    },
+                })
+                .collect();
+            AssemblyTree {
+                node: g.hyperarcs[h].parent,
+                hyperarc: Some(h),
+                children,
+            }
+        }
+        Some((build(self, h0, &best), cost))
+    }
+}
+
 /// Escapes a string for a double-quoted DOT label.
 pub fn dot_escape(s: &str) -> String {
     s.replace('\\', "\\\\")
@@ -298,5 +594,50 @@ mod tests {
         g.add_hyperarc(0, [a, b], ());
         assert_eq!(g.count_trees(), BigUint::zero());
         assert!(g.trees(10).is_empty());
+    }
+
+    #[test]
+    fn linear_orders_and_sequences() {
+        let g = complete(4);
+        // every tree of 4 parts: a chain (3 ops in order: 1 linear order) or two pairs
+        // then a join (2 linear orders); 12 chains + 3 balanced = 18 sequences
+        let total: BigUint = g.trees(100).iter().map(|t| t.count_linear_orders()).sum();
+        assert_eq!(total, BigUint::from(18u32));
+        assert_eq!(g.count_sequences(), BigUint::from(18u32));
+        for t in g.trees(100) {
+            let orders = t.linear_orders(100);
+            assert_eq!(BigUint::from(orders.len()), t.count_linear_orders());
+            for o in &orders {
+                assert_eq!(o.len(), 3);
+                // the last operation is the root's
+                assert_eq!(o[2], t.hyperarc.unwrap());
+            }
+            assert_eq!(t.operations().len(), t.len());
+        }
+        let (t, d) = g.min_depth_tree().unwrap();
+        assert_eq!((d, t.depth()), (2, 2));
+        // cost: prefer hyperarcs whose first child is a single part
+        let cost = |h: usize| {
+            if g.nodes[g.hyperarcs[h].children[0]].len() == 1 {
+                0
+            } else {
+                1
+            }
+        };
+        let (t, c) = g.min_cost_tree(&cost, &|_, _, _| 0).unwrap();
+        assert_eq!(c, 0);
+        assert_eq!(t.depth(), 3);
+        // a cost on building a three-part child forces the balanced tree
+        let big =
+            |_: usize, _: usize, k: usize| u64::from(g.nodes[g.hyperarcs[k].parent].len() >= 3);
+        let (t, c) = g.min_cost_tree(&|_| 0, &big).unwrap();
+        assert_eq!((c, t.depth()), (0, 2));
+        let mut dead: AndOrGraph<()> = AndOrGraph::new(PartSet::full(2));
+        assert!(dead.min_depth_tree().is_none());
+        assert!(dead.min_cost_tree(&|_| 0, &|_, _, _| 0).is_none());
+        let (a, _) = dead.node(PartSet::from_indices(2, [0]));
+        let (b, _) = dead.node(PartSet::from_indices(2, [1]));
+        dead.add_hyperarc(0, [a, b], ());
+        assert_eq!(dead.count_sequences(), BigUint::one());
     }
 }

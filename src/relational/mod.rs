@@ -13,6 +13,7 @@
 
 pub mod bits;
 pub mod builder;
+pub mod choose;
 pub mod complexity;
 pub mod connections;
 pub mod cutsets;
@@ -29,6 +30,7 @@ pub mod stability;
 
 pub use bits::Bits;
 pub use builder::{ModelBuilder, chain_model, complete_model};
+pub use choose::{fewest_reorientations, hyperarc_motions, reorientations, share_direction};
 pub use connections::Connections;
 pub use cutsets::{decompositions, for_each_decomposition};
 pub use feasibility::{
