@@ -130,6 +130,9 @@ pub fn generate_and_or_graph_with<B: Bits>(
     ids.insert(root.clone(), 0);
     let mut sets: Vec<B> = vec![root];
     let mut open = std::collections::VecDeque::from([0usize]);
+    // How many subassemblies of each size wait in `open`: an infeasibility
+    // found in `S'` can only serve a later, strictly larger subassembly.
+    let mut open_sizes = vec![0usize; n + 1];
     let mut removable: FastMap<B, Vec<B>> = FastMap::default();
     let mut blocked: FastMap<B, Vec<B>> = FastMap::default();
     let assumed = test.stability_assumed();
@@ -144,10 +147,14 @@ pub fn generate_and_or_graph_with<B: Bits>(
         if error.is_some() {
             break;
         }
+        if v != 0 {
+            open_sizes[sets[v].len()] -= 1;
+        }
         let s = sets[v].clone();
         if s.len() < 2 {
             continue;
         }
+        let larger_pending = open_sizes[s.len() + 1..].iter().any(|&c| c > 0);
         for_each_decomposition(&g, &s, |x, y| {
             if error.is_some() {
                 return;
@@ -211,6 +218,7 @@ pub fn generate_and_or_graph_with<B: Bits>(
                         let (i, _) = graph.node(z.to_part_set(n));
                         ids.insert(z.clone(), i);
                         sets.push(z.clone());
+                        open_sizes[z.len()] += 1;
                         open.push_back(i);
                         i
                     };
@@ -230,7 +238,7 @@ pub fn generate_and_or_graph_with<B: Bits>(
                     if inferred {
                         out.inferred_infeasible += 1;
                     }
-                    if opts.prune && reason.is_monotone() {
+                    if opts.prune && reason.is_monotone() && larger_pending {
                         add_extremal(blocked.entry(x.clone()).or_default(), y.clone(), false);
                         add_extremal(blocked.entry(y.clone()).or_default(), x.clone(), false);
                     }
