@@ -354,6 +354,9 @@ fn interleave(
     cur.pop();
 }
 
+/// The least cost of a tree starting with a hyperarc, and the hyperarcs chosen for its children.
+type Best = Option<(u64, [Option<usize>; 2])>;
+
 fn binomial(n: usize, k: usize) -> BigUint {
     let mut r = BigUint::one();
     for i in 0..k {
@@ -451,7 +454,7 @@ impl<M> AndOrGraph<M> {
         link_cost: &dyn Fn(usize, usize, usize) -> u64,
     ) -> Option<(AssemblyTree, u64)> {
         // best[h]: least cost of a tree of h's parent that starts with h, and the child choices.
-        let mut best: Vec<Option<(u64, [Option<usize>; 2])>> = vec![None; self.hyperarcs.len()];
+        let mut best: Vec<Best> = vec![None; self.hyperarcs.len()];
         for i in self.bottom_up() {
             for &h in &self.out[i] {
                 let mut total = op_cost(h);
@@ -490,11 +493,7 @@ impl<M> AndOrGraph<M> {
             .iter()
             .filter_map(|&h| best[h].map(|(c, _)| (c, h)))
             .min_by_key(|&(c, h)| (c, h))?;
-        fn build<M>(
-            g: &AndOrGraph<M>,
-            h: usize,
-            best: &[Option<(u64, [Option<usize>; 2])>],
-        ) -> AssemblyTree {
+        fn build<M>(g: &AndOrGraph<M>, h: usize, best: &[Best]) -> AssemblyTree {
             let (_, picks) = best[h].expect("chosen hyperarcs have a cost");
             let children = g.hyperarcs[h]
                 .children

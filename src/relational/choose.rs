@@ -78,15 +78,15 @@ pub fn fewest_reorientations(model: &Model, g: &AndOrGraph<Origin>) -> Option<(A
 /// The base-side reorientations of a given tree (the criterion of [`fewest_reorientations`]).
 pub fn reorientations(model: &Model, g: &AndOrGraph<Origin>, t: &AssemblyTree) -> u64 {
     let motions = hyperarc_motions(model, g);
-    fn walk(t: &AssemblyTree, g: &AndOrGraph<Origin>, m: &[LocalMotion<BigInt>]) -> u64 {
+    fn walk(t: &AssemblyTree, m: &[LocalMotion<BigInt>]) -> u64 {
         let Some(h) = t.hyperarc else { return 0 };
         let mut c = u64::from(cone_of(&m[h]).is_none());
         if let Some(k) = t.children[1].hyperarc {
             c += u64::from(!share_direction(&m[h], &m[k]));
         }
-        c + t.children.iter().map(|x| walk(x, g, m)).sum::<u64>()
+        c + t.children.iter().map(|x| walk(x, m)).sum::<u64>()
     }
-    walk(t, g, &motions)
+    walk(t, &motions)
 }
 
 /// The parts of a node as names.

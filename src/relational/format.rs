@@ -199,6 +199,9 @@ fn entries<'a>(root: &'a Map<String, Value>, key: &str) -> Result<&'a [Value], M
     }
 }
 
+/// An optional list of names (the redundant attribute lists).
+type NameList = Option<Vec<String>>;
+
 struct RawRel {
     name: String,
     kind: String,
@@ -248,7 +251,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
 
     // Parts.
     let mut parts = Vec::new();
-    let mut part_lists: Vec<(Option<Vec<String>>, Option<Vec<String>>)> = Vec::new();
+    let mut part_lists: Vec<[NameList; 2]> = Vec::new();
     for (i, pv) in entries(root, "parts")?.iter().enumerate() {
         let o = object(pv, &format!("part #{}", i + 1))?;
         let pname = string(o, "name", &format!("part #{}", i + 1))?
@@ -274,10 +277,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             None | Some(Value::Null) => None,
             Some(l) => Some(parse_location(l, &who)?),
         };
-        part_lists.push((
+        part_lists.push([
             strings(o, "part_contact_relationships", &who)?,
             strings(o, "agent_attachment_relationships", &who)?,
-        ));
+        ]);
         parts.push(Part {
             name: pname,
             shape,
@@ -467,7 +470,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     }
 
     // Attachments.
-    let mut raw_attachments: Vec<(String, AttachmentKind, [Option<Vec<String>>; 3])> = Vec::new();
+    let mut raw_attachments: Vec<(String, AttachmentKind, [NameList; 3])> = Vec::new();
     for (i, av) in entries(root, "attachments")?.iter().enumerate() {
         let o = object(av, &format!("attachment #{}", i + 1))?;
         let aname = string(o, "name", &format!("attachment #{}", i + 1))?
@@ -905,7 +908,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
         }
         Ok(())
     };
-    for (p, (pc, ag)) in part_lists.iter().enumerate() {
+    for (p, [pc, ag]) in part_lists.iter().enumerate() {
         let who = ent(Kind::Part, &parts[p].name);
         check_list(
             who.clone(),

@@ -172,13 +172,13 @@ impl<T: Scalar> LocalAnalysis<T> {
                     let n = self.planar[c]
                         .as_ref()
                         .expect("planar contacts have a normal");
-                    if let Some(t) = thread {
-                        if !parallel(n, &t.u) {
-                            return LocalMotion::Jammed(format!(
-                                "planar contact '{}' is not perpendicular to the screw axis",
-                                contact.name
-                            ));
-                        }
+                    if let Some(t) = thread
+                        && !parallel(n, &t.u)
+                    {
+                        return LocalMotion::Jammed(format!(
+                            "planar contact '{}' is not perpendicular to the screw axis",
+                            contact.name
+                        ));
                     }
                     // parts[1] is the forward part.
                     if moving.contains(contact.parts[1]) {

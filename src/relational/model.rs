@@ -83,8 +83,9 @@ pub struct Part {
     pub location: Option<[[BigRational; 4]; 4]>,
 }
 
-/// The geometry of a contact.
+/// The geometry of a contact (few per model: the size difference of the variants does not matter).
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[allow(clippy::large_enum_variant)]
 pub enum ContactGeometry {
     /// A planar contact: the normal points from the back part towards the forward part.
     Planar {

@@ -11,6 +11,7 @@ fn err(json: &str) -> String {
 const TWO: &str = r#""parts": [{"name": "a"}, {"name": "b"}]"#;
 
 #[test]
+#[allow(clippy::useless_format)] // one model below has no placeholder, like its neighbours
 fn syntactic_constraints() {
     // A contact with three part-contact relationships.
     let e = err(&format!(
