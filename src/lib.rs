@@ -2,8 +2,10 @@
 pub mod arrangement;
 pub mod blocking;
 pub mod cli;
+pub mod cone;
 pub mod exact;
 pub mod geom2;
 pub mod geom3;
 pub mod io;
 pub mod plan;
+pub mod relational;

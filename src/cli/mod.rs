@@ -4,9 +4,12 @@
 //! and the answer is printed. Exit codes: 0 answered yes, 1 answered no,
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
+pub mod andor;
 pub mod common;
+pub mod cone;
 mod partition;
 mod render;
+pub mod reproduce;
 mod sequence;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -93,6 +96,12 @@ enum Command {
     Sequence(sequence::SequenceArgs),
     /// An SVG picture: the assembly, and the circle of directions with its cells and free arcs.
     Render(render::RenderArgs),
+    /// The AND/OR graph of all assembly sequences of a relational model (Homem de Mello & Sanderson).
+    Andor(andor::AndorArgs),
+    /// The cone of local translations left by planar contacts (SOLVE, Appendix I).
+    Cone(cone::ConeArgs),
+    /// Our numbers beside the paper's: Tables 2 and 3, Figure 22.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -116,6 +125,9 @@ where
         Command::Partition(a) => partition::run(&a),
         Command::Sequence(a) => sequence::run(&a),
         Command::Render(a) => render::run(&a),
+        Command::Andor(a) => andor::run(a),
+        Command::Cone(a) => cone::run(a),
+        Command::Reproduce(a) => reproduce::run(a),
     }
 }
 
