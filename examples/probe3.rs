@@ -13,14 +13,27 @@ fn run<K: Kernel3>(a: &apart::geom3::Assembly3) {
     let names = a.names();
     println!(
         "  {}: regions {} circles {} arcs {} refined V {} E {} F {} | true V {v} E {e} F {f} consistent {} | build {:?} total {:?}",
-        K::NAME, arr.regions.len(), arr.circles.len(), arr.arcs.len(), arr.vertices.len(), arr.edges.len(), arr.refined_faces, arr.consistent, t1, t.elapsed()
+        K::NAME,
+        arr.regions.len(),
+        arr.circles.len(),
+        arr.arcs.len(),
+        arr.vertices.len(),
+        arr.edges.len(),
+        arr.refined_faces,
+        arr.consistent,
+        t1,
+        t.elapsed()
     );
     for s in splits.splits.iter().take(6) {
         let free = ndbg.free_set(&s.moving, &s.rest);
         let m: Vec<&String> = s.moving.iter().map(|i| &names[i]).collect();
         println!("    split {:?} free {:?}", m, ndbg.describe(&free));
     }
-    println!("    {} splits truncated {}", splits.splits.len(), splits.truncated);
+    println!(
+        "    {} splits truncated {}",
+        splits.splits.len(),
+        splits.truncated
+    );
 }
 
 fn main() {

@@ -7,10 +7,17 @@
 //! directions (vertices) and free arcs (edges) are cells of their own — that
 //! is where tight insertions live.
 //!
+//! The input is a family of *blocked sets*, each a union of open convex regions
+//! (for the planner: one set per ordered pair of parts, one region per pair of
+//! their convex pieces). Only the boundaries of the unions matter, so:
+//!
 //! Construction, every step exact on the exact kernels:
 //! 1. *Circles*: the distinct planes of all constraint normals (canonical sign).
 //! 2. *Arcs*: constraint `k` of a region bounds it along `{hₖ · d = 0, hⱼ · d ≥ 0}`,
-//!    an intersection of semicircles whose endpoints are among `±(hⱼ × hₖ)`.
+//!    an intersection of semicircles whose endpoints are among `±(hⱼ × hₖ)`; the
+//!    parts of it inside another region of the same set are removed. What is left
+//!    are closed arcs, and isolated points: directions not in the set although
+//!    every direction around is — tight directions.
 //! 3. *Vertices*: arc endpoints and the points `±(n_a × n_b)` lying on arcs of both
 //!    circles, merged by their exact identity (primitive integer vectors).
 //! 4. *Connectivity*: a face of an arrangement whose arcs form several connected
@@ -35,14 +42,24 @@ use crate::exact::{Kernel3, Sign};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
-/// An open convex spherical polygon `{d : h · d > 0 for every normal h}`, with a label
-/// (the caller's: e.g. the ordered pair of parts it blocks).
+/// A blocked set: a union of open convex spherical polygons `{d : h · d > 0 for every
+/// normal h}`, with a label (the caller's: e.g. the ordered pair of parts it blocks).
 #[derive(Clone, Debug)]
 pub struct SphericalRegion<D> {
     /// The caller's label.
     pub label: u32,
-    /// The constraint normals (inward).
-    pub normals: Vec<D>,
+    /// The convex regions, each given by its constraint normals (inward).
+    pub regions: Vec<Vec<D>>,
+}
+
+impl<D> SphericalRegion<D> {
+    /// A set made of one convex region.
+    pub fn convex(label: u32, normals: Vec<D>) -> SphericalRegion<D> {
+        SphericalRegion {
+            label,
+            regions: vec![normals],
+        }
+    }
 }
 
 /// An arc of a great circle, counter-clockwise around the circle's canonical normal.
@@ -50,9 +67,9 @@ pub struct SphericalRegion<D> {
 pub struct CircleArc {
     /// The circle.
     pub circle: usize,
-    /// The region it bounds (`None`: a virtual connector).
+    /// The blocked set whose boundary it is (`None`: a virtual connector).
     pub region: Option<usize>,
-    /// Whether the region lies on the positive side of the canonical normal.
+    /// Whether the set lies on the positive side of the canonical normal.
     pub inside_positive: bool,
     /// Start and end (counter-clockwise, closed), or `None` for the whole circle.
     pub ends: Option<(usize, usize)>,
@@ -66,9 +83,10 @@ pub struct S2Vertex<D> {
     /// Whether it is a vertex of the true arrangement (an endpoint of a boundary arc, or
     /// where boundary arcs of two circles meet), not one created by a virtual connector.
     pub real: bool,
-    /// Real arcs through it: `(region, circle, is an endpoint of the arc)`.
+    /// Boundaries through it: `(set, circle, is an endpoint of the arc)`; an isolated
+    /// boundary point has circle `u32::MAX` and counts as an endpoint.
     pub incidence: Vec<(u32, u32, bool)>,
-    /// Regions containing it (sorted).
+    /// Sets containing it (sorted).
     pub inside: Vec<u32>,
 }
 
@@ -83,9 +101,10 @@ pub struct S2Edge {
     pub to: usize,
     /// Whether a boundary arc covers it (otherwise only a virtual connector does).
     pub real: bool,
-    /// Regions whose boundary contains it, with whether the region is on the positive side.
+    /// Sets whose boundary contains it, with whether the set is on the positive side (a set
+    /// on both sides, a crack, appears twice).
     pub bounding: Vec<(u32, bool)>,
-    /// Regions containing its relative interior (sorted).
+    /// Sets containing its relative interior (sorted).
     pub inside: Vec<u32>,
 }
 
@@ -117,15 +136,17 @@ pub struct TrueFace {
     /// A half-edge of its boundary (the face is on its left): `2·edge` runs along the edge,
     /// `2·edge + 1` against it.
     pub boundary: usize,
-    /// Regions containing it (sorted).
+    /// Sets containing it (sorted).
     pub inside: Vec<u32>,
 }
 
-/// The arrangement of the boundary arcs of a set of spherical regions.
+/// The arrangement of the boundaries of a family of blocked sets.
 #[derive(Clone, Debug)]
 pub struct S2Arrangement<K: Kernel3> {
-    /// The regions.
+    /// The blocked sets.
     pub regions: Vec<SphericalRegion<K::Dir>>,
+    /// Isolated boundary points: `(set, vertex)`.
+    pub isolated: Vec<(usize, usize)>,
     /// Canonical normals of the circles.
     pub circles: Vec<K::Dir>,
     /// Arcs (boundary arcs of regions, then virtual connectors).
@@ -153,7 +174,12 @@ pub struct S2Arrangement<K: Kernel3> {
 
 /// Counter-clockwise comparison, around normal `n`, of the angles from `base` to `a` and
 /// to `b` (all three on the circle of `n`), in `[0, 2π)`.
-pub fn ccw_cmp_on_circle<K: Kernel3>(n: &K::Dir, base: &K::Dir, a: &K::Dir, b: &K::Dir) -> Ordering {
+pub fn ccw_cmp_on_circle<K: Kernel3>(
+    n: &K::Dir,
+    base: &K::Dir,
+    a: &K::Dir,
+    b: &K::Dir,
+) -> Ordering {
     let half = |x: &K::Dir| -> u8 {
         match K::det3(n, base, x) {
             Sign::Positive => 0,
@@ -183,9 +209,14 @@ pub fn on_arc<K: Kernel3>(n: &K::Dir, s: &K::Dir, e: &K::Dir, x: &K::Dir) -> boo
     ccw_cmp_on_circle::<K>(n, s, x, e) != Ordering::Greater
 }
 
-/// Whether a direction is in an open region.
+/// Whether a direction is in an open convex region.
 pub fn in_region<K: Kernel3>(normals: &[K::Dir], d: &K::Dir) -> bool {
     normals.iter().all(|h| K::dot3(h, d) == Sign::Positive)
+}
+
+/// Whether a direction is in a blocked set (in one of its regions).
+pub fn in_set<K: Kernel3>(set: &SphericalRegion<K::Dir>, d: &K::Dir) -> bool {
+    set.regions.iter().any(|r| in_region::<K>(r, d))
 }
 
 /// A direction strictly inside the arc from `a` to `b` around `n` (or, for `a == b`, the
@@ -246,7 +277,8 @@ impl<K: Kernel3> Builder<K> {
             return (c, positive);
         }
         let c = self.circles.len();
-        self.circles.push(if positive { h.clone() } else { K::neg3(h) });
+        self.circles
+            .push(if positive { h.clone() } else { K::neg3(h) });
         self.circle_index.insert(key, c);
         (c, positive)
     }
@@ -267,9 +299,6 @@ impl<K: Kernel3> Builder<K> {
 /// (`Some(None)`: the whole circle; `None`: no arc, the constraint only touches).
 fn boundary_arc<K: Kernel3>(normals: &[K::Dir], k: usize) -> Option<Option<(K::Dir, K::Dir)>> {
     let hk = &normals[k];
-    if normals.len() == 1 {
-        return Some(None);
-    }
     let mut starts = Vec::new();
     let mut ends = Vec::new();
     let mut candidates = Vec::new();
@@ -279,13 +308,22 @@ fn boundary_arc<K: Kernel3>(normals: &[K::Dir], k: usize) -> Option<Option<(K::D
         }
         let s = K::cross3(hj, hk);
         if K::is_zero3(&s) {
+            if K::dot3(hj, hk).is_negative() {
+                return None; // opposite constraints: the circle is not in the closure
+            }
             continue;
         }
         candidates.push((K::neg3(&s), false));
         candidates.push((s, true));
     }
+    if candidates.is_empty() {
+        return Some(None);
+    }
     for (x, is_start) in candidates {
-        let ok = normals.iter().enumerate().all(|(i, h)| i == k || K::dot3(h, &x) != Sign::Negative);
+        let ok = normals
+            .iter()
+            .enumerate()
+            .all(|(i, h)| i == k || K::dot3(h, &x) != Sign::Negative);
         if ok {
             if is_start {
                 starts.push(x);
@@ -298,27 +336,139 @@ fn boundary_arc<K: Kernel3>(normals: &[K::Dir], k: usize) -> Option<Option<(K::D
         return None;
     }
     let all: Vec<&K::Dir> = starts.iter().chain(ends.iter()).collect();
-    let start = starts.iter().find(|x| all.iter().all(|y| K::det3(hk, x, y) != Sign::Negative))?;
-    let end = ends.iter().find(|y| all.iter().all(|z| K::det3(hk, z, y) != Sign::Negative))?;
+    let start = starts
+        .iter()
+        .find(|x| all.iter().all(|y| K::det3(hk, x, y) != Sign::Negative))?;
+    let end = ends
+        .iter()
+        .find(|y| all.iter().all(|z| K::det3(hk, z, y) != Sign::Negative))?;
     if K::key3(start) == K::key3(end) {
         return None;
     }
     Some(Some((start.clone(), end.clone())))
 }
 
+/// What is left of a closed arc of the circle of `n` (counter-clockwise; `None` = whole
+/// circle) once the open regions `covering` are removed.
+enum Leftover<D> {
+    Arc(Option<(D, D)>),
+    Point(D),
+}
+
+fn uncovered<K: Kernel3>(
+    n: &K::Dir,
+    arc: Option<(K::Dir, K::Dir)>,
+    covering: &[&Vec<K::Dir>],
+) -> Vec<Leftover<K::Dir>> {
+    // the open arcs cut on the circle by the covering regions: their endpoints are breakpoints
+    let mut cuts: Vec<&Vec<K::Dir>> = Vec::new();
+    let mut breaks: Vec<K::Dir> = Vec::new();
+    for r in covering {
+        if r.iter().any(|g| K::is_zero3(&K::cross3(g, n))) {
+            continue; // a constraint vanishes on the circle: the region misses it
+        }
+        let mut with = Vec::with_capacity(r.len() + 1);
+        with.push(n.clone());
+        with.extend(r.iter().cloned());
+        match boundary_arc::<K>(&with, 0) {
+            None => continue,
+            Some(None) => {}
+            Some(Some((u, v))) => {
+                breaks.push(u);
+                breaks.push(v);
+            }
+        }
+        cuts.push(r);
+    }
+    if cuts.is_empty() {
+        return vec![Leftover::Arc(arc)];
+    }
+    let covered = |x: &K::Dir| cuts.iter().any(|r| in_region::<K>(r, x));
+    let (base, end) = match &arc {
+        Some((s, e)) => (s.clone(), Some(e.clone())),
+        None => match breaks.first() {
+            Some(b) => (b.clone(), None),
+            None => (K::cross3(n, &K::from_ints3([0, 0, 1])), None),
+        },
+    };
+    // breakpoints on the arc, in order from its start
+    let mut pts: Vec<K::Dir> = vec![base.clone()];
+    for b in breaks {
+        let inside = match &end {
+            Some(e) => on_arc::<K>(n, &base, e, &b),
+            None => true,
+        };
+        if inside {
+            pts.push(b);
+        }
+    }
+    if let Some(e) = &end {
+        pts.push(e.clone());
+    }
+    merge_sort_by(&mut pts, |a, b| ccw_cmp_on_circle::<K>(n, &base, a, b));
+    pts.dedup_by(|a, b| K::key3(a) == K::key3(b));
+    let closed = end.is_none();
+    let m = pts.len();
+    let pieces = if closed { m } else { m - 1 };
+    let point_free: Vec<bool> = pts.iter().map(|p| !covered(p)).collect();
+    let piece_free: Vec<bool> = (0..pieces)
+        .map(|i| {
+            let (a, b) = (&pts[i], &pts[(i + 1) % m]);
+            !covered(&arc_midpoint::<K>(n, a, b))
+        })
+        .collect();
+    if closed && piece_free.iter().all(|&f| f) && point_free.iter().all(|&f| f) {
+        return vec![Leftover::Arc(None)];
+    }
+    // maximal runs point, piece, point, … of free items; a closed circle is read from a
+    // point that no run can enter from behind
+    let s0 = if closed {
+        (0..m)
+            .find(|&i| !point_free[i] || !piece_free[(i + m - 1) % m])
+            .unwrap_or(0)
+    } else {
+        0
+    };
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < m {
+        let a = (s0 + i) % m;
+        if !point_free[a] {
+            i += 1;
+            continue;
+        }
+        let mut j = i;
+        while j + 1 < m && piece_free[(s0 + j) % m] && point_free[(s0 + j + 1) % m] {
+            j += 1;
+        }
+        let b = (s0 + j) % m;
+        if j == i {
+            out.push(Leftover::Point(pts[a].clone()));
+        } else {
+            out.push(Leftover::Arc(Some((pts[a].clone(), pts[b].clone()))));
+        }
+        i = j + 1;
+    }
+    out
+}
+
 impl<K: Kernel3> S2Arrangement<K> {
-    /// Builds the arrangement of the boundaries of `regions`.
+    /// Builds the arrangement of the boundaries of the blocked sets `regions`.
     ///
     /// ```
     /// use apart::arrangement::{S2Arrangement, SphericalRegion};
     /// use apart::exact::{Exact, Kernel3};
     /// // the open upper hemisphere and the open half-space x > 0: two circles, 2 vertices,
     /// // 4 edges, 4 faces
-    /// let up = SphericalRegion { label: 0, normals: vec![Exact::from_ints3([0, 0, 1])] };
-    /// let east = SphericalRegion { label: 1, normals: vec![Exact::from_ints3([1, 0, 0])] };
+    /// let up = SphericalRegion::convex(0, vec![Exact::from_ints3([0, 0, 1])]);
+    /// let east = SphericalRegion::convex(1, vec![Exact::from_ints3([1, 0, 0])]);
     /// let arr = S2Arrangement::<Exact>::new(vec![up, east]);
-    /// let (v, e, f) = arr.cell_counts();
-    /// assert_eq!((v, e, f), (2, 4, 4));
+    /// assert_eq!(arr.cell_counts(), (2, 4, 4));
+    /// // one set, the union of four open hemispheres: only the two poles are not in it
+    /// let x = |v: [i64; 3]| Exact::from_ints3(v);
+    /// let cross = SphericalRegion { label: 0, regions: vec![vec![x([1, 0, 0])], vec![x([-1, 0, 0])], vec![x([0, 1, 0])], vec![x([0, -1, 0])]] };
+    /// let arr = S2Arrangement::<Exact>::new(vec![cross]);
+    /// assert_eq!(arr.isolated.len(), 2);
     /// ```
     pub fn new(regions: Vec<SphericalRegion<K::Dir>>) -> S2Arrangement<K> {
         let mut b = Builder::<K> {
@@ -328,23 +478,70 @@ impl<K: Kernel3> S2Arrangement<K> {
             point_index: HashMap::new(),
             consistent: true,
         };
-        // 1–2. circles and boundary arcs
+        // 1–2. circles, boundary arcs of the unions, isolated boundary points
         let mut arcs: Vec<CircleArc> = Vec::new();
-        for (r, reg) in regions.iter().enumerate() {
-            for k in 0..reg.normals.len() {
-                let Some(arc) = boundary_arc::<K>(&reg.normals, k) else { continue };
-                let (c, positive) = b.circle(&reg.normals[k]);
-                let ends = arc.map(|(s, e)| {
-                    let (s, e) = if positive { (s, e) } else { (e, s) };
-                    (b.point(s), b.point(e))
-                });
-                arcs.push(CircleArc { circle: c, region: Some(r), inside_positive: positive, ends });
+        let mut isolated: Vec<(usize, usize)> = Vec::new();
+        for (r, set) in regions.iter().enumerate() {
+            for (ci, reg) in set.regions.iter().enumerate() {
+                for k in 0..reg.len() {
+                    let Some(arc) = boundary_arc::<K>(reg, k) else {
+                        continue;
+                    };
+                    let (c, positive) = b.circle(&reg[k]);
+                    let n = b.circles[c].clone();
+                    let arc = arc.map(|(s, e)| if positive { (s, e) } else { (e, s) });
+                    let covering: Vec<&Vec<K::Dir>> = set
+                        .regions
+                        .iter()
+                        .enumerate()
+                        .filter(|&(j, _)| j != ci)
+                        .map(|(_, x)| x)
+                        .collect();
+                    for piece in uncovered::<K>(&n, arc, &covering) {
+                        match piece {
+                            Leftover::Arc(a) => {
+                                let ends = a.map(|(s, e)| (b.point(s), b.point(e)));
+                                arcs.push(CircleArc {
+                                    circle: c,
+                                    region: Some(r),
+                                    inside_positive: positive,
+                                    ends,
+                                });
+                            }
+                            Leftover::Point(x) => {
+                                let v = b.point(x);
+                                if !isolated.contains(&(r, v)) {
+                                    isolated.push((r, v));
+                                }
+                            }
+                        }
+                    }
+                }
             }
         }
+        // an isolated point of one region may lie on another region's arc of the same set: then
+        // it is an arc point, not isolated
+        isolated.retain(|&(r, v)| {
+            !arcs.iter().any(|a| {
+                a.region == Some(r)
+                    && match a.ends {
+                        None => K::dot3(&b.circles[a.circle], &b.points[v]).is_zero(),
+                        Some((s, e)) => {
+                            K::dot3(&b.circles[a.circle], &b.points[v]).is_zero()
+                                && on_arc::<K>(
+                                    &b.circles[a.circle],
+                                    &b.points[s],
+                                    &b.points[e],
+                                    &b.points[v],
+                                )
+                        }
+                    }
+            })
+        });
         let real_arcs = arcs.len();
         // 3. vertices of the real arcs; 4. connectors
-        let (mut on_circle, mut endpoint_of) = Self::vertices(&mut b, &arcs);
-        let mut components = Self::components(&b, &arcs, &mut on_circle);
+        let mut on_circle = Self::vertices(&mut b, &arcs, &isolated);
+        let components = Self::components(&b, &arcs, &on_circle, &isolated);
         if components.len() > 1 || (components.len() == 1 && arcs.is_empty()) {
             let hub = b.point(K::from_ints3([0, 0, 1]));
             let anti = K::key3(&K::from_ints3([0, 0, -1]));
@@ -352,31 +549,43 @@ impl<K: Kernel3> S2Arrangement<K> {
                 if comp.contains(&hub) {
                     continue;
                 }
-                let Some(&v) = comp.iter().find(|&&v| K::key3(&b.points[v]) != anti) else { continue };
+                let Some(&v) = comp.iter().find(|&&v| K::key3(&b.points[v]) != anti) else {
+                    continue;
+                };
                 let n = K::cross3(&b.points[v], &b.points[hub]);
                 if K::is_zero3(&n) {
                     continue;
                 }
                 let (c, _) = b.circle(&n);
                 let cn = b.circles[c].clone();
-                let ends = if K::det3(&cn, &b.points[v], &b.points[hub]) == Sign::Positive { (v, hub) } else { (hub, v) };
-                arcs.push(CircleArc { circle: c, region: None, inside_positive: true, ends: Some(ends) });
+                let ends = if K::det3(&cn, &b.points[v], &b.points[hub]) == Sign::Positive {
+                    (v, hub)
+                } else {
+                    (hub, v)
+                };
+                arcs.push(CircleArc {
+                    circle: c,
+                    region: None,
+                    inside_positive: true,
+                    ends: Some(ends),
+                });
             }
-            let (oc, ep) = Self::vertices(&mut b, &arcs);
-            on_circle = oc;
-            endpoint_of = ep;
-            components = Self::components(&b, &arcs, &mut on_circle);
-            if components.len() > 1 {
+            on_circle = Self::vertices(&mut b, &arcs, &isolated);
+            if Self::components(&b, &arcs, &on_circle, &isolated).len() > 1 {
                 b.consistent = false;
             }
         }
-        let _ = endpoint_of;
         // vertex records: incidence with real arcs, realness
         let np = b.points.len();
         let mut vertices: Vec<S2Vertex<K::Dir>> = b
             .points
             .iter()
-            .map(|d| S2Vertex { dir: d.clone(), real: false, incidence: Vec::new(), inside: Vec::new() })
+            .map(|d| S2Vertex {
+                dir: d.clone(),
+                real: false,
+                incidence: Vec::new(),
+                inside: Vec::new(),
+            })
             .collect();
         let mut arcs_on: Vec<Vec<usize>> = vec![Vec::new(); b.circles.len()];
         for (a, arc) in arcs.iter().enumerate() {
@@ -396,15 +605,25 @@ impl<K: Kernel3> S2Arrangement<K> {
                             if v == s || v == e {
                                 (true, true)
                             } else {
-                                (on_arc::<K>(n, &b.points[s], &b.points[e], &b.points[v]), false)
+                                (
+                                    on_arc::<K>(n, &b.points[s], &b.points[e], &b.points[v]),
+                                    false,
+                                )
                             }
                         }
                     };
                     if inside {
-                        vertices[v].incidence.push((arc.region.expect("real arc") as u32, c as u32, is_end));
+                        vertices[v].incidence.push((
+                            arc.region.expect("real arc") as u32,
+                            c as u32,
+                            is_end,
+                        ));
                     }
                 }
             }
+        }
+        for &(r, v) in &isolated {
+            vertices[v].incidence.push((r as u32, u32::MAX, true));
         }
         for v in vertices.iter_mut() {
             let mut circles: Vec<u32> = v.incidence.iter().map(|x| x.1).collect();
@@ -441,15 +660,30 @@ impl<K: Kernel3> S2Arrangement<K> {
                         }
                     }
                 }
+                bounding.sort_unstable();
+                bounding.dedup();
                 if covered {
                     circle_edges[c].push(edges.len());
-                    edges.push(S2Edge { circle: c, from, to, real, bounding, inside: Vec::new() });
+                    edges.push(S2Edge {
+                        circle: c,
+                        from,
+                        to,
+                        real,
+                        bounding,
+                        inside: Vec::new(),
+                    });
                 }
             }
         }
         // half-edges: 2e along (from → to), 2e + 1 against
         let nh = 2 * edges.len();
-        let origin = |h: usize| if h % 2 == 0 { edges[h / 2].from } else { edges[h / 2].to };
+        let origin = |h: usize| {
+            if h % 2 == 0 {
+                edges[h / 2].from
+            } else {
+                edges[h / 2].to
+            }
+        };
         let tangent = |h: usize| -> K::Dir {
             let e = &edges[h / 2];
             let t = K::cross3(&b.circles[e.circle], &b.points[origin(h)]);
@@ -465,7 +699,9 @@ impl<K: Kernel3> S2Arrangement<K> {
             if list.len() > 1 {
                 let base = tangents[list[0]].clone();
                 let vd = b.points[v].clone();
-                merge_sort_by(list, |&x, &y| ccw_cmp_on_circle::<K>(&vd, &base, &tangents[x], &tangents[y]));
+                merge_sort_by(list, |&x, &y| {
+                    ccw_cmp_on_circle::<K>(&vd, &base, &tangents[x], &tangents[y])
+                });
             }
             for (i, &h) in list.iter().enumerate() {
                 position[h] = i;
@@ -502,7 +738,7 @@ impl<K: Kernel3> S2Arrangement<K> {
             refined_faces = 1;
         }
         let used_vertices = out.iter().filter(|l| !l.is_empty()).count();
-        if used_vertices as i64 - edges.len() as i64 + refined_faces as i64 != 2 && nh > 0 {
+        if nh > 0 && used_vertices as i64 - edges.len() as i64 + refined_faces as i64 != 2 {
             b.consistent = false;
         }
         // 7. true cells: faces merged across virtual edges, edges merged through non-true vertices
@@ -512,19 +748,28 @@ impl<K: Kernel3> S2Arrangement<K> {
                 fu.union(face_of[2 * e], face_of[2 * e + 1]);
             }
         }
+        let mut first_real = vec![usize::MAX; refined_faces];
+        for h in 0..nh {
+            if edges[h / 2].real && first_real[face_of[h]] == usize::MAX {
+                first_real[face_of[h]] = h;
+            }
+        }
         let mut true_face_of = vec![usize::MAX; refined_faces];
+        let mut root_face = vec![usize::MAX; refined_faces];
         let mut true_faces: Vec<TrueFace> = Vec::new();
         for f in 0..refined_faces {
             let r = fu.find(f);
-            if true_face_of[r] == usize::MAX {
-                true_face_of[r] = true_faces.len();
-                let boundary = (0..nh).find(|&h| face_of[h] == f && edges[h / 2].real).unwrap_or(usize::MAX);
-                true_faces.push(TrueFace { boundary, inside: Vec::new() });
+            if root_face[r] == usize::MAX {
+                root_face[r] = true_faces.len();
+                true_faces.push(TrueFace {
+                    boundary: usize::MAX,
+                    inside: Vec::new(),
+                });
             }
-            true_face_of[f] = true_face_of[r];
-            let tf = true_face_of[f];
+            let tf = root_face[r];
+            true_face_of[f] = tf;
             if true_faces[tf].boundary == usize::MAX {
-                true_faces[tf].boundary = (0..nh).find(|&h| face_of[h] == f && edges[h / 2].real).unwrap_or(usize::MAX);
+                true_faces[tf].boundary = first_real[f];
             }
         }
         let mut true_edges: Vec<TrueEdge> = Vec::new();
@@ -533,15 +778,21 @@ impl<K: Kernel3> S2Arrangement<K> {
             if real.is_empty() {
                 continue;
             }
-            // start each chain at a piece whose start is a true vertex, or whose predecessor
-            // on the circle is not a real piece ending at its start
             let is_true = |v: usize| vertices[v].real;
             let mut used = vec![false; real.len()];
-            let pos_of: HashMap<usize, usize> = real.iter().enumerate().map(|(i, &e)| (edges[e].from, i)).collect();
+            let pos_of: HashMap<usize, usize> = real
+                .iter()
+                .enumerate()
+                .map(|(i, &e)| (edges[e].from, i))
+                .collect();
+            let ends_at: std::collections::HashSet<usize> = real
+                .iter()
+                .filter(|&&e| edges[e].from != edges[e].to)
+                .map(|&e| edges[e].to)
+                .collect();
             let starts: Vec<usize> = (0..real.len())
                 .filter(|&i| {
-                    let from = edges[real[i]].from;
-                    is_true(from) || !real.iter().any(|&e| edges[e].to == from && edges[e].from != edges[e].to)
+                    is_true(edges[real[i]].from) || !ends_at.contains(&edges[real[i]].from)
                 })
                 .collect();
             for &s in &starts {
@@ -563,16 +814,27 @@ impl<K: Kernel3> S2Arrangement<K> {
                     }
                 }
                 let (from, to) = (edges[pieces[0]].from, edges[pieces[pieces.len() - 1]].to);
-                true_edges.push(TrueEdge { circle: c, pieces, ends: Some((from, to)) });
+                true_edges.push(TrueEdge {
+                    circle: c,
+                    pieces,
+                    ends: Some((from, to)),
+                });
             }
-            // what remains is a whole circle without true vertices
-            let rest: Vec<usize> = (0..real.len()).filter(|&i| !used[i]).map(|i| real[i]).collect();
+            let rest: Vec<usize> = (0..real.len())
+                .filter(|&i| !used[i])
+                .map(|i| real[i])
+                .collect();
             if !rest.is_empty() {
-                true_edges.push(TrueEdge { circle: c, pieces: rest, ends: None });
+                true_edges.push(TrueEdge {
+                    circle: c,
+                    pieces: rest,
+                    ends: None,
+                });
             }
         }
         let mut arr = S2Arrangement {
             regions,
+            isolated,
             circles: b.circles,
             arcs,
             vertices,
@@ -589,9 +851,14 @@ impl<K: Kernel3> S2Arrangement<K> {
         arr
     }
 
-    /// Vertices on each circle (sorted counter-clockwise, only on covered parts), and which
-    /// points are arc endpoints.
-    fn vertices(b: &mut Builder<K>, arcs: &[CircleArc]) -> (Vec<Vec<usize>>, Vec<bool>) {
+    /// Vertices on each circle, counter-clockwise: arc endpoints, crossings of arcs of two
+    /// circles, isolated points on a circle's arcs, a virtual vertex on a whole circle
+    /// without any.
+    fn vertices(
+        b: &mut Builder<K>,
+        arcs: &[CircleArc],
+        isolated: &[(usize, usize)],
+    ) -> Vec<Vec<usize>> {
         let nc = b.circles.len();
         let mut arcs_on: Vec<Vec<usize>> = vec![Vec::new(); nc];
         for (a, arc) in arcs.iter().enumerate() {
@@ -626,8 +893,13 @@ impl<K: Kernel3> S2Arrangement<K> {
                 }
             }
         }
-        // endpoints may lie on other circles' arcs (found above when both circles have arcs);
-        // a whole circle without any vertex gets a virtual one on the equator (never ±z)
+        for &(_, v) in isolated {
+            for &c in &with_arcs {
+                if K::dot3(&b.circles[c], &b.points[v]).is_zero() && covers(b, c, &b.points[v]) {
+                    on[c].push(v);
+                }
+            }
+        }
         for c in 0..nc {
             on[c].sort_unstable();
             on[c].dedup();
@@ -644,24 +916,29 @@ impl<K: Kernel3> S2Arrangement<K> {
             if on[c].len() > 1 {
                 let base = b.points[on[c][0]].clone();
                 let pts = &b.points;
-                merge_sort_by(&mut on[c], |&x, &y| ccw_cmp_on_circle::<K>(&n, &base, &pts[x], &pts[y]));
+                merge_sort_by(&mut on[c], |&x, &y| {
+                    ccw_cmp_on_circle::<K>(&n, &base, &pts[x], &pts[y])
+                });
             }
         }
-        let mut is_end = vec![false; b.points.len()];
-        for arc in arcs {
-            if let Some((s, e)) = arc.ends {
-                is_end[s] = true;
-                is_end[e] = true;
-            }
-        }
-        (on, is_end)
+        on
     }
 
-    /// Connected components of the vertex graph (consecutive vertices on covered parts).
-    fn components(b: &Builder<K>, arcs: &[CircleArc], on: &mut [Vec<usize>]) -> Vec<Vec<usize>> {
+    /// Connected components of the vertex graph (consecutive vertices on covered parts, and
+    /// isolated points on their own).
+    fn components(
+        b: &Builder<K>,
+        arcs: &[CircleArc],
+        on: &[Vec<usize>],
+        isolated: &[(usize, usize)],
+    ) -> Vec<Vec<usize>> {
         let np = b.points.len();
         let mut uf = UnionFind::new(np);
         let mut present = vec![false; np];
+        let mut arcs_on: Vec<Vec<usize>> = vec![Vec::new(); b.circles.len()];
+        for (a, arc) in arcs.iter().enumerate() {
+            arcs_on[arc.circle].push(a);
+        }
         for (c, verts) in on.iter().enumerate() {
             let n = &b.circles[c];
             let m = verts.len();
@@ -672,17 +949,17 @@ impl<K: Kernel3> S2Arrangement<K> {
                 }
                 let (from, to) = (verts[k], verts[(k + 1) % m]);
                 let mid = arc_midpoint::<K>(n, &b.points[from], &b.points[to]);
-                let covered = arcs.iter().any(|arc| {
-                    arc.circle == c
-                        && match arc.ends {
-                            None => true,
-                            Some((s, e)) => on_arc::<K>(n, &b.points[s], &b.points[e], &mid),
-                        }
+                let covered = arcs_on[c].iter().any(|&a| match arcs[a].ends {
+                    None => true,
+                    Some((s, e)) => on_arc::<K>(n, &b.points[s], &b.points[e], &mid),
                 });
                 if covered {
                     uf.union(from, to);
                 }
             }
+        }
+        for &(_, v) in isolated {
+            present[v] = true;
         }
         let mut groups: HashMap<usize, Vec<usize>> = HashMap::new();
         for v in 0..np {
@@ -696,10 +973,10 @@ impl<K: Kernel3> S2Arrangement<K> {
         comps
     }
 
-    /// Regions containing every vertex, edge and face, updated incrementally along circles.
+    /// Sets containing every vertex, edge and face, updated incrementally along circles.
     fn compute_membership(&mut self, on_circle: &[Vec<usize>]) {
         let nr = self.regions.len();
-        let mut incident: Vec<Vec<u32>> = self
+        let incident: Vec<Vec<u32>> = self
             .vertices
             .iter()
             .map(|v| {
@@ -711,12 +988,21 @@ impl<K: Kernel3> S2Arrangement<K> {
             .collect();
         let mut done = vec![false; self.vertices.len()];
         let mut member = vec![false; nr];
+        let mut members: Vec<u32> = Vec::new();
         let direct = |regions: &[SphericalRegion<K::Dir>], d: &K::Dir| -> Vec<u32> {
-            (0..regions.len() as u32).filter(|&r| in_region::<K>(&regions[r as usize].normals, d)).collect()
+            (0..regions.len() as u32)
+                .filter(|&r| in_set::<K>(&regions[r as usize], d))
+                .collect()
         };
-        let mut edges_by_from: HashMap<(usize, usize), usize> = HashMap::new();
+        let collect = |member: &[bool], members: &mut Vec<u32>| -> Vec<u32> {
+            members.retain(|&r| member[r as usize]);
+            members.sort_unstable();
+            members.dedup();
+            members.clone()
+        };
+        let mut edge_from: HashMap<(usize, usize), usize> = HashMap::new();
         for (e, edge) in self.edges.iter().enumerate() {
-            edges_by_from.insert((edge.circle, edge.from), e);
+            edge_from.insert((edge.circle, edge.from), e);
         }
         for (c, verts) in on_circle.iter().enumerate() {
             let m = verts.len();
@@ -724,19 +1010,19 @@ impl<K: Kernel3> S2Arrangement<K> {
                 continue;
             }
             let n = self.circles[c].clone();
-            // walk covered runs: start after a vertex whose previous piece is uncovered
-            let covered = |k: usize| edges_by_from.contains_key(&(c, verts[k % m]));
-            let start = (0..m).find(|&k| covered(k) && !covered(k + m - 1)).unwrap_or(0);
-            let mut k = start;
+            let covered = |k: usize| edge_from.contains_key(&(c, verts[k % m]));
+            let start = (0..m)
+                .find(|&k| covered(k) && !covered(k + m - 1))
+                .unwrap_or(0);
             let mut have = false;
-            for _ in 0..m {
+            for step in 0..=m {
+                let k = start + step;
                 let v = verts[k % m];
                 if have {
-                    // at vertex v: drop the regions whose boundary passes through it
                     for &r in &incident[v] {
                         member[r as usize] = false;
                     }
-                    let inside: Vec<u32> = (0..nr as u32).filter(|&r| member[r as usize]).collect();
+                    let inside = collect(&member, &mut members);
                     if done[v] {
                         if self.vertices[v].inside != inside {
                             self.consistent = false;
@@ -746,41 +1032,35 @@ impl<K: Kernel3> S2Arrangement<K> {
                         done[v] = true;
                     }
                 }
-                match edges_by_from.get(&(c, v)) {
+                if step == m {
+                    break;
+                }
+                match edge_from.get(&(c, v)) {
                     Some(&e) => {
                         let to = self.edges[e].to;
-                        let mid = arc_midpoint::<K>(&n, &self.vertices[v].dir, &self.vertices[to].dir);
+                        let mid =
+                            arc_midpoint::<K>(&n, &self.vertices[v].dir, &self.vertices[to].dir);
                         if !have {
-                            member.iter_mut().for_each(|x| *x = false);
-                            for r in direct(&self.regions, &mid) {
+                            for &r in &members {
+                                member[r as usize] = false;
+                            }
+                            members = direct(&self.regions, &mid);
+                            for &r in &members {
                                 member[r as usize] = true;
                             }
                             have = true;
                         } else {
                             for &r in &incident[v] {
-                                member[r as usize] = in_region::<K>(&self.regions[r as usize].normals, &mid);
+                                let now = in_set::<K>(&self.regions[r as usize], &mid);
+                                member[r as usize] = now;
+                                if now {
+                                    members.push(r);
+                                }
                             }
                         }
-                        self.edges[e].inside = (0..nr as u32).filter(|&r| member[r as usize]).collect();
+                        self.edges[e].inside = collect(&member, &mut members);
                     }
                     None => have = false,
-                }
-                k += 1;
-            }
-            // the vertex closing a fully covered circle
-            if have && covered(start) {
-                let v = verts[start % m];
-                for &r in &incident[v] {
-                    member[r as usize] = false;
-                }
-                let inside: Vec<u32> = (0..nr as u32).filter(|&r| member[r as usize]).collect();
-                if done[v] {
-                    if self.vertices[v].inside != inside {
-                        self.consistent = false;
-                    }
-                } else {
-                    self.vertices[v].inside = inside;
-                    done[v] = true;
                 }
             }
         }
@@ -789,15 +1069,21 @@ impl<K: Kernel3> S2Arrangement<K> {
                 self.vertices[v].inside = direct(&self.regions, &self.vertices[v].dir);
             }
         }
-        incident.clear();
-        // faces: an edge's regions plus the regions it bounds on the face's side
+        // faces: an edge's sets plus the sets it bounds on the face's side
         let nh = 2 * self.edges.len();
+        let mut any_half = vec![usize::MAX; self.true_faces.len()];
+        for h in 0..nh {
+            let tf = self.true_face_of[self.face_of[h]];
+            if any_half[tf] == usize::MAX {
+                any_half[tf] = h;
+            }
+        }
         for f in 0..self.true_faces.len() {
             let h = self.true_faces[f].boundary;
             let inside = if h == usize::MAX {
                 // a face without real boundary: no arcs at all, or only virtual ones
-                if let Some(e) = (0..nh).find(|&x| self.true_face_of[self.face_of[x]] == f) {
-                    self.edges[e / 2].inside.clone()
+                if any_half[f] != usize::MAX {
+                    self.edges[any_half[f] / 2].inside.clone()
                 } else {
                     direct(&self.regions, &K::from_ints3([0, 0, 1]))
                 }
@@ -820,7 +1106,11 @@ impl<K: Kernel3> S2Arrangement<K> {
 
     /// Numbers of true vertices, true edges and true faces.
     pub fn cell_counts(&self) -> (usize, usize, usize) {
-        (self.vertices.iter().filter(|v| v.real).count(), self.true_edges.len(), self.true_faces.len())
+        (
+            self.vertices.iter().filter(|v| v.real).count(),
+            self.true_edges.len(),
+            self.true_faces.len(),
+        )
     }
 
     /// Regions containing a true edge's relative interior.
@@ -831,7 +1121,11 @@ impl<K: Kernel3> S2Arrangement<K> {
     /// The endpoints and normal of a true edge (`None` ends for a whole circle).
     pub fn edge_geometry(&self, e: &TrueEdge) -> (Option<(K::Dir, K::Dir)>, K::Dir) {
         let n = self.circles[e.circle].clone();
-        (e.ends.map(|(a, b)| (self.vertices[a].dir.clone(), self.vertices[b].dir.clone())), n)
+        (
+            e.ends
+                .map(|(a, b)| (self.vertices[a].dir.clone(), self.vertices[b].dir.clone())),
+            n,
+        )
     }
 
     /// A direction strictly inside a true face: from the midpoint of a boundary edge, towards
@@ -856,10 +1150,15 @@ impl<K: Kernel3> S2Arrangement<K> {
             for p in [x.clone(), K::neg3(&x)] {
                 let on = match arc.ends {
                     None => true,
-                    Some((s, t)) => on_arc::<K>(nc, &self.vertices[s].dir, &self.vertices[t].dir, &p),
+                    Some((s, t)) => {
+                        on_arc::<K>(nc, &self.vertices[s].dir, &self.vertices[t].dir, &p)
+                    }
                 };
                 // strictly between m and the current closest point, on the way towards `side`
-                if on && K::det3(&g, &m, &p) == Sign::Positive && K::det3(&g, &p, &closest) == Sign::Positive {
+                if on
+                    && K::det3(&g, &m, &p) == Sign::Positive
+                    && K::det3(&g, &p, &closest) == Sign::Positive
+                {
                     closest = p;
                 }
             }
@@ -880,17 +1179,22 @@ mod tests {
     #[test]
     fn octant_and_lune() {
         // the open positive octant: 3 arcs, 3 vertices, 3 edges, 2 faces
-        let oct = SphericalRegion { label: 0, normals: vec![d(1, 0, 0), d(0, 1, 0), d(0, 0, 1)] };
+        let oct = SphericalRegion::convex(0, vec![d(1, 0, 0), d(0, 1, 0), d(0, 0, 1)]);
         let arr = S2Arrangement::<Exact>::new(vec![oct.clone()]);
         assert!(arr.consistent);
         assert_eq!(arr.cell_counts(), (3, 3, 2));
-        let inside: Vec<usize> = (0..arr.true_faces.len()).filter(|&f| arr.true_faces[f].inside == vec![0]).collect();
+        let inside: Vec<usize> = (0..arr.true_faces.len())
+            .filter(|&f| arr.true_faces[f].inside == vec![0])
+            .collect();
         assert_eq!(inside.len(), 1);
         let p = arr.face_interior(inside[0]);
-        assert!(in_region::<Exact>(&oct.normals, &p));
+        assert!(in_set::<Exact>(&oct, &p));
         // a lune and a far small region: two components joined by a virtual connector
-        let lune = SphericalRegion { label: 1, normals: vec![d(0, 0, 1), d(1, 0, 0)] };
-        let small = SphericalRegion { label: 2, normals: vec![d(-10, 1, 0), d(-10, -1, 0), d(-10, 0, 1), d(-10, 0, -1)] };
+        let lune = SphericalRegion::convex(1, vec![d(0, 0, 1), d(1, 0, 0)]);
+        let small = SphericalRegion::convex(
+            2,
+            vec![d(-10, 1, 0), d(-10, -1, 0), d(-10, 0, 1), d(-10, 0, -1)],
+        );
         let arr = S2Arrangement::<Exact>::new(vec![lune, small.clone()]);
         assert!(arr.consistent);
         let (v, e, f) = arr.cell_counts();
@@ -898,11 +1202,15 @@ mod tests {
         assert_eq!((v, e, f), (6, 6, 3));
         for (fi, face) in arr.true_faces.iter().enumerate() {
             let p = arr.face_interior(fi);
-            let direct: Vec<u32> = (0..arr.regions.len() as u32).filter(|&r| in_region::<Exact>(&arr.regions[r as usize].normals, &p)).collect();
+            let direct: Vec<u32> = (0..arr.regions.len() as u32)
+                .filter(|&r| in_set::<Exact>(&arr.regions[r as usize], &p))
+                .collect();
             assert_eq!(direct, face.inside, "face {fi}");
         }
         for v in arr.vertices.iter().filter(|v| v.real) {
-            let direct: Vec<u32> = (0..arr.regions.len() as u32).filter(|&r| in_region::<Exact>(&arr.regions[r as usize].normals, &v.dir)).collect();
+            let direct: Vec<u32> = (0..arr.regions.len() as u32)
+                .filter(|&r| in_set::<Exact>(&arr.regions[r as usize], &v.dir))
+                .collect();
             assert_eq!(direct, v.inside);
         }
     }

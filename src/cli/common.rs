@@ -127,3 +127,147 @@ impl Progress {
         }
     }
 }
+
+/// An assembly of either dimension.
+pub enum Model {
+    /// A planar assembly (JSON with `"polygon"`/`"polygons"` parts).
+    Planar(Assembly2),
+    /// A polyhedral assembly (OBJ, or JSON with `"pieces"` parts).
+    Polyhedral(crate::geom3::Assembly3),
+}
+
+impl Model {
+    /// Part names.
+    pub fn names(&self) -> Vec<String> {
+        match self {
+            Model::Planar(a) => a.names(),
+            Model::Polyhedral(a) => a.names(),
+        }
+    }
+    /// Whether the exact kernel runs on machine integers.
+    pub fn fits_i64(&self) -> bool {
+        match self {
+            Model::Planar(a) => a.fits_exact_i64(),
+            Model::Polyhedral(a) => a.fits_exact_i64(),
+        }
+    }
+}
+
+/// Reads and validates an assembly file of either dimension: `.obj` files are polyhedral,
+/// JSON files are polyhedral when their parts have `"pieces"`, planar otherwise.
+pub fn load_model(path: &Path) -> Result<Model, Error> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    let is_obj = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("obj"));
+    if is_obj {
+        return crate::io::read_obj(&text)
+            .map(Model::Polyhedral)
+            .map_err(|e| Error::file(path, e));
+    }
+    let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
+    if crate::io::is_assembly3_json(&doc) {
+        crate::io::assembly3_from_json(&doc)
+            .map(Model::Polyhedral)
+            .map_err(|e| Error::file(path, e))
+    } else {
+        assembly2_from_json(&doc)
+            .map(Model::Planar)
+            .map_err(|e| Error::file(path, e))
+    }
+}
+
+/// What the subcommands need to print an NDBG's answers, in either dimension.
+pub trait Describe: crate::blocking::Ndbg {
+    /// Free cells as JSON entries.
+    fn free_entries(&self, free: &Self::FreeSet) -> Vec<Value>;
+    /// Free cells as text lines.
+    fn free_lines(&self, free: &Self::FreeSet) -> Vec<String>;
+    /// A motion as JSON.
+    fn motion_json(&self, m: &Self::Motion) -> Value;
+    /// A motion as text.
+    fn motion_text(&self, m: &Self::Motion) -> String;
+    /// Extra JSON fields describing the arrangement.
+    fn stats(&self) -> serde_json::Map<String, Value>;
+}
+
+impl<K: crate::exact::Kernel> Describe for crate::plan::TranslationNdbg2<K> {
+    fn free_entries(&self, free: &Self::FreeSet) -> Vec<Value> {
+        self.describe(free).iter().map(free_json).collect()
+    }
+    fn free_lines(&self, free: &Self::FreeSet) -> Vec<String> {
+        self.describe(free).iter().map(free_text).collect()
+    }
+    fn motion_json(&self, m: &[BigInt; 2]) -> Value {
+        vec_json(m)
+    }
+    fn motion_text(&self, m: &[BigInt; 2]) -> String {
+        vec_text(m)
+    }
+    fn stats(&self) -> serde_json::Map<String, Value> {
+        let mut o = serde_json::Map::new();
+        o.insert("dimension".into(), json!(2));
+        o.insert("critical_directions".into(), json!(self.directions().len()));
+        o.insert("piece_pairs".into(), json!(self.piece_pairs));
+        o
+    }
+}
+
+/// A free cell of S² as JSON.
+pub fn free3_json(c: &crate::plan::FreeCell3) -> Value {
+    use crate::plan::FreeCell3;
+    match c {
+        FreeCell3::At(v) => json!({"kind": "vertex", "at": vec_json(v)}),
+        FreeCell3::Arc { from, to, normal } => {
+            json!({"kind": "arc", "from": vec_json(from), "to": vec_json(to), "normal": vec_json(normal)})
+        }
+        FreeCell3::Circle { normal } => json!({"kind": "circle", "normal": vec_json(normal)}),
+        FreeCell3::Face { interior } => json!({"kind": "face", "interior": vec_json(interior)}),
+    }
+}
+
+/// A free cell of S² as text.
+pub fn free3_text(c: &crate::plan::FreeCell3) -> String {
+    use crate::plan::FreeCell3;
+    match c {
+        FreeCell3::At(v) => format!("exactly {}", vec_text(v)),
+        FreeCell3::Arc { from, to, normal } => {
+            format!(
+                "arc {} → {} of the great circle ⟂ {} (counter-clockwise about it)",
+                vec_text(from),
+                vec_text(to),
+                vec_text(normal)
+            )
+        }
+        FreeCell3::Circle { normal } => format!("the whole great circle ⟂ {}", vec_text(normal)),
+        FreeCell3::Face { interior } => format!(
+            "a face (region) of directions around {}",
+            vec_text(interior)
+        ),
+    }
+}
+
+impl<K: crate::exact::Kernel3> Describe for crate::plan::TranslationNdbg3<K> {
+    fn free_entries(&self, free: &Self::FreeSet) -> Vec<Value> {
+        self.describe(free).iter().map(free3_json).collect()
+    }
+    fn free_lines(&self, free: &Self::FreeSet) -> Vec<String> {
+        self.describe(free).iter().map(free3_text).collect()
+    }
+    fn motion_json(&self, m: &[BigInt; 3]) -> Value {
+        vec_json(m)
+    }
+    fn motion_text(&self, m: &[BigInt; 3]) -> String {
+        vec_text(m)
+    }
+    fn stats(&self) -> serde_json::Map<String, Value> {
+        let (v, e, f) = self.arrangement.cell_counts();
+        let mut o = serde_json::Map::new();
+        o.insert("dimension".into(), json!(3));
+        o.insert("arrangement".into(), json!({"vertices": v, "edges": e, "faces": f, "circles": self.arrangement.circles.len()}));
+        o.insert("piece_pairs".into(), json!(self.piece_pairs));
+        o
+    }
+}

@@ -1,20 +1,18 @@
-//! `apart partition FILE [--all] [--kernel K] [--json]`: one split, or all splits, of an assembly.
+//! `apart partition FILE [--all] [--kernel K] [--json]`: one split, or all splits, of an assembly
+//! (planar or polyhedral) by a single translation.
 
-use super::common::{
-    Progress, free_json, free_text, kernel_label, load_assembly2, names_of, names_text,
-};
+use super::common::{Describe, Model, Progress, kernel_label, load_model, names_of, names_text};
 use super::{Error, KernelChoice, Outcome};
-use crate::blocking::{Ndbg, PartSet};
-use crate::exact::Kernel;
-use crate::geom2::Assembly2;
-use crate::plan::{TranslationNdbg2, partition_all, partition_one};
+use crate::blocking::PartSet;
+use crate::exact::{Kernel, Kernel3};
+use crate::plan::{TranslationNdbg2, TranslationNdbg3, partition_all, partition_one};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
 /// Arguments of `apart partition`.
 #[derive(clap::Args, Debug)]
 pub struct PartitionArgs {
-    /// The assembly (planar JSON).
+    /// The assembly: planar JSON, polyhedral JSON or OBJ.
     pub file: PathBuf,
     /// List every split (each once, with all the directions it moves in), not just one.
     #[arg(long)]
@@ -39,27 +37,22 @@ struct Answer {
     yes: bool,
 }
 
-fn solve<K: Kernel>(asm: &Assembly2, args: &PartitionArgs) -> Result<Answer, Error> {
-    let progress = Progress::new(args.quiet, "blocked arcs");
-    let ndbg = TranslationNdbg2::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
-        .map_err(|e| Error::file(&args.file, e))?;
-    progress.finish();
-    let names = asm.names();
-    let all = PartSet::full(asm.parts.len());
+fn answer<N: Describe>(
+    ndbg: &N,
+    names: &[String],
+    args: &PartitionArgs,
+    label: &str,
+    kernel: (&str, bool),
+) -> Answer {
+    let all = PartSet::full(names.len());
     let (splits, truncated, visited) = if args.all {
-        let r = partition_all(&ndbg, &all, args.cap);
+        let r = partition_all(ndbg, &all, args.cap);
         (r.splits, r.truncated, Some(r.cells_visited))
     } else {
-        (
-            partition_one(&ndbg, &all).into_iter().collect(),
-            false,
-            None,
-        )
+        (partition_one(ndbg, &all).into_iter().collect(), false, None)
     };
-    let mut js = Vec::new();
-    let mut text = String::new();
-    let label = kernel_label(args.kernel, asm.fits_exact_i64());
     let cells = ndbg.cell_count();
+    let mut text = String::new();
     if splits.is_empty() {
         text.push_str(&format!(
             "not partitionable by a single translation ({cells} cells, {label} kernel)\n"
@@ -72,48 +65,85 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &PartitionArgs) -> Result<Answer, Err
             if truncated { " (truncated)" } else { "" }
         ));
     }
+    let mut js = Vec::new();
     for (k, s) in splits.iter().enumerate() {
         let free = ndbg.free_set(&s.moving, &s.rest);
-        let dirs = ndbg.describe(&free);
-        let moving = names_of(&names, &s.moving);
         text.push_str(&format!(
             "split {}: {{{}}} moves away from {{{}}}\n",
             k + 1,
-            names_text(&names, &s.moving),
-            names_text(&names, &s.rest)
+            names_text(names, &s.moving),
+            names_text(names, &s.rest)
         ));
-        for d in &dirs {
-            text.push_str(&format!("    {}\n", free_text(d)));
+        for line in ndbg.free_lines(&free) {
+            text.push_str(&format!("    {line}\n"));
         }
-        js.push(json!({
-            "moving": moving,
-            "directions": dirs.iter().map(free_json).collect::<Vec<_>>(),
-        }));
+        js.push(
+            json!({"moving": names_of(names, &s.moving), "directions": ndbg.free_entries(&free)}),
+        );
     }
     let mut out = json!({
         "partitionable": !splits.is_empty(),
         "splits": js,
         "cells": cells,
-        "kernel": K::NAME,
-        "exact": K::EXACT,
-        "critical_directions": ndbg.directions().len(),
-        "piece_pairs": ndbg.piece_pairs,
+        "kernel": kernel.0,
+        "exact": kernel.1,
     });
+    for (k, v) in ndbg.stats() {
+        out[k] = v;
+    }
     if args.all {
         out["truncated"] = json!(truncated);
         out["cells_visited"] = json!(visited);
     }
-    Ok(Answer {
+    Answer {
         json: out,
         text,
         yes: !splits.is_empty(),
-    })
+    }
+}
+
+fn solve2<K: Kernel>(asm: &crate::geom2::Assembly2, args: &PartitionArgs) -> Result<Answer, Error> {
+    let progress = Progress::new(args.quiet, "blocked arcs");
+    let ndbg = TranslationNdbg2::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
+        .map_err(|e| Error::file(&args.file, e))?;
+    progress.finish();
+    let label = kernel_label(args.kernel, asm.fits_exact_i64());
+    Ok(answer(
+        &ndbg,
+        &asm.names(),
+        args,
+        label,
+        (K::NAME, K::EXACT),
+    ))
+}
+
+fn solve3<K: Kernel3>(
+    asm: &crate::geom3::Assembly3,
+    args: &PartitionArgs,
+) -> Result<Answer, Error> {
+    let progress = Progress::new(args.quiet, "blocked regions");
+    let ndbg = TranslationNdbg3::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
+        .map_err(|e| Error::file(&args.file, e))?;
+    progress.finish();
+    let label = kernel_label(args.kernel, asm.fits_exact_i64());
+    Ok(answer(
+        &ndbg,
+        &asm.names(),
+        args,
+        label,
+        (K::NAME, K::EXACT),
+    ))
 }
 
 /// Runs `apart partition`.
 pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
-    let asm = load_assembly2(&args.file)?;
-    let answer = crate::with_kernel!(args.kernel, asm.fits_exact_i64(), solve, &asm, args)?;
+    let model = load_model(&args.file)?;
+    let answer = match &model {
+        Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
+        Model::Polyhedral(a) => {
+            crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve3, a, args)?
+        }
+    };
     if args.json {
         super::print_out(&(serde_json::to_string_pretty(&answer.json).expect("json") + "\n"))?;
     } else {

@@ -1,14 +1,13 @@
 //! `apart sequence FILE [--count] [--kernel K] [--json] [--dot]`: a full disassembly, and the
 //! number of assembly trees.
 
-use super::common::{
-    Progress, kernel_label, load_assembly2, names_of, names_text, vec_json, vec_text,
-};
+use super::common::{Describe, Model, Progress, kernel_label, load_model, names_of, names_text};
 use super::{Error, KernelChoice, Outcome};
-use crate::blocking::{Ndbg, PartSet};
-use crate::exact::Kernel;
-use crate::geom2::Assembly2;
-use crate::plan::{AndOrLimits, TranslationNdbg2, and_or_graph, disassemble, dot_escape};
+use crate::blocking::PartSet;
+use crate::exact::{Kernel, Kernel3};
+use crate::plan::{
+    AndOrLimits, TranslationNdbg2, TranslationNdbg3, and_or_graph, disassemble, dot_escape,
+};
 use serde_json::{Value, json};
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -16,7 +15,7 @@ use std::path::PathBuf;
 /// Arguments of `apart sequence`.
 #[derive(clap::Args, Debug)]
 pub struct SequenceArgs {
-    /// The assembly (planar JSON).
+    /// The assembly: planar JSON, polyhedral JSON or OBJ.
     pub file: PathBuf,
     /// Also build the AND/OR graph of all disassemblies and count the assembly trees exactly.
     #[arg(long)]
@@ -41,48 +40,72 @@ pub struct SequenceArgs {
     pub quiet: bool,
 }
 
-fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, bool), Error> {
+fn solve2<K: Kernel>(
+    asm: &crate::geom2::Assembly2,
+    args: &SequenceArgs,
+) -> Result<(String, bool), Error> {
     let progress = Progress::new(args.quiet, "blocked arcs");
     let ndbg = TranslationNdbg2::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
         .map_err(|e| Error::file(&args.file, e))?;
     progress.finish();
-    let names = asm.names();
-    let root = PartSet::full(asm.parts.len());
-    let result = disassemble(&ndbg, &root);
+    let label = kernel_label(args.kernel, asm.fits_exact_i64());
+    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
+}
+
+fn solve3<K: Kernel3>(
+    asm: &crate::geom3::Assembly3,
+    args: &SequenceArgs,
+) -> Result<(String, bool), Error> {
+    let progress = Progress::new(args.quiet, "blocked regions");
+    let ndbg = TranslationNdbg3::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
+        .map_err(|e| Error::file(&args.file, e))?;
+    progress.finish();
+    let label = kernel_label(args.kernel, asm.fits_exact_i64());
+    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
+}
+
+fn answer<N: Describe>(
+    ndbg: &N,
+    names: &[String],
+    args: &SequenceArgs,
+    label: &str,
+    kernel: (&str, bool),
+) -> Result<(String, bool), Error> {
+    let root = PartSet::full(names.len());
+    let result = disassemble(ndbg, &root);
     let (steps, stuck) = match &result {
         Ok(s) => (s.as_slice(), None),
         Err(_) => (&[][..], result.as_ref().err()),
     };
-    let step_motion = |s: &crate::plan::CellSplit<crate::plan::S1Cell>| {
+    let step_motion = |s: &crate::plan::CellSplit<N::Cell>| {
         let free = ndbg.free_set(&s.moving, &s.rest);
         ndbg.pick_motion(&free)
             .unwrap_or_else(|| ndbg.cell_motion(s.cell, s.reversed))
     };
     let mut js_steps = Vec::new();
     let mut text = String::new();
-    let label = kernel_label(args.kernel, asm.fits_exact_i64());
     for (k, st) in steps.iter().enumerate() {
         let d = step_motion(&st.split);
-        let moving = names_of(&names, &st.split.moving);
-        let rest = names_of(&names, &st.split.rest);
+        let moving = names_of(names, &st.split.moving);
+        let rest = names_of(names, &st.split.rest);
         let _ = writeln!(
             text,
             "{:>4}. {{{}}} leaves {{{}}} along {}",
             k + 1,
-            names_text(&names, &st.split.moving),
-            names_text(&names, &st.split.rest),
-            vec_text(&d)
+            names_text(names, &st.split.moving),
+            names_text(names, &st.split.rest),
+            ndbg.motion_text(&d)
         );
-        js_steps.push(json!({"moving": moving, "rest": rest, "direction": vec_json(&d)}));
+        js_steps.push(json!({"moving": moving, "rest": rest, "direction": ndbg.motion_json(&d)}));
     }
-    let mut out = json!({"sequence": stuck.is_none(), "steps": js_steps, "kernel": K::NAME, "exact": K::EXACT});
+    let mut out = json!({"sequence": stuck.is_none(), "steps": js_steps, "kernel": kernel.0, "exact": kernel.1});
     if let Some(s) = stuck {
         let _ = writeln!(
             text,
             "no disassembly by single translations: {{{}}} cannot be split ({label} kernel)",
-            names_text(&names, &s.subassembly)
+            names_text(names, &s.subassembly)
         );
-        out["stuck"] = json!(names_of(&names, &s.subassembly));
+        out["stuck"] = json!(names_of(names, &s.subassembly));
     } else {
         let _ = writeln!(
             text,
@@ -97,7 +120,7 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
             max_nodes: args.max_nodes,
             max_splits_per_node: args.max_splits,
         };
-        let g = and_or_graph(&ndbg, &root, limits, &mut |d, t| progress.update(d, t))
+        let g = and_or_graph(ndbg, &root, limits, &mut |d, t| progress.update(d, t))
             .map_err(|e| Error::file(&args.file, e))?;
         progress.finish();
         let trees = g.count_trees();
@@ -111,7 +134,7 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
         out["and_or_graph"] = json!({"nodes": g.nodes.len(), "hyperarcs": g.hyperarcs.len()});
         if args.dot {
             dot = Some(g.to_dot(&|i| names[i].clone(), &|s| {
-                vec_text(&ndbg.cell_motion(s.cell, s.reversed))
+                ndbg.motion_text(&ndbg.cell_motion(s.cell, s.reversed))
             }));
         }
     }
@@ -125,7 +148,7 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
                 let _ = writeln!(
                     s,
                     "  n{n} [label=\"{}\"];",
-                    dot_escape(&names_of(&names, set).join(" "))
+                    dot_escape(&names_of(names, set).join(" "))
                 );
                 n
             })
@@ -140,7 +163,7 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
             let _ = writeln!(
                 s,
                 "  n{p} -> n{a} [label=\"{}\"];\n  n{p} -> n{b} [style=dashed];",
-                dot_escape(&vec_text(&d))
+                dot_escape(&ndbg.motion_text(&d))
             );
         }
         s.push_str("}\n");
@@ -158,8 +181,13 @@ fn solve<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, boo
 
 /// Runs `apart sequence`.
 pub fn run(args: &SequenceArgs) -> Result<Outcome, Error> {
-    let asm = load_assembly2(&args.file)?;
-    let (printed, yes) = crate::with_kernel!(args.kernel, asm.fits_exact_i64(), solve, &asm, args)?;
+    let model = load_model(&args.file)?;
+    let (printed, yes) = match &model {
+        Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
+        Model::Polyhedral(a) => {
+            crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve3, a, args)?
+        }
+    };
     super::print_out(&printed)?;
     Ok(Outcome::from_bool(yes))
 }

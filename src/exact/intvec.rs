@@ -29,8 +29,33 @@ pub enum IntVec3 {
 
 const SMALL: i128 = 1 << 62;
 
+/// Binary (Stein) gcd on `u64`: no division.
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
 fn gcd_i128(a: i128, b: i128) -> i128 {
     let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    if a <= u64::MAX as u128 && b <= u64::MAX as u128 {
+        return gcd_u64(a as u64, b as u64) as i128;
+    }
     while b != 0 {
         let t = a % b;
         a = b;
@@ -43,7 +68,12 @@ impl IntVec3 {
     /// The primitive vector with the direction of `v` (zero stays zero).
     pub fn from_i128(v: [i128; 3]) -> IntVec3 {
         let g = gcd_i128(gcd_i128(v[0], v[1]), v[2]);
-        let v = if g > 1 { [v[0] / g, v[1] / g, v[2] / g] } else { v };
+        debug_assert!(g >= 0);
+        let v = if g > 1 {
+            [v[0] / g, v[1] / g, v[2] / g]
+        } else {
+            v
+        };
         if v.iter().all(|c| c.abs() < SMALL) {
             IntVec3::Small([v[0] as i64, v[1] as i64, v[2] as i64])
         } else {
@@ -54,9 +84,15 @@ impl IntVec3 {
     /// The primitive vector with the direction of `v`.
     pub fn from_big(v: [BigInt; 3]) -> IntVec3 {
         let g = v[0].gcd(&v[1]).gcd(&v[2]);
-        let v = if g > BigInt::from(1) { [&v[0] / &g, &v[1] / &g, &v[2] / &g] } else { v };
+        let v = if g > BigInt::from(1) {
+            [&v[0] / &g, &v[1] / &g, &v[2] / &g]
+        } else {
+            v
+        };
         match (v[0].to_i64(), v[1].to_i64(), v[2].to_i64()) {
-            (Some(a), Some(b), Some(c)) if [a, b, c].iter().all(|x| (x.unsigned_abs() as i128) < SMALL) => {
+            (Some(a), Some(b), Some(c))
+                if [a, b, c].iter().all(|x| (x.unsigned_abs() as i128) < SMALL) =>
+            {
                 IntVec3::Small([a, b, c])
             }
             _ => IntVec3::Big(Box::new(v)),
@@ -90,9 +126,11 @@ impl IntVec3 {
     /// Sign of `self · other`.
     pub fn dot_sign(&self, other: &IntVec3) -> Sign {
         match (self, other) {
-            (IntVec3::Small(a), IntVec3::Small(b)) => {
-                Sign::of_i128(a[0] as i128 * b[0] as i128 + a[1] as i128 * b[1] as i128 + a[2] as i128 * b[2] as i128)
-            }
+            (IntVec3::Small(a), IntVec3::Small(b)) => Sign::of_i128(
+                a[0] as i128 * b[0] as i128
+                    + a[1] as i128 * b[1] as i128
+                    + a[2] as i128 * b[2] as i128,
+            ),
             _ => {
                 let (a, b) = (self.to_big(), other.to_big());
                 Sign::of(&(&a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]))
@@ -123,9 +161,11 @@ impl IntVec3 {
     /// a direction strictly between them when they are not opposite.
     pub fn add(&self, other: &IntVec3) -> IntVec3 {
         match (self, other) {
-            (IntVec3::Small(a), IntVec3::Small(b)) => {
-                IntVec3::from_i128([a[0] as i128 + b[0] as i128, a[1] as i128 + b[1] as i128, a[2] as i128 + b[2] as i128])
-            }
+            (IntVec3::Small(a), IntVec3::Small(b)) => IntVec3::from_i128([
+                a[0] as i128 + b[0] as i128,
+                a[1] as i128 + b[1] as i128,
+                a[2] as i128 + b[2] as i128,
+            ]),
             _ => {
                 let (a, b) = (self.to_big(), other.to_big());
                 IntVec3::from_big([&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2]])
@@ -137,16 +177,25 @@ impl IntVec3 {
     pub fn det_sign(a: &IntVec3, b: &IntVec3, c: &IntVec3) -> Sign {
         if let (IntVec3::Small(a), IntVec3::Small(b), IntVec3::Small(c)) = (a, b, c) {
             const B40: i64 = 1 << 40;
-            if a.iter().chain(b.iter()).chain(c.iter()).all(|x| x.abs() < B40) {
+            if a.iter()
+                .chain(b.iter())
+                .chain(c.iter())
+                .all(|x| x.abs() < B40)
+            {
                 let m = |x: i64| x as i128;
-                let d = m(a[0]) * (m(b[1]) * m(c[2]) - m(b[2]) * m(c[1])) - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
+                let d = m(a[0]) * (m(b[1]) * m(c[2]) - m(b[2]) * m(c[1]))
+                    - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
                     + m(a[2]) * (m(b[0]) * m(c[1]) - m(b[1]) * m(c[0]));
                 return Sign::of_i128(d);
             }
             // f64 filter: inputs below 2^62 convert with relative error ≤ 2^-53 each; the
             // bound below (Shewchuk's orient3d bound, widened for input rounding) is safe.
             let f = |x: i64| x as f64;
-            let (a, b, c) = ([f(a[0]), f(a[1]), f(a[2])], [f(b[0]), f(b[1]), f(b[2])], [f(c[0]), f(c[1]), f(c[2])]);
+            let (a, b, c) = (
+                [f(a[0]), f(a[1]), f(a[2])],
+                [f(b[0]), f(b[1]), f(b[2])],
+                [f(c[0]), f(c[1]), f(c[2])],
+            );
             let m0 = b[1] * c[2] - b[2] * c[1];
             let m1 = b[0] * c[2] - b[2] * c[0];
             let m2 = b[0] * c[1] - b[1] * c[0];
@@ -171,7 +220,11 @@ impl IntVec3 {
     /// Bits of the largest component.
     pub fn bits(&self) -> u64 {
         match self {
-            IntVec3::Small(v) => v.iter().map(|c| 64 - c.unsigned_abs().leading_zeros() as u64).max().unwrap_or(0),
+            IntVec3::Small(v) => v
+                .iter()
+                .map(|c| 64 - c.unsigned_abs().leading_zeros() as u64)
+                .max()
+                .unwrap_or(0),
             IntVec3::Big(b) => b.iter().map(|c| c.abs().bits()).max().unwrap_or(0),
         }
     }
@@ -180,6 +233,26 @@ impl IntVec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn binary_gcd() {
+        for (a, b) in [
+            (0u64, 5u64),
+            (12, 18),
+            (1 << 40, 3 << 20),
+            (u64::MAX, 3),
+            (17, 17),
+        ] {
+            let mut x = a as u128;
+            let mut y = b as u128;
+            while y != 0 {
+                let t = x % y;
+                x = y;
+                y = t;
+            }
+            assert_eq!(gcd_u64(a, b) as u128, x);
+        }
+    }
 
     #[test]
     fn primitive_and_widening() {

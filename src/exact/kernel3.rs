@@ -14,9 +14,9 @@
 //! positive when `d` lies on the side `(b − a) × (c − a)` points to; `det3(a, b, c)` is
 //! the sign of `a · (b × c)`.
 
+use super::Sign;
 use super::intvec::IntVec3;
 use super::kernel::{Exact, ExactBig, Kernel, NAIVE_EPS, NaiveF64, RobustF64};
-use super::Sign;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{FromPrimitive, Zero};
@@ -32,7 +32,12 @@ pub trait Kernel3: Kernel {
     type DirKey: Clone + Debug + PartialEq + Eq + Hash + Ord + Send + Sync;
 
     /// Orientation of four points (see the module docs).
-    fn orient3d(a: &[Self::Coord; 3], b: &[Self::Coord; 3], c: &[Self::Coord; 3], d: &[Self::Coord; 3]) -> Sign;
+    fn orient3d(
+        a: &[Self::Coord; 3],
+        b: &[Self::Coord; 3],
+        c: &[Self::Coord; 3],
+        d: &[Self::Coord; 3],
+    ) -> Sign;
     /// The vector `b − a` of two points as a direction.
     fn dir_between(a: &[Self::Coord; 3], b: &[Self::Coord; 3]) -> Self::Dir;
     /// `a × b`.
@@ -75,9 +80,14 @@ impl Kernel3 for Exact {
         let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
         let w = [d[0] - a[0], d[1] - a[1], d[2] - a[2]];
         const B40: i64 = 1 << 40;
-        if u.iter().chain(v.iter()).chain(w.iter()).all(|x| x.abs() < B40) {
+        if u.iter()
+            .chain(v.iter())
+            .chain(w.iter())
+            .all(|x| x.abs() < B40)
+        {
             let m = |x: i64| x as i128;
-            let det = m(u[0]) * (m(v[1]) * m(w[2]) - m(v[2]) * m(w[1])) - m(u[1]) * (m(v[0]) * m(w[2]) - m(v[2]) * m(w[0]))
+            let det = m(u[0]) * (m(v[1]) * m(w[2]) - m(v[2]) * m(w[1]))
+                - m(u[1]) * (m(v[0]) * m(w[2]) - m(v[2]) * m(w[0]))
                 + m(u[2]) * (m(v[0]) * m(w[1]) - m(v[1]) * m(w[0]));
             return Sign::of_i128(det);
         }
@@ -85,7 +95,11 @@ impl Kernel3 for Exact {
         det_big(&big(u), &big(v), &big(w))
     }
     fn dir_between(a: &[i64; 3], b: &[i64; 3]) -> IntVec3 {
-        IntVec3::from_i128([(b[0] - a[0]) as i128, (b[1] - a[1]) as i128, (b[2] - a[2]) as i128])
+        IntVec3::from_i128([
+            (b[0] - a[0]) as i128,
+            (b[1] - a[1]) as i128,
+            (b[2] - a[2]) as i128,
+        ])
     }
     fn cross3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
         a.cross(b)
@@ -205,13 +219,20 @@ fn expansion_sign(terms: &[f64]) -> Sign {
 }
 
 fn f64_primitive(a: &[f64; 3]) -> [BigInt; 3] {
-    let r: Vec<BigRational> = a.iter().map(|&x| BigRational::from_f64(x).unwrap_or_else(BigRational::zero)).collect();
+    let r: Vec<BigRational> = a
+        .iter()
+        .map(|&x| BigRational::from_f64(x).unwrap_or_else(BigRational::zero))
+        .collect();
     let v = IntVec3::from_big(super::kernel::common_integers3(&r));
     v.to_big()
 }
 
 fn f64_cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 impl Kernel3 for RobustF64 {
@@ -219,7 +240,11 @@ impl Kernel3 for RobustF64 {
     type DirKey = [BigInt; 3];
 
     fn orient3d(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], d: &[f64; 3]) -> Sign {
-        let p = |v: &[f64; 3]| robust::Coord3D { x: v[0], y: v[1], z: v[2] };
+        let p = |v: &[f64; 3]| robust::Coord3D {
+            x: v[0],
+            y: v[1],
+            z: v[2],
+        };
         // robust::orient3d(a, b, c, d) = det(a − d, b − d, c − d) = −det(b − a, c − a, d − a)
         -Sign::of(&robust::orient3d(p(a), p(b), p(c), p(d)))
     }
@@ -239,7 +264,11 @@ impl Kernel3 for RobustF64 {
         exact_dot_sign(a, b)
     }
     fn det3(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) -> Sign {
-        let p = |v: &[f64; 3]| robust::Coord3D { x: v[0], y: v[1], z: v[2] };
+        let p = |v: &[f64; 3]| robust::Coord3D {
+            x: v[0],
+            y: v[1],
+            z: v[2],
+        };
         Sign::of(&robust::orient3d(p(a), p(b), p(c), p(&[0.0; 3])))
     }
     fn is_zero3(a: &[f64; 3]) -> bool {
@@ -257,7 +286,10 @@ impl Kernel3 for RobustF64 {
     fn same3(a: &[f64; 3], b: &[f64; 3]) -> bool {
         // exact: parallel (every 2×2 minor zero) and same sense
         let m = |i: usize, j: usize| exact_dot_sign(&[a[i], -a[j]], &[b[j], b[i]]);
-        m(0, 1).is_zero() && m(0, 2).is_zero() && m(1, 2).is_zero() && exact_dot_sign(a, b).is_positive()
+        m(0, 1).is_zero()
+            && m(0, 2).is_zero()
+            && m(1, 2).is_zero()
+            && exact_dot_sign(a, b).is_positive()
     }
 }
 
@@ -289,12 +321,20 @@ impl Kernel3 for NaiveF64 {
     }
     fn dot3(a: &[f64; 3], b: &[f64; 3]) -> Sign {
         let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        if d.abs() <= NAIVE_EPS * norm_inf(a) * norm_inf(b) { Sign::Zero } else { Sign::of(&d) }
+        if d.abs() <= NAIVE_EPS * norm_inf(a) * norm_inf(b) {
+            Sign::Zero
+        } else {
+            Sign::of(&d)
+        }
     }
     fn det3(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) -> Sign {
         let bc = f64_cross(b, c);
         let d = a[0] * bc[0] + a[1] * bc[1] + a[2] * bc[2];
-        if d.abs() <= NAIVE_EPS * norm_inf(a) * norm_inf(b) * norm_inf(c) { Sign::Zero } else { Sign::of(&d) }
+        if d.abs() <= NAIVE_EPS * norm_inf(a) * norm_inf(b) * norm_inf(c) {
+            Sign::Zero
+        } else {
+            Sign::of(&d)
+        }
     }
     fn is_zero3(a: &[f64; 3]) -> bool {
         norm_inf(a) == 0.0
@@ -332,14 +372,33 @@ mod tests {
         let up = [0i64, 0, 1];
         assert_eq!(Exact::orient3d(&a, &b, &c, &up), Sign::Positive);
         let f = |v: [i64; 3]| [v[0] as f64, v[1] as f64, v[2] as f64];
-        assert_eq!(RobustF64::orient3d(&f(a), &f(b), &f(c), &f(up)), Sign::Positive);
-        assert_eq!(NaiveF64::orient3d(&f(a), &f(b), &f(c), &f(up)), Sign::Positive);
+        assert_eq!(
+            RobustF64::orient3d(&f(a), &f(b), &f(c), &f(up)),
+            Sign::Positive
+        );
+        assert_eq!(
+            NaiveF64::orient3d(&f(a), &f(b), &f(c), &f(up)),
+            Sign::Positive
+        );
         let big = |v: [i64; 3]| [BigInt::from(v[0]), BigInt::from(v[1]), BigInt::from(v[2])];
-        assert_eq!(ExactBig::orient3d(&big(a), &big(b), &big(c), &big(up)), Sign::Positive);
-        let (x, y, z) = (Exact::from_ints3([1, 0, 0]), Exact::from_ints3([0, 1, 0]), Exact::from_ints3([0, 0, 1]));
+        assert_eq!(
+            ExactBig::orient3d(&big(a), &big(b), &big(c), &big(up)),
+            Sign::Positive
+        );
+        let (x, y, z) = (
+            Exact::from_ints3([1, 0, 0]),
+            Exact::from_ints3([0, 1, 0]),
+            Exact::from_ints3([0, 0, 1]),
+        );
         assert_eq!(Exact::det3(&x, &y, &z), Sign::Positive);
-        assert_eq!(RobustF64::det3(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0], &[0.0, 0.0, 1.0]), Sign::Positive);
-        assert_eq!(NaiveF64::det3(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0], &[0.0, 0.0, 1.0]), Sign::Positive);
+        assert_eq!(
+            RobustF64::det3(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0], &[0.0, 0.0, 1.0]),
+            Sign::Positive
+        );
+        assert_eq!(
+            NaiveF64::det3(&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0], &[0.0, 0.0, 1.0]),
+            Sign::Positive
+        );
     }
 
     #[test]
@@ -347,7 +406,10 @@ mod tests {
         // 0.1·0.1 + 0.2·0.2 − 0.05 is not zero for the doubles, though it is for the decimals
         let s = exact_dot_sign(&[0.1, 0.2, 1.0], &[0.1, 0.2, -0.05]);
         assert_ne!(s, Sign::Zero);
-        assert_eq!(exact_dot_sign(&[1e300, 1.0, -1e300], &[1.0, 1.0, 1.0]), Sign::Positive);
+        assert_eq!(
+            exact_dot_sign(&[1e300, 1.0, -1e300], &[1.0, 1.0, 1.0]),
+            Sign::Positive
+        );
         assert_eq!(exact_dot_sign(&[3.0, -1.5], &[1.0, 2.0]), Sign::Zero);
         assert!(RobustF64::same3(&[0.5, 0.25, 0.0], &[2.0, 1.0, 0.0]));
         assert!(!RobustF64::same3(&[0.5, 0.25, 0.0], &[-2.0, -1.0, 0.0]));

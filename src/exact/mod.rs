@@ -13,10 +13,10 @@ mod sign;
 
 pub use grid::{Grid, bits};
 pub use intvec::IntVec3;
-pub use kernel3::{Kernel3, exact_dot_sign};
 pub use kernel::{
     EXACT_I64_BITS, Exact, ExactBig, F64_MAX_MAGNITUDE, Kernel, KernelError, NAIVE_EPS, NaiveF64,
     RobustF64, primitive,
 };
+pub use kernel3::{Kernel3, exact_dot_sign};
 pub use parse::{MAX_EXPONENT, NumberError, format_rational, parse_rational};
 pub use sign::Sign;

@@ -9,7 +9,9 @@
 
 use super::blocked::{OriginPosition3, blocked_region};
 use super::hull::{Hull, HullError, P3};
-use crate::exact::{EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, Kernel3, Sign, bits, format_rational};
+use crate::exact::{
+    EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, Kernel3, Sign, bits, format_rational,
+};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
@@ -79,14 +81,26 @@ pub enum Assembly3Error {
 impl fmt::Display for Assembly3Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Assembly3Error::TooFewParts(n) => write!(f, "an assembly needs at least 2 parts, this one has {n}"),
+            Assembly3Error::TooFewParts(n) => {
+                write!(f, "an assembly needs at least 2 parts, this one has {n}")
+            }
             Assembly3Error::DuplicateName(n) => write!(f, "two parts are named \"{n}\""),
             Assembly3Error::NoPiece(n) => write!(f, "part \"{n}\" has no convex piece"),
             Assembly3Error::Flat { part, piece } => {
-                write!(f, "part \"{part}\": piece \"{piece}\" is flat (its vertices are coplanar or fewer than four)")
+                write!(
+                    f,
+                    "part \"{part}\": piece \"{piece}\" is flat (its vertices are coplanar or fewer than four)"
+                )
             }
-            Assembly3Error::NotConvex { part, piece, detail } => {
-                write!(f, "part \"{part}\": piece \"{piece}\" is not convex as declared: {detail}")
+            Assembly3Error::NotConvex {
+                part,
+                piece,
+                detail,
+            } => {
+                write!(
+                    f,
+                    "part \"{part}\": piece \"{piece}\" is not convex as declared: {detail}"
+                )
             }
             Assembly3Error::Overlap { a, b, witness } => write!(
                 f,
@@ -154,11 +168,28 @@ impl Assembly3 {
                 return Err(Assembly3Error::NoPiece(p.name.clone()));
             }
         }
-        let grid = Grid::common(parts.iter().flat_map(|p| p.pieces.iter().flat_map(|q| q.vertices.iter().flatten())));
-        let max_bits =
-            parts.iter().flat_map(|p| p.pieces.iter().flat_map(|q| q.vertices.iter().flatten())).map(|x| bits(&grid.scale(x))).max().unwrap_or(0);
-        let built = if max_bits < EXACT_I64_BITS { build::<Exact>(&parts, &grid)? } else { build::<ExactBig>(&parts, &grid)? };
-        Ok(Assembly3 { name, grid, parts: built, max_bits })
+        let grid = Grid::common(
+            parts
+                .iter()
+                .flat_map(|p| p.pieces.iter().flat_map(|q| q.vertices.iter().flatten())),
+        );
+        let max_bits = parts
+            .iter()
+            .flat_map(|p| p.pieces.iter().flat_map(|q| q.vertices.iter().flatten()))
+            .map(|x| bits(&grid.scale(x)))
+            .max()
+            .unwrap_or(0);
+        let built = if max_bits < EXACT_I64_BITS {
+            build::<Exact>(&parts, &grid)?
+        } else {
+            build::<ExactBig>(&parts, &grid)?
+        };
+        Ok(Assembly3 {
+            name,
+            grid,
+            parts: built,
+            max_bits,
+        })
     }
 
     /// Whether the grid fits the machine-integer kernel.
@@ -178,16 +209,26 @@ impl Assembly3 {
 
     /// Total number of piece vertices.
     pub fn vertex_count(&self) -> usize {
-        self.parts.iter().flat_map(|p| p.pieces.iter()).map(|q| q.len()).sum()
+        self.parts
+            .iter()
+            .flat_map(|p| p.pieces.iter())
+            .map(|q| q.len())
+            .sum()
     }
 
     /// The exact coordinates of a grid point.
     pub fn rational(&self, p: &[BigInt; 3]) -> RatPoint3 {
-        [self.grid.unscale(&p[0]), self.grid.unscale(&p[1]), self.grid.unscale(&p[2])]
+        [
+            self.grid.unscale(&p[0]),
+            self.grid.unscale(&p[1]),
+            self.grid.unscale(&p[2]),
+        ]
     }
 
     /// The pieces of every part in kernel coordinates (`[part][piece][vertex]`).
-    pub fn pieces_in<K: Kernel>(&self) -> Result<Vec<Vec<Vec<[K::Coord; 3]>>>, crate::exact::KernelError> {
+    pub fn pieces_in<K: Kernel>(
+        &self,
+    ) -> Result<Vec<Vec<Vec<[K::Coord; 3]>>>, crate::exact::KernelError> {
         self.parts
             .iter()
             .map(|part| {
@@ -198,7 +239,11 @@ impl Assembly3 {
                             .iter()
                             .map(|p| {
                                 let r = self.rational(p);
-                                Ok([K::coord(&p[0], &r[0])?, K::coord(&p[1], &r[1])?, K::coord(&p[2], &r[2])?])
+                                Ok([
+                                    K::coord(&p[0], &r[0])?,
+                                    K::coord(&p[1], &r[1])?,
+                                    K::coord(&p[2], &r[2])?,
+                                ])
                             })
                             .collect()
                     })
@@ -239,12 +284,17 @@ fn planes(pts: &[RatPoint3]) -> Vec<([BigRational; 3], BigRational)> {
     let n = pts.len();
     let mut out: Vec<([BigRational; 3], BigRational)> = Vec::new();
     let sub = |a: &RatPoint3, b: &RatPoint3| [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]];
-    let dot = |a: &[BigRational; 3], b: &[BigRational; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
+    let dot =
+        |a: &[BigRational; 3], b: &[BigRational; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
     for i in 0..n {
         for j in i + 1..n {
             for k in j + 1..n {
                 let (u, v) = (sub(&pts[j], &pts[i]), sub(&pts[k], &pts[i]));
-                let nrm = [&u[1] * &v[2] - &u[2] * &v[1], &u[2] * &v[0] - &u[0] * &v[2], &u[0] * &v[1] - &u[1] * &v[0]];
+                let nrm = [
+                    &u[1] * &v[2] - &u[2] * &v[1],
+                    &u[2] * &v[0] - &u[0] * &v[2],
+                    &u[0] * &v[1] - &u[1] * &v[0],
+                ];
                 if nrm.iter().all(|x| x.is_zero()) {
                     continue;
                 }
@@ -266,23 +316,28 @@ fn planes(pts: &[RatPoint3]) -> Vec<([BigRational; 3], BigRational)> {
 pub fn interior_witness3(a: &[RatPoint3], b: &[RatPoint3]) -> Option<RatPoint3> {
     let mut pl = planes(a);
     pl.extend(planes(b));
-    let dot = |a: &[BigRational; 3], b: &[BigRational; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
+    let dot =
+        |a: &[BigRational; 3], b: &[BigRational; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
     let mut verts: Vec<RatPoint3> = Vec::new();
     let m = pl.len();
     for i in 0..m {
         for j in i + 1..m {
             for k in j + 1..m {
                 let (a, b, c) = (&pl[i].0, &pl[j].0, &pl[k].0);
-                let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
+                let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
+                    - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
                     + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
                 if det.is_zero() {
                     continue;
                 }
                 // Cramer's rule
                 let (p, q, r) = (&pl[i].1, &pl[j].1, &pl[k].1);
-                let dx = p * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (q * &c[2] - &b[2] * r) + &a[2] * (q * &c[1] - &b[1] * r);
-                let dy = &a[0] * (q * &c[2] - &b[2] * r) - p * (&b[0] * &c[2] - &b[2] * &c[0]) + &a[2] * (&b[0] * r - q * &c[0]);
-                let dz = &a[0] * (&b[1] * r - q * &c[1]) - &a[1] * (&b[0] * r - q * &c[0]) + p * (&b[0] * &c[1] - &b[1] * &c[0]);
+                let dx = p * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (q * &c[2] - &b[2] * r)
+                    + &a[2] * (q * &c[1] - &b[1] * r);
+                let dy = &a[0] * (q * &c[2] - &b[2] * r) - p * (&b[0] * &c[2] - &b[2] * &c[0])
+                    + &a[2] * (&b[0] * r - q * &c[0]);
+                let dz = &a[0] * (&b[1] * r - q * &c[1]) - &a[1] * (&b[0] * r - q * &c[0])
+                    + p * (&b[0] * &c[1] - &b[1] * &c[0]);
                 let x = [&dx / &det, &dy / &det, &dz / &det];
                 if pl.iter().all(|(n, c)| dot(n, &x) <= *c) && !verts.contains(&x) {
                     verts.push(x);
@@ -297,7 +352,11 @@ pub fn interior_witness3(a: &[RatPoint3], b: &[RatPoint3]) -> Option<RatPoint3> 
     let avg = |c: usize| verts.iter().map(|v| v[c].clone()).sum::<BigRational>() / &k;
     let w = [avg(0), avg(1), avg(2)];
     // strictly inside both
-    if pl.iter().all(|(n, c)| dot(n, &w) < *c) { Some(w) } else { None }
+    if pl.iter().all(|(n, c)| dot(n, &w) < *c) {
+        Some(w)
+    } else {
+        None
+    }
 }
 
 fn build<K: Kernel3>(parts: &[PartInput3], grid: &Grid) -> Result<Vec<Part3>, Assembly3Error>
@@ -313,17 +372,25 @@ where
                 .vertices
                 .iter()
                 .map(|v| {
-                    let s = |x: &BigRational| K::coord(&grid.scale(x), &zero).expect("bound checked");
+                    let s =
+                        |x: &BigRational| K::coord(&grid.scale(x), &zero).expect("bound checked");
                     [s(&v[0]), s(&v[1]), s(&v[2])]
                 })
                 .collect();
-            let flat = || Assembly3Error::Flat { part: part.name.clone(), piece: piece.name.clone() };
+            let flat = || Assembly3Error::Flat {
+                part: part.name.clone(),
+                piece: piece.name.clone(),
+            };
             let hull = match Hull::<K>::new(pts.clone()) {
                 Ok(h) => h,
                 Err(HullError::Flat) | Err(HullError::Inconsistent) => return Err(flat()),
             };
             for (fi, face) in piece.faces.iter().enumerate() {
-                let bad = |detail: String| Assembly3Error::NotConvex { part: part.name.clone(), piece: piece.name.clone(), detail };
+                let bad = |detail: String| Assembly3Error::NotConvex {
+                    part: part.name.clone(),
+                    piece: piece.name.clone(),
+                    detail,
+                };
                 if face.len() < 3 || face.iter().any(|&i| i >= pts.len()) {
                     return Err(bad(format!("face {fi} has fewer than 3 valid vertices")));
                 }
@@ -340,21 +407,40 @@ where
                         }
                     }
                 }
-                let Some((b, c)) = plane else { return Err(bad(format!("face {fi} is degenerate (its vertices are collinear)"))) };
+                let Some((b, c)) = plane else {
+                    return Err(bad(format!(
+                        "face {fi} is degenerate (its vertices are collinear)"
+                    )));
+                };
                 let (b, c) = (&pts[b], &pts[c]);
-                if let Some(&v) = face.iter().find(|&&v| !K::orient3d(a, b, c, &pts[v]).is_zero()) {
-                    return Err(bad(format!("face {fi} is not planar (its vertex {v} is off its plane)")));
+                if let Some(&v) = face
+                    .iter()
+                    .find(|&&v| !K::orient3d(a, b, c, &pts[v]).is_zero())
+                {
+                    return Err(bad(format!(
+                        "face {fi} is not planar (its vertex {v} is off its plane)"
+                    )));
                 }
                 let signs: Vec<Sign> = pts.iter().map(|p| K::orient3d(a, b, c, p)).collect();
                 if signs.contains(&Sign::Positive) && signs.contains(&Sign::Negative) {
-                    return Err(bad(format!("the plane of face {fi} has vertices of the piece on both sides")));
+                    return Err(bad(format!(
+                        "the plane of face {fi} has vertices of the piece on both sides"
+                    )));
                 }
             }
-            pp.push(hull.vertices.iter().map(|&i| hull.points[i].clone()).collect::<Vec<_>>());
+            pp.push(
+                hull.vertices
+                    .iter()
+                    .map(|&i| hull.points[i].clone())
+                    .collect::<Vec<_>>(),
+            );
         }
         pieces.push(pp);
     }
-    let boxes: Vec<Vec<[K::Coord; 6]>> = pieces.iter().map(|ps| ps.iter().map(|p| bbox::<K>(p)).collect()).collect();
+    let boxes: Vec<Vec<[K::Coord; 6]>> = pieces
+        .iter()
+        .map(|ps| ps.iter().map(|p| bbox::<K>(p)).collect())
+        .collect();
     for i in 0..pieces.len() {
         for j in i + 1..pieces.len() {
             for (a, pa) in pieces[i].iter().enumerate() {
@@ -364,10 +450,23 @@ where
                     }
                     if blocked_region::<K>(pb, pa).0 == OriginPosition3::Inside {
                         let rat = |poly: &Vec<P3<K>>| -> Vec<RatPoint3> {
-                            poly.iter().map(|p| [grid.unscale(&p[0].to_big()), grid.unscale(&p[1].to_big()), grid.unscale(&p[2].to_big())]).collect()
+                            poly.iter()
+                                .map(|p| {
+                                    [
+                                        grid.unscale(&p[0].to_big()),
+                                        grid.unscale(&p[1].to_big()),
+                                        grid.unscale(&p[2].to_big()),
+                                    ]
+                                })
+                                .collect()
                         };
-                        let witness = interior_witness3(&rat(pa), &rat(pb)).expect("interiors meet");
-                        return Err(Assembly3Error::Overlap { a: parts[i].name.clone(), b: parts[j].name.clone(), witness });
+                        let witness =
+                            interior_witness3(&rat(pa), &rat(pb)).expect("interiors meet");
+                        return Err(Assembly3Error::Overlap {
+                            a: parts[i].name.clone(),
+                            b: parts[j].name.clone(),
+                            witness,
+                        });
                     }
                 }
             }
@@ -379,7 +478,14 @@ where
         .map(|(p, ps)| Part3 {
             name: p.name.clone(),
             piece_names: p.pieces.iter().map(|q| q.name.clone()).collect(),
-            pieces: ps.into_iter().map(|q| q.into_iter().map(|v| [v[0].to_big(), v[1].to_big(), v[2].to_big()]).collect()).collect(),
+            pieces: ps
+                .into_iter()
+                .map(|q| {
+                    q.into_iter()
+                        .map(|v| [v[0].to_big(), v[1].to_big(), v[2].to_big()])
+                        .collect()
+                })
+                .collect(),
         })
         .collect())
 }

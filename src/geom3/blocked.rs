@@ -41,7 +41,11 @@ pub fn minkowski_points<K: Kernel3>(fixed: &[P3<K>], moving: &[P3<K>]) -> Vec<P3
     let mut out: Vec<P3<K>> = Vec::with_capacity(fixed.len() * moving.len());
     for q in fixed {
         for p in moving {
-            out.push([K::sub(&q[0], &p[0]), K::sub(&q[1], &p[1]), K::sub(&q[2], &p[2])]);
+            out.push([
+                K::sub(&q[0], &p[0]),
+                K::sub(&q[1], &p[1]),
+                K::sub(&q[2], &p[2]),
+            ]);
         }
     }
     out
@@ -49,7 +53,11 @@ pub fn minkowski_points<K: Kernel3>(fixed: &[P3<K>], moving: &[P3<K>]) -> Vec<P3
 
 /// The origin in kernel coordinates.
 pub fn origin<K: Kernel3>() -> P3<K> {
-    let z = K::coord(&0.into(), &num_rational::BigRational::from_integer(0.into())).expect("zero is representable");
+    let z = K::coord(
+        &0.into(),
+        &num_rational::BigRational::from_integer(0.into()),
+    )
+    .expect("zero is representable");
     [z.clone(), z.clone(), z]
 }
 
@@ -74,7 +82,10 @@ pub fn origin<K: Kernel3>() -> P3<K> {
 /// assert_eq!(h.len(), 1);
 /// assert_eq!(h[0].to_big(), [0.into(), 0.into(), (-1).into()]);
 /// ```
-pub fn blocked_region<K: Kernel3>(fixed: &[P3<K>], moving: &[P3<K>]) -> (OriginPosition3, Blocked3<K::Dir>) {
+pub fn blocked_region<K: Kernel3>(
+    fixed: &[P3<K>],
+    moving: &[P3<K>],
+) -> (OriginPosition3, Blocked3<K::Dir>) {
     let pts = minkowski_points::<K>(fixed, moving);
     let hull = match Hull::<K>::new(pts) {
         Ok(h) => h,
@@ -85,7 +96,12 @@ pub fn blocked_region<K: Kernel3>(fixed: &[P3<K>], moving: &[P3<K>]) -> (OriginP
     let mut boundary = false;
     for f in &hull.facets {
         let v = &f.vertices;
-        match K::orient3d(&hull.points[v[0]], &hull.points[v[1]], &hull.points[v[2]], &o) {
+        match K::orient3d(
+            &hull.points[v[0]],
+            &hull.points[v[1]],
+            &hull.points[v[2]],
+            &o,
+        ) {
             Sign::Positive => outside = true,
             Sign::Zero => boundary = true,
             Sign::Negative => {}
@@ -94,11 +110,18 @@ pub fn blocked_region<K: Kernel3>(fixed: &[P3<K>], moving: &[P3<K>]) -> (OriginP
     if !outside && !boundary {
         return (OriginPosition3::Inside, Blocked3::Full);
     }
-    let verts: Vec<K::Dir> = hull.vertices.iter().map(|&i| K::dir_between(&o, &hull.points[i])).collect();
+    let verts: Vec<K::Dir> = hull
+        .vertices
+        .iter()
+        .map(|&i| K::dir_between(&o, &hull.points[i]))
+        .collect();
     let mut normals: Vec<K::Dir> = Vec::new();
     let mut keys = HashSet::new();
     for (a, b) in hull.edges() {
-        let h = K::cross3(&K::dir_between(&o, &hull.points[a]), &K::dir_between(&o, &hull.points[b]));
+        let h = K::cross3(
+            &K::dir_between(&o, &hull.points[a]),
+            &K::dir_between(&o, &hull.points[b]),
+        );
         if K::is_zero3(&h) {
             continue;
         }
@@ -126,7 +149,11 @@ pub fn blocked_region<K: Kernel3>(fixed: &[P3<K>], moving: &[P3<K>]) -> (OriginP
     if normals.is_empty() {
         return (OriginPosition3::Inside, Blocked3::Full);
     }
-    let pos = if outside { OriginPosition3::Outside } else { OriginPosition3::Boundary };
+    let pos = if outside {
+        OriginPosition3::Outside
+    } else {
+        OriginPosition3::Boundary
+    };
     (pos, Blocked3::Region(normals))
 }
 

@@ -74,14 +74,18 @@ impl<K: Kernel3> Hull<K> {
             return Err(HullError::Flat);
         }
         // initial tetrahedron: p0, p1 distinct, p2 not collinear, p3 not coplanar
-        let o = |a: usize, b: usize, c: usize, d: usize| K::orient3d(&points[a], &points[b], &points[c], &points[d]);
+        let o = |a: usize, b: usize, c: usize, d: usize| {
+            K::orient3d(&points[a], &points[b], &points[c], &points[d])
+        };
         let i0 = 0;
         let i1 = match (1..n).find(|&i| !K::is_zero3(&K::dir_between(&points[i0], &points[i]))) {
             Some(i) => i,
             None => return Err(HullError::Flat),
         };
         let d01 = K::dir_between(&points[i0], &points[i1]);
-        let i2 = match (1..n).find(|&i| !K::is_zero3(&K::cross3(&d01, &K::dir_between(&points[i0], &points[i])))) {
+        let i2 = match (1..n)
+            .find(|&i| !K::is_zero3(&K::cross3(&d01, &K::dir_between(&points[i0], &points[i]))))
+        {
             Some(i) => i,
             None => return Err(HullError::Flat),
         };
@@ -93,9 +97,15 @@ impl<K: Kernel3> Hull<K> {
         // orient each face outward: the fourth point must be on the negative side
         let add_face = |tris: &mut Vec<Tri>, a: usize, b: usize, c: usize, inside: usize| {
             if o(a, b, c, inside) == Sign::Negative {
-                tris.push(Tri { v: [a, b, c], alive: true });
+                tris.push(Tri {
+                    v: [a, b, c],
+                    alive: true,
+                });
             } else {
-                tris.push(Tri { v: [a, c, b], alive: true });
+                tris.push(Tri {
+                    v: [a, c, b],
+                    alive: true,
+                });
             }
         };
         add_face(&mut tris, i0, i1, i2, i3);
@@ -111,7 +121,10 @@ impl<K: Kernel3> Hull<K> {
                 continue;
             }
             let visible: Vec<usize> = (0..tris.len())
-                .filter(|&t| tris[t].alive && o(tris[t].v[0], tris[t].v[1], tris[t].v[2], p) == Sign::Positive)
+                .filter(|&t| {
+                    tris[t].alive
+                        && o(tris[t].v[0], tris[t].v[1], tris[t].v[2], p) == Sign::Positive
+                })
                 .collect();
             if visible.is_empty() {
                 continue;
@@ -124,8 +137,11 @@ impl<K: Kernel3> Hull<K> {
                     vis_edges.insert((v[k], v[(k + 1) % 3]), ());
                 }
             }
-            let horizon: Vec<(usize, usize)> =
-                vis_edges.keys().filter(|&&(a, b)| !vis_edges.contains_key(&(b, a))).copied().collect();
+            let horizon: Vec<(usize, usize)> = vis_edges
+                .keys()
+                .filter(|&&(a, b)| !vis_edges.contains_key(&(b, a)))
+                .copied()
+                .collect();
             // a disc has a horizon that is one cycle: as many edges as distinct start vertices
             let mut starts: Vec<usize> = horizon.iter().map(|e| e.0).collect();
             starts.sort_unstable();
@@ -137,7 +153,10 @@ impl<K: Kernel3> Hull<K> {
                 tris[t].alive = false;
             }
             for (a, b) in horizon {
-                tris.push(Tri { v: [a, b, p], alive: true });
+                tris.push(Tri {
+                    v: [a, b, p],
+                    alive: true,
+                });
             }
             on_hull[p] = true;
         }
@@ -170,7 +189,10 @@ impl<K: Kernel3> Hull<K> {
 }
 
 /// Merges adjacent coplanar triangles into polygons and drops non-vertices.
-fn merge_coplanar<K: Kernel3>(points: Vec<P3<K>>, tris: Vec<[usize; 3]>) -> Result<Hull<K>, HullError> {
+fn merge_coplanar<K: Kernel3>(
+    points: Vec<P3<K>>,
+    tris: Vec<[usize; 3]>,
+) -> Result<Hull<K>, HullError> {
     let t = tris.len();
     let mut owner: HashMap<(usize, usize), usize> = HashMap::new();
     for (i, v) in tris.iter().enumerate() {
@@ -198,10 +220,16 @@ fn merge_coplanar<K: Kernel3>(points: Vec<P3<K>>, tris: Vec<[usize; 3]>) -> Resu
     for (i, v) in tris.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (v[k], v[(k + 1) % 3]);
-            let Some(&j) = owner.get(&(b, a)) else { return Err(HullError::Inconsistent) };
+            let Some(&j) = owner.get(&(b, a)) else {
+                return Err(HullError::Inconsistent);
+            };
             if j > i {
                 // coplanar when j's third vertex lies in i's plane
-                let w = tris[j].iter().copied().find(|&x| x != a && x != b).unwrap_or(a);
+                let w = tris[j]
+                    .iter()
+                    .copied()
+                    .find(|&x| x != a && x != b)
+                    .unwrap_or(a);
                 if K::orient3d(&points[v[0]], &points[v[1]], &points[v[2]], &points[w]).is_zero() {
                     let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
                     parent[ri] = rj;
@@ -268,7 +296,14 @@ fn merge_coplanar<K: Kernel3>(points: Vec<P3<K>>, tris: Vec<[usize; 3]>) -> Resu
     let mut vertices: Vec<usize> = facets.iter().flatten().copied().collect();
     vertices.sort_unstable();
     vertices.dedup();
-    Ok(Hull { points, vertices, facets: facets.into_iter().map(|vertices| HullFacet { vertices }).collect() })
+    Ok(Hull {
+        points,
+        vertices,
+        facets: facets
+            .into_iter()
+            .map(|vertices| HullFacet { vertices })
+            .collect(),
+    })
 }
 
 #[cfg(test)]
@@ -278,9 +313,20 @@ mod tests {
 
     #[test]
     fn octahedron_and_flat() {
-        let oct = vec![[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1], [0, 0, 0]];
+        let oct = vec![
+            [1, 0, 0],
+            [-1, 0, 0],
+            [0, 1, 0],
+            [0, -1, 0],
+            [0, 0, 1],
+            [0, 0, -1],
+            [0, 0, 0],
+        ];
         let h = Hull::<Exact>::new(oct).unwrap();
-        assert_eq!((h.vertices.len(), h.facets.len(), h.edges().len()), (6, 8, 12));
+        assert_eq!(
+            (h.vertices.len(), h.facets.len(), h.edges().len()),
+            (6, 8, 12)
+        );
         let flat = vec![[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [2, 3, 0]];
         assert_eq!(Hull::<Exact>::new(flat).unwrap_err(), HullError::Flat);
         // many coplanar and collinear points on a box
@@ -293,8 +339,14 @@ mod tests {
             }
         }
         let h = Hull::<Exact>::new(pts.clone()).unwrap();
-        assert_eq!((h.vertices.len(), h.facets.len(), h.edges().len()), (8, 6, 12));
-        let pf: Vec<[f64; 3]> = pts.iter().map(|p| [p[0] as f64, p[1] as f64, p[2] as f64]).collect();
+        assert_eq!(
+            (h.vertices.len(), h.facets.len(), h.edges().len()),
+            (8, 6, 12)
+        );
+        let pf: Vec<[f64; 3]> = pts
+            .iter()
+            .map(|p| [p[0] as f64, p[1] as f64, p[2] as f64])
+            .collect();
         let hr = Hull::<RobustF64>::new(pf.clone()).unwrap();
         assert_eq!(hr.facets.len(), 6);
         let hn = Hull::<NaiveF64>::new(pf).unwrap();

@@ -8,6 +8,10 @@ mod assembly;
 mod blocked;
 mod hull;
 
-pub use assembly::{Assembly3, Assembly3Error, Part3, PartInput3, PieceInput, RatPoint3, interior_witness3};
-pub use blocked::{Blocked3, OriginPosition3, blocked_region, minkowski_points, origin, region_contains};
+pub use assembly::{
+    Assembly3, Assembly3Error, Part3, PartInput3, PieceInput, RatPoint3, interior_witness3,
+};
+pub use blocked::{
+    Blocked3, OriginPosition3, blocked_region, minkowski_points, origin, region_contains,
+};
 pub use hull::{Hull, HullError, HullFacet, P3};

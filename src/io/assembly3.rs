@@ -18,14 +18,27 @@ use crate::geom3::{Assembly3, PartInput3, PieceInput, RatPoint3};
 use serde_json::Value;
 
 fn err(message: impl Into<String>) -> InputError {
-    InputError { message: message.into() }
+    InputError {
+        message: message.into(),
+    }
 }
 
 /// Reads the parts of a polyhedral assembly from a parsed JSON document.
 pub fn parts3_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>), InputError> {
-    let obj = doc.as_object().ok_or_else(|| err(format!("the document must be an object, found {}", json_kind(doc))))?;
-    let name = obj.get("name").and_then(|v| v.as_str()).map(|s| s.to_string());
-    let parts = obj.get("parts").and_then(|p| p.as_array()).ok_or_else(|| err("missing \"parts\" array"))?;
+    let obj = doc.as_object().ok_or_else(|| {
+        err(format!(
+            "the document must be an object, found {}",
+            json_kind(doc)
+        ))
+    })?;
+    let name = obj
+        .get("name")
+        .and_then(|v| v.as_str())
+        .map(|s| s.to_string());
+    let parts = obj
+        .get("parts")
+        .and_then(|p| p.as_array())
+        .ok_or_else(|| err("missing \"parts\" array"))?;
     let mut out = Vec::new();
     for (i, p) in parts.iter().enumerate() {
         let pname = p
@@ -33,30 +46,57 @@ pub fn parts3_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>)
             .and_then(|n| n.as_str())
             .ok_or_else(|| err(format!("part {i} has no \"name\" string")))?
             .to_string();
-        let pieces = p
-            .get("pieces")
-            .and_then(|x| x.as_array())
-            .ok_or_else(|| err(format!("part \"{pname}\": \"pieces\" must be an array of pieces")))?;
+        let pieces = p.get("pieces").and_then(|x| x.as_array()).ok_or_else(|| {
+            err(format!(
+                "part \"{pname}\": \"pieces\" must be an array of pieces"
+            ))
+        })?;
         let mut pp = Vec::new();
         for (k, piece) in pieces.iter().enumerate() {
             let verts = piece
                 .get("vertices")
                 .and_then(|x| x.as_array())
-                .ok_or_else(|| err(format!("part \"{pname}\": piece {k} has no \"vertices\" array")))?;
+                .ok_or_else(|| {
+                    err(format!(
+                        "part \"{pname}\": piece {k} has no \"vertices\" array"
+                    ))
+                })?;
             let mut vs = Vec::new();
             for (vi, v) in verts.iter().enumerate() {
                 let at = || format!("part \"{pname}\": piece {k} vertex {vi}");
-                let a = v.as_array().ok_or_else(|| err(format!("{}: a vertex must be [x, y, z], found {}", at(), json_kind(v))))?;
+                let a = v.as_array().ok_or_else(|| {
+                    err(format!(
+                        "{}: a vertex must be [x, y, z], found {}",
+                        at(),
+                        json_kind(v)
+                    ))
+                })?;
                 if a.len() != 3 {
-                    return Err(err(format!("{}: a vertex must have 3 coordinates, found {}", at(), a.len())));
+                    return Err(err(format!(
+                        "{}: a vertex must have 3 coordinates, found {}",
+                        at(),
+                        a.len()
+                    )));
                 }
-                let c = |j: usize| number_from_json(&a[j]).map_err(|e| err(format!("{}: {e}", at())));
+                let c =
+                    |j: usize| number_from_json(&a[j]).map_err(|e| err(format!("{}: {e}", at())));
                 vs.push([c(0)?, c(1)?, c(2)?]);
             }
-            let pname_k = piece.get("name").and_then(|n| n.as_str()).map(|s| s.to_string()).unwrap_or_else(|| k.to_string());
-            pp.push(PieceInput { name: pname_k, vertices: vs, faces: Vec::new() });
+            let pname_k = piece
+                .get("name")
+                .and_then(|n| n.as_str())
+                .map(|s| s.to_string())
+                .unwrap_or_else(|| k.to_string());
+            pp.push(PieceInput {
+                name: pname_k,
+                vertices: vs,
+                faces: Vec::new(),
+            });
         }
-        out.push(PartInput3 { name: pname, pieces: pp });
+        out.push(PartInput3 {
+            name: pname,
+            pieces: pp,
+        });
     }
     Ok((name, out))
 }
@@ -102,14 +142,32 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             }
             "g" => {
                 let n: Vec<&str> = it.collect();
-                let gname = if n.is_empty() { String::new() } else { n.join(" ") };
+                let gname = if n.is_empty() {
+                    String::new()
+                } else {
+                    n.join(" ")
+                };
                 if !saw_o {
-                    let pname = if gname.is_empty() { format!("part{}", parts.len()) } else { gname.clone() };
+                    let pname = if gname.is_empty() {
+                        format!("part{}", parts.len())
+                    } else {
+                        gname.clone()
+                    };
                     parts.push((pname, Vec::new()));
                 }
-                let Some(part) = parts.last_mut() else { return Err(err(format!("{}: 'g' before any part", at()))) };
+                let Some(part) = parts.last_mut() else {
+                    return Err(err(format!("{}: 'g' before any part", at())));
+                };
                 let k = part.1.len();
-                part.1.push(ObjPiece { name: if gname.is_empty() { k.to_string() } else { gname }, listed: Vec::new(), faces: Vec::new() });
+                part.1.push(ObjPiece {
+                    name: if gname.is_empty() {
+                        k.to_string()
+                    } else {
+                        gname
+                    },
+                    listed: Vec::new(),
+                    faces: Vec::new(),
+                });
             }
             "v" => {
                 let c: Vec<&str> = it.collect();
@@ -121,7 +179,10 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 if c.len() >= 4 {
                     let w = num(c[3])?;
                     if w != num_rational::BigRational::from_integer(1.into()) {
-                        return Err(err(format!("{}: homogeneous vertex weights other than 1 are not supported", at())));
+                        return Err(err(format!(
+                            "{}: homogeneous vertex weights other than 1 are not supported",
+                            at()
+                        )));
                     }
                 }
                 verts.push(p);
@@ -133,7 +194,9 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 let mut face = Vec::new();
                 for tok in it {
                     let first = tok.split('/').next().unwrap_or("");
-                    let i: i64 = first.parse().map_err(|_| err(format!("{}: bad face index '{tok}'", at())))?;
+                    let i: i64 = first
+                        .parse()
+                        .map_err(|_| err(format!("{}: bad face index '{tok}'", at())))?;
                     let idx = if i > 0 { i - 1 } else { verts.len() as i64 + i };
                     if idx < 0 || idx as usize >= verts.len() {
                         return Err(err(format!("{}: face index {i} refers to no vertex", at())));
@@ -145,7 +208,11 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 }
                 let part = parts.last_mut().expect("a part");
                 if part.1.is_empty() {
-                    part.1.push(ObjPiece { name: "0".into(), listed: Vec::new(), faces: Vec::new() });
+                    part.1.push(ObjPiece {
+                        name: "0".into(),
+                        listed: Vec::new(),
+                        faces: Vec::new(),
+                    });
                 }
                 part.1.last_mut().expect("a piece").faces.push(face);
             }
@@ -159,13 +226,32 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             let mut used: Vec<usize> = piece.faces.iter().flatten().copied().collect();
             used.sort_unstable();
             used.dedup();
-            let ids = if used.is_empty() { piece.listed.clone() } else { used };
-            let local = |g: usize| ids.iter().position(|&x| x == g).expect("vertex of the piece");
-            let faces = piece.faces.iter().map(|f| f.iter().map(|&g| local(g)).collect()).collect();
-            pp.push(PieceInput { name: piece.name, vertices: ids.iter().map(|&i| verts[i].clone()).collect(), faces });
+            let ids = if used.is_empty() {
+                piece.listed.clone()
+            } else {
+                used
+            };
+            let local = |g: usize| {
+                ids.iter()
+                    .position(|&x| x == g)
+                    .expect("vertex of the piece")
+            };
+            let faces = piece
+                .faces
+                .iter()
+                .map(|f| f.iter().map(|&g| local(g)).collect())
+                .collect();
+            pp.push(PieceInput {
+                name: piece.name,
+                vertices: ids.iter().map(|&i| verts[i].clone()).collect(),
+                faces,
+            });
         }
         if !pp.is_empty() {
-            out.push(PartInput3 { name: pname, pieces: pp });
+            out.push(PartInput3 {
+                name: pname,
+                pieces: pp,
+            });
         }
     }
     Ok((None, out))

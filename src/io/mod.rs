@@ -7,7 +7,9 @@ mod assembly3;
 pub mod json;
 pub mod svg;
 
-pub use assembly3::{assembly3_from_json, is_assembly3_json, parts3_from_json, parts3_from_obj, read_obj};
 pub use assembly2::{
     InputError, assembly2_from_json, assembly2_to_json, parse_json, parts_from_json, read_assembly2,
+};
+pub use assembly3::{
+    assembly3_from_json, is_assembly3_json, parts3_from_json, parts3_from_obj, read_obj,
 };

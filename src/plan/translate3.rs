@@ -34,7 +34,7 @@ pub enum S2Cell {
 /// of a larger free cell (the set is the closure of these cells).
 #[derive(Clone, Debug)]
 pub struct S2FreeSet<D> {
-    /// The regions between the two sides (their normals).
+    /// The convex regions blocking the moving side (their normals).
     pub blocking: Vec<Vec<D>>,
     /// Free faces, each with a direction strictly inside.
     pub faces: Vec<D>,
@@ -90,29 +90,43 @@ impl<K: Kernel3> TranslationNdbg3<K> {
     }
 
     /// Builds the NDBG, reporting `(pairs done, pairs)` of parts.
-    pub fn with_progress(asm: &Assembly3, progress: &mut dyn FnMut(usize, usize)) -> Result<TranslationNdbg3<K>, KernelError> {
+    pub fn with_progress(
+        asm: &Assembly3,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<TranslationNdbg3<K>, KernelError> {
         let pieces = asm.pieces_in::<K>()?;
         let n = pieces.len();
         let total = n * (n - 1) / 2;
-        let mut regions = Vec::new();
+        let mut regions: Vec<SphericalRegion<K::Dir>> = Vec::new();
         let mut full = Vec::new();
         let mut piece_pairs = 0;
         let mut done = 0;
         for i in 0..n {
             for j in i + 1..n {
                 let mut is_full = false;
+                let mut fwd = SphericalRegion {
+                    label: (i * n + j) as u32,
+                    regions: Vec::new(),
+                };
+                let mut back = SphericalRegion {
+                    label: (j * n + i) as u32,
+                    regions: Vec::new(),
+                };
                 for pa in &pieces[i] {
                     for pb in &pieces[j] {
                         piece_pairs += 1;
                         match blocked_region::<K>(pb, pa).1 {
                             Blocked3::Region(h) => {
-                                let back: Vec<K::Dir> = h.iter().map(|x| K::neg3(x)).collect();
-                                regions.push(SphericalRegion { label: (i * n + j) as u32, normals: h });
-                                regions.push(SphericalRegion { label: (j * n + i) as u32, normals: back });
+                                back.regions.push(h.iter().map(|x| K::neg3(x)).collect());
+                                fwd.regions.push(h);
                             }
                             Blocked3::Full => is_full = true,
                         }
                     }
+                }
+                if !fwd.regions.is_empty() {
+                    regions.push(fwd);
+                    regions.push(back);
                 }
                 if is_full {
                     full.push((i as u32, j as u32));
@@ -123,7 +137,12 @@ impl<K: Kernel3> TranslationNdbg3<K> {
             }
         }
         let arrangement = S2Arrangement::<K>::new(regions);
-        Ok(TranslationNdbg3 { n, arrangement, full, piece_pairs })
+        Ok(TranslationNdbg3 {
+            n,
+            arrangement,
+            full,
+            piece_pairs,
+        })
     }
 
     /// Ordered pairs blocked in every direction (float kernels only, for valid assemblies).
@@ -140,12 +159,20 @@ impl<K: Kernel3> TranslationNdbg3<K> {
     pub fn describe(&self, free: &S2FreeSet<K::Dir>) -> Vec<FreeCell3> {
         let mut out = Vec::new();
         for f in &free.faces {
-            out.push(FreeCell3::Face { interior: K::ints3(f) });
+            out.push(FreeCell3::Face {
+                interior: K::ints3(f),
+            });
         }
         for (ends, n) in &free.arcs {
             match ends {
-                Some((a, b)) => out.push(FreeCell3::Arc { from: K::ints3(a), to: K::ints3(b), normal: K::ints3(n) }),
-                None => out.push(FreeCell3::Circle { normal: K::ints3(n) }),
+                Some((a, b)) => out.push(FreeCell3::Arc {
+                    from: K::ints3(a),
+                    to: K::ints3(b),
+                    normal: K::ints3(n),
+                }),
+                None => out.push(FreeCell3::Circle {
+                    normal: K::ints3(n),
+                }),
             }
         }
         for p in &free.points {
@@ -228,7 +255,11 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             return;
         }
         // no vertex of its own: sub's arcs lie on one whole circle, or there are none
-        let on_circle = arr.edges.iter().enumerate().find(|(_, e)| e.bounding.iter().any(|&(r, _)| self.pair_in(arr.regions[r as usize].label, sub, sub)));
+        let on_circle = arr.edges.iter().enumerate().find(|(_, e)| {
+            e.bounding
+                .iter()
+                .any(|&(r, _)| self.pair_in(arr.regions[r as usize].label, sub, sub))
+        });
         match on_circle {
             Some((e, edge)) => {
                 let dbg = self.dbg_of(&parts, &local, &edge.inside);
@@ -242,23 +273,44 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
     }
 
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> S2FreeSet<K::Dir> {
-        let nowhere = self.full.iter().any(|&(i, j)| moving.contains(i as usize) && rest.contains(j as usize));
+        let nowhere = self
+            .full
+            .iter()
+            .any(|&(i, j)| moving.contains(i as usize) && rest.contains(j as usize));
         let blocking: Vec<Vec<K::Dir>> = self
             .arrangement
             .regions
             .iter()
             .filter(|r| self.pair_in(r.label, moving, rest))
-            .map(|r| r.normals.clone())
+            .flat_map(|r| r.regions.iter().cloned())
             .collect();
-        let mut free = S2FreeSet { blocking: blocking.clone(), faces: Vec::new(), arcs: Vec::new(), points: Vec::new(), nowhere };
+        let mut free = S2FreeSet {
+            blocking: blocking.clone(),
+            faces: Vec::new(),
+            arcs: Vec::new(),
+            points: Vec::new(),
+            nowhere,
+        };
         if nowhere {
             return free;
         }
-        let regions: Vec<SphericalRegion<K::Dir>> =
-            blocking.into_iter().enumerate().map(|(k, normals)| SphericalRegion { label: k as u32, normals }).collect();
+        let regions = if blocking.is_empty() {
+            Vec::new()
+        } else {
+            vec![SphericalRegion {
+                label: 0,
+                regions: blocking,
+            }]
+        };
         let arr = S2Arrangement::<K>::new(regions);
         let nh = 2 * arr.edges.len();
-        let origin = |h: usize| if h % 2 == 0 { arr.edges[h / 2].from } else { arr.edges[h / 2].to };
+        let origin = |h: usize| {
+            if h % 2 == 0 {
+                arr.edges[h / 2].from
+            } else {
+                arr.edges[h / 2].to
+            }
+        };
         let face_free: Vec<bool> = arr.true_faces.iter().map(|f| f.inside.is_empty()).collect();
         let mut vertex_covered = vec![false; arr.vertices.len()];
         for h in 0..nh {
@@ -276,7 +328,8 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
                 continue;
             }
             let e = te.pieces[0];
-            let beside_free_face = face_free[arr.true_face_of[arr.face_of[2 * e]]] || face_free[arr.true_face_of[arr.face_of[2 * e + 1]]];
+            let beside_free_face = face_free[arr.true_face_of[arr.face_of[2 * e]]]
+                || face_free[arr.true_face_of[arr.face_of[2 * e + 1]]];
             for &p in &te.pieces {
                 vertex_covered[arr.edges[p].from] = true;
                 vertex_covered[arr.edges[p].to] = true;
@@ -292,6 +345,7 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
                 free.points.push(vert.dir.clone());
             }
         }
+        let _ = &arr.isolated;
         if arr.regions.is_empty() {
             free.faces.push(K::from_ints3([0, 0, 1]));
         }
@@ -306,7 +360,14 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
         if self.free_set_is_empty(free) {
             return None;
         }
-        for axis in [[0, 0, 1], [0, 0, -1], [0, 1, 0], [0, -1, 0], [1, 0, 0], [-1, 0, 0]] {
+        for axis in [
+            [0, 0, 1],
+            [0, 0, -1],
+            [0, 1, 0],
+            [0, -1, 0],
+            [1, 0, 0],
+            [-1, 0, 0],
+        ] {
             let d = K::from_ints3(axis);
             if !free.blocking.iter().any(|r| in_region::<K>(r, &d)) {
                 return Some(K::ints3(&d));
@@ -330,7 +391,11 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             S2Cell::Edge(e) => {
                 let edge = &self.arrangement.edges[e as usize];
                 let n = &self.arrangement.circles[edge.circle];
-                arc_midpoint::<K>(n, &self.arrangement.vertices[edge.from].dir, &self.arrangement.vertices[edge.to].dir)
+                arc_midpoint::<K>(
+                    n,
+                    &self.arrangement.vertices[edge.from].dir,
+                    &self.arrangement.vertices[edge.to].dir,
+                )
             }
             S2Cell::Sphere => K::from_ints3([0, 0, 1]),
         };
