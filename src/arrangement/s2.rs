@@ -542,7 +542,7 @@ impl<K: Kernel3> S2Arrangement<K> {
         // 3. vertices of the real arcs; 4. connectors
         let mut on_circle = Self::vertices(&mut b, &arcs, &isolated);
         let components = Self::components(&b, &arcs, &on_circle, &isolated);
-        if components.len() > 1 || (components.len() == 1 && arcs.is_empty()) {
+        if components.len() > 1 {
             let hub = b.point(K::from_ints3([0, 0, 1]));
             let anti = K::key3(&K::from_ints3([0, 0, -1]));
             for comp in &components {
@@ -814,10 +814,16 @@ impl<K: Kernel3> S2Arrangement<K> {
                     }
                 }
                 let (from, to) = (edges[pieces[0]].from, edges[pieces[pieces.len() - 1]].to);
+                // a chain closing on itself through no true vertex is a whole circle
+                let ends = if from == to && !is_true(from) {
+                    None
+                } else {
+                    Some((from, to))
+                };
                 true_edges.push(TrueEdge {
                     circle: c,
                     pieces,
-                    ends: Some((from, to)),
+                    ends,
                 });
             }
             let rest: Vec<usize> = (0..real.len())
@@ -958,9 +964,9 @@ impl<K: Kernel3> S2Arrangement<K> {
                 }
             }
         }
-        for &(_, v) in isolated {
-            present[v] = true;
-        }
+        // isolated points are holes of dimension 0: they never split a face, so they need no
+        // connector (those on a circle's arcs are already in its vertex list)
+        let _ = isolated;
         let mut groups: HashMap<usize, Vec<usize>> = HashMap::new();
         for v in 0..np {
             if present[v] {
@@ -1085,7 +1091,8 @@ impl<K: Kernel3> S2Arrangement<K> {
                 if any_half[f] != usize::MAX {
                     self.edges[any_half[f] / 2].inside.clone()
                 } else {
-                    direct(&self.regions, &K::from_ints3([0, 0, 1]))
+                    // no edge at all: any direction that is not a vertex is in the face
+                    direct(&self.regions, &self.probe_off_vertices())
                 }
             } else {
                 let e = &self.edges[h / 2];
@@ -1102,6 +1109,24 @@ impl<K: Kernel3> S2Arrangement<K> {
             };
             self.true_faces[f].inside = inside;
         }
+    }
+
+    /// A direction that is not a vertex (for an arrangement without edges).
+    fn probe_off_vertices(&self) -> K::Dir {
+        let keys: std::collections::HashSet<K::DirKey> =
+            self.vertices.iter().map(|v| K::key3(&v.dir)).collect();
+        [
+            [0, 0, 1],
+            [1, 0, 0],
+            [0, 1, 0],
+            [1, 2, 3],
+            [-3, 1, 2],
+            [2, -3, 1],
+        ]
+        .into_iter()
+        .map(|v| K::from_ints3(v))
+        .find(|d| !keys.contains(&K::key3(d)))
+        .unwrap_or_else(|| K::from_ints3([5, 7, 11]))
     }
 
     /// Numbers of true vertices, true edges and true faces.

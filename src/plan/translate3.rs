@@ -11,7 +11,7 @@
 //! subassembly visits the vertices of its own (coarser) arrangement, those
 //! where its own arcs end or cross.
 
-use crate::arrangement::{S2Arrangement, SphericalRegion, arc_midpoint, in_region};
+use crate::arrangement::{S2Arrangement, SphericalRegion, arc_midpoint, in_region, in_set};
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::exact::{Kernel3, KernelError};
 use crate::geom3::{Assembly3, Blocked3, blocked_region};
@@ -163,16 +163,27 @@ impl<K: Kernel3> TranslationNdbg3<K> {
                 interior: K::ints3(f),
             });
         }
+        // normals are printed with their first nonzero component positive (an arc then runs
+        // counter-clockwise about the printed normal)
+        let positive_first = |v: &[BigInt; 3]| {
+            v.iter()
+                .find(|x| x.sign() != num_bigint::Sign::NoSign)
+                .is_none_or(|x| x.sign() == num_bigint::Sign::Plus)
+        };
         for (ends, n) in &free.arcs {
+            let normal = K::ints3(n);
+            let flip = !positive_first(&normal);
+            let normal = if flip { normal.map(|x| -x) } else { normal };
             match ends {
-                Some((a, b)) => out.push(FreeCell3::Arc {
-                    from: K::ints3(a),
-                    to: K::ints3(b),
-                    normal: K::ints3(n),
-                }),
-                None => out.push(FreeCell3::Circle {
-                    normal: K::ints3(n),
-                }),
+                Some((a, b)) => {
+                    let (a, b) = if flip { (b, a) } else { (a, b) };
+                    out.push(FreeCell3::Arc {
+                        from: K::ints3(a),
+                        to: K::ints3(b),
+                        normal,
+                    })
+                }
+                None => out.push(FreeCell3::Circle { normal }),
             }
         }
         for p in &free.points {
@@ -225,6 +236,7 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
         }
         let arr = &self.arrangement;
         let mut visited = false;
+        let mut circle_has_vertex = vec![false; arr.circles.len()];
         for (v, vert) in arr.vertices.iter().enumerate() {
             if !vert.real {
                 continue;
@@ -245,31 +257,56 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             if !is_vertex {
                 continue;
             }
+            for &(r, c, _) in &vert.incidence {
+                if c != u32::MAX && self.pair_in(arr.regions[r as usize].label, sub, sub) {
+                    circle_has_vertex[c as usize] = true;
+                }
+            }
             visited = true;
             let dbg = self.dbg_of(&parts, &local, &vert.inside);
             if visitor(S2Cell::Vertex(v as u32), &dbg).is_break() {
                 return;
             }
         }
+        // a whole circle of sub's boundaries without any of sub's vertices is a cell whose
+        // closure holds no vertex (nor do the faces it bounds on its own): visit a piece of it
+        let mut seen_circle = vec![false; arr.circles.len()];
+        for arc in &arr.arcs {
+            let Some(set) = arc.region else { continue };
+            if arc.ends.is_some() || circle_has_vertex[arc.circle] || seen_circle[arc.circle] {
+                continue;
+            }
+            if !self.pair_in(arr.regions[set].label, sub, sub) {
+                continue;
+            }
+            seen_circle[arc.circle] = true;
+            let Some((e, edge)) = arr
+                .edges
+                .iter()
+                .enumerate()
+                .find(|(_, e)| e.circle == arc.circle)
+            else {
+                continue;
+            };
+            visited = true;
+            let dbg = self.dbg_of(&parts, &local, &edge.inside);
+            if visitor(S2Cell::Edge(e as u32), &dbg).is_break() {
+                return;
+            }
+        }
         if visited {
             return;
         }
-        // no vertex of its own: sub's arcs lie on one whole circle, or there are none
-        let on_circle = arr.edges.iter().enumerate().find(|(_, e)| {
-            e.bounding
-                .iter()
-                .any(|&(r, _)| self.pair_in(arr.regions[r as usize].label, sub, sub))
-        });
-        match on_circle {
-            Some((e, edge)) => {
-                let dbg = self.dbg_of(&parts, &local, &edge.inside);
-                let _ = visitor(S2Cell::Edge(e as u32), &dbg);
-            }
-            None => {
-                let dbg = self.dbg_of(&parts, &local, &[]);
-                let _ = visitor(S2Cell::Sphere, &dbg);
-            }
-        }
+        // no boundary of sub's sets at all: each is empty or the whole sphere
+        let up = K::from_ints3([0, 0, 1]);
+        let inside: Vec<u32> = (0..arr.regions.len() as u32)
+            .filter(|&r| {
+                self.pair_in(arr.regions[r as usize].label, sub, sub)
+                    && in_set::<K>(&arr.regions[r as usize], &up)
+            })
+            .collect();
+        let dbg = self.dbg_of(&parts, &local, &inside);
+        let _ = visitor(S2Cell::Sphere, &dbg);
     }
 
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> S2FreeSet<K::Dir> {
