@@ -9,6 +9,7 @@ pub mod common;
 pub mod cone;
 mod partition;
 mod render;
+mod render3;
 pub mod reproduce;
 mod sequence;
 

@@ -1,7 +1,8 @@
 //! `apart render FILE -o out.svg [--kernel K]`: the assembly, and the circle of directions with
 //! its cells and free arcs.
 
-use super::common::{free_text, load_assembly2, names_text};
+use super::common::{free_text, names_text};
+use super::render3::draw3;
 use super::{Error, KernelChoice, Outcome, write_output};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Kernel;
@@ -14,7 +15,7 @@ use std::path::PathBuf;
 /// Arguments of `apart render`.
 #[derive(clap::Args, Debug)]
 pub struct RenderArgs {
-    /// The assembly (planar JSON).
+    /// The assembly: planar JSON, polyhedral JSON or OBJ.
     pub file: PathBuf,
     /// The SVG file to write (`-` for stdout).
     #[arg(short, long)]
@@ -229,8 +230,20 @@ fn draw<K: Kernel>(asm: &Assembly2, args: &RenderArgs) -> Result<String, Error> 
 
 /// Runs `apart render`.
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
-    let asm = load_assembly2(&args.file)?;
-    let svg = crate::with_kernel!(args.kernel, asm.fits_exact_i64(), draw, &asm, args)?;
+    let svg = match super::common::load_model(&args.file)? {
+        super::common::Model::Planar(asm) => {
+            crate::with_kernel!(args.kernel, asm.fits_exact_i64(), draw, &asm, args)?
+        }
+        super::common::Model::Polyhedral(asm) => crate::with_kernel!(
+            args.kernel,
+            asm.fits_exact_i64(),
+            draw3,
+            &asm,
+            &args.file,
+            args.kernel,
+            args.max_splits
+        )?,
+    };
     write_output(&args.output, &svg)?;
     Ok(Outcome::Yes)
 }
