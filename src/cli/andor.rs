@@ -23,6 +23,9 @@ pub enum GeometricChoice {
     Local,
     /// Switched off (always feasible).
     Off,
+    /// Local analysis, then the exact single-translation planner on the model's planar
+    /// geometry (every part needs a `"shape": {"polygon": …}`).
+    Global,
 }
 
 /// On or off.
@@ -89,6 +92,9 @@ fn spec_of(args: &AndorArgs, model: &Model) -> Result<FeasibilitySpec, Error> {
         geometric: match args.geometric {
             GeometricChoice::Local => GeometricSpec::Local,
             GeometricChoice::Off => GeometricSpec::Off,
+            GeometricChoice::Global => GeometricSpec::LocalThenGlobal(std::sync::Arc::new(
+                crate::relational::SingleTranslation,
+            )),
         },
         mechanical: match args.mechanical {
             Switch::On => MechanicalSpec::Inspection,

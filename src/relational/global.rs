@@ -69,3 +69,43 @@ impl<B: Bits> DecompositionPredicate<B> for LocalThenGlobal<'_, B> {
         format!("{}, then {}", self.local.describe(), self.global.describe())
     }
 }
+
+/// The exact single-translation planner of [`crate::plan`] as a [`SeparationPlanner`]:
+/// the two sides become the two parts of a planar assembly, and they separate when the
+/// exact set of directions along which the moving side translates to infinity is not empty.
+pub struct SingleTranslation;
+
+impl SingleTranslation {
+    fn free<K: crate::exact::Kernel>(asm: &crate::geom2::Assembly2) -> Result<bool, String> {
+        use crate::blocking::{Ndbg, PartSet};
+        let ndbg = crate::plan::TranslationNdbg2::<K>::new(asm).map_err(|e| e.to_string())?;
+        let (moving, fixed) = (PartSet::from_indices(2, [0]), PartSet::from_indices(2, [1]));
+        Ok(!ndbg.free_set_is_empty(&ndbg.free_set(&moving, &fixed)))
+    }
+}
+
+impl SeparationPlanner for SingleTranslation {
+    fn separable(&self, moving: &[Polygon], fixed: &[Polygon]) -> Result<bool, String> {
+        use crate::geom2::{Assembly2, PartInput};
+        let parts = vec![
+            PartInput {
+                name: "moving side".into(),
+                polygons: moving.to_vec(),
+            },
+            PartInput {
+                name: "fixed side".into(),
+                polygons: fixed.to_vec(),
+            },
+        ];
+        let asm = Assembly2::new(None, parts)
+            .map_err(|e| format!("the planar geometry is not a valid assembly: {e}"))?;
+        if asm.fits_exact_i64() {
+            Self::free::<crate::exact::Exact>(&asm)
+        } else {
+            Self::free::<crate::exact::ExactBig>(&asm)
+        }
+    }
+    fn name(&self) -> String {
+        "exact single translation (NDBG on S¹)".into()
+    }
+}

@@ -41,7 +41,9 @@ pub use format::{ModelError, model_from_json, parse_model};
 pub use generate::{
     GenerateOptions, Generated, Origin, generate_and_or_graph, generate_and_or_graph_with,
 };
-pub use global::{GlobalTranslation, LocalThenGlobal, Polygon, SeparationPlanner};
+pub use global::{
+    GlobalTranslation, LocalThenGlobal, Polygon, SeparationPlanner, SingleTranslation,
+};
 pub use local::{LocalAnalysis, LocalGeometric, LocalMotion, local_motion, local_predicate};
 pub use mechanical::{MechanicalInspection, mechanical_obstacle};
 pub use model::*;

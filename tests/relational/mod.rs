@@ -3,6 +3,7 @@
 
 mod cli;
 mod cone_props;
+mod global;
 mod paper_examples;
 mod props;
 mod validation;
