@@ -1,0 +1,6 @@
+//! Property tests of the planar single-translation planner against a brute-force oracle,
+//! on random degenerate assemblies (`apart::geom2::random_assembly`).
+
+mod generators;
+mod oracle;
+mod planner;

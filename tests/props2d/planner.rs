@@ -1,0 +1,215 @@
+//! The planner against the brute-force oracle, on random degenerate assemblies.
+//!
+//! For every generated assembly (every family, rotated by a Pythagorean rotation or not,
+//! decimal or not): the set of splits of `partition_all` on the `Exact` kernel equals the
+//! oracle's (every subset, every candidate direction), and for every split the exact free
+//! directions the planner reports agree with the oracle at every candidate direction and at
+//! every endpoint the planner reports. The `ExactBig` kernel gives identical answers, on the
+//! same grid and on the assembly scaled by `2^70 + 1` (beyond the `i64` kernel's bound, so
+//! the model is built and planned with big integers only).
+
+use super::oracle::{Oracle, V, on_closed_arc, same_direction};
+use apart::blocking::{Ndbg, PartSet};
+use apart::exact::{Exact, ExactBig, Kernel};
+use apart::geom2::{
+    Assembly2, Family, Generated, Placement, Rotation, SplitMix64, random_assembly,
+};
+use apart::plan::{FreeDirections, TranslationNdbg2, partition_all};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use proptest::prelude::*;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// Whether the planner's description of a free set contains direction `d`.
+fn contains(free: &[FreeDirections], d: &V) -> bool {
+    free.iter().any(|f| match f {
+        FreeDirections::At(p) => same_direction(p, d),
+        FreeDirections::Arc { from, to } => on_closed_arc(from, to, d),
+        FreeDirections::Circle => true,
+    })
+}
+
+fn endpoints(free: &[FreeDirections]) -> Vec<V> {
+    free.iter()
+        .flat_map(|f| match f {
+            FreeDirections::At(p) => vec![p.clone()],
+            FreeDirections::Arc { from, to } => vec![from.clone(), to.clone()],
+            FreeDirections::Circle => vec![],
+        })
+        .collect()
+}
+
+fn mask(s: &PartSet) -> u64 {
+    s.iter().fold(0, |m, i| m | 1 << i)
+}
+
+/// Every split of the whole assembly (by its side without part 0) with its exact free
+/// directions, from the planner on kernel `K`.
+fn planner<K: Kernel>(asm: &Assembly2) -> BTreeMap<u64, Vec<FreeDirections>> {
+    let ndbg = TranslationNdbg2::<K>::new(asm).expect("the kernel represents the model");
+    assert!(
+        ndbg.full_pairs().is_empty(),
+        "an exact kernel saw an overlap"
+    );
+    let n = asm.parts.len();
+    let all = partition_all(&ndbg, &PartSet::full(n), usize::MAX);
+    assert!(!all.truncated);
+    let mut out = BTreeMap::new();
+    for s in &all.splits {
+        assert!(!s.moving.contains(0) && s.moving.union(&s.rest) == PartSet::full(n));
+        let free = ndbg.describe(&ndbg.free_set(&s.moving, &s.rest));
+        assert!(
+            out.insert(mask(&s.moving), free).is_none(),
+            "a split listed twice"
+        );
+    }
+    out
+}
+
+/// The whole comparison for one generated assembly.
+pub fn check(g: &Generated) -> Result<(), TestCaseError> {
+    let asm = match g.assembly() {
+        Ok(a) => a,
+        Err(e) => return Err(TestCaseError::fail(format!("{}: invalid: {e}", g.name))),
+    };
+    let json = apart::io::assembly2_to_json(&asm).to_string();
+    let oracle = Oracle::new(&g.pieces);
+    let n = asm.parts.len();
+    let all = (1u64 << n) - 1;
+    prop_assert!(asm.fits_exact_i64());
+    let exact = planner::<Exact>(&asm);
+    let found: BTreeSet<u64> = exact.keys().copied().collect();
+    prop_assert_eq!(&found, &oracle.splits(), "splits of {}", json);
+    for (&moving, free) in &exact {
+        let rest = all & !moving;
+        for (k, d) in oracle.directions.iter().enumerate() {
+            prop_assert_eq!(
+                contains(free, d),
+                oracle.free_at_index(moving, rest, k),
+                "split {:b} along {:?}: planner says {:?}; {}",
+                moving,
+                d,
+                free,
+                json
+            );
+        }
+        for d in endpoints(free) {
+            prop_assert!(
+                oracle.free_along(moving, rest, &d),
+                "split {:b}: reported endpoint {:?} is blocked; {}",
+                moving,
+                d,
+                json
+            );
+        }
+    }
+    // the big-integer kernel on the same grid
+    prop_assert_eq!(&planner::<ExactBig>(&asm), &exact, "ExactBig on {}", json);
+    // and on a grid beyond 2^60, where only big integers can run
+    let factor = BigRational::from_integer((BigInt::one() << 70u32) + 1);
+    let zero = BigRational::zero();
+    let scaled =
+        Placement::new(Rotation::IDENTITY, factor, [zero.clone(), zero]).expect("positive scale");
+    let big = g
+        .placed(&scaled)
+        .assembly()
+        .expect("scaling keeps validity");
+    prop_assert!(!big.fits_exact_i64() && big.max_bits >= 70);
+    prop_assert!(TranslationNdbg2::<Exact>::new(&big).is_err());
+    prop_assert_eq!(
+        &planner::<ExactBig>(&big),
+        &exact,
+        "ExactBig scaled, {}",
+        json
+    );
+    Ok(())
+}
+
+/// A random assembly of any family, with 2 to 8 parts, placed in one of four ways: as
+/// generated (integers), rotated by a Pythagorean rotation with a fractional translation,
+/// rotated with decimal coordinates, or unrotated with decimal coordinates.
+pub fn arb_assembly() -> impl Strategy<Value = Generated> {
+    (
+        prop::sample::select(Family::ALL.to_vec()),
+        2usize..=8,
+        any::<u64>(),
+        0u8..4,
+    )
+        .prop_map(|(family, parts, seed, placement)| {
+            let g = random_assembly(family, parts, seed);
+            let mut rng = SplitMix64::new(seed.rotate_left(17));
+            let m = match placement {
+                0 => Placement::identity(),
+                1 => Placement::random(&mut rng, true, false),
+                2 => Placement::random(&mut rng, true, true),
+                _ => Placement::random(&mut rng, false, true),
+            };
+            g.placed(&m)
+        })
+}
+
+/// The number of cases: `PROPTEST_CASES` when set (for long runs), else a number that keeps
+/// the debug test at a few seconds.
+pub fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(40), ..ProptestConfig::default() })]
+
+    #[test]
+    fn planner_matches_the_brute_force_oracle(g in arb_assembly()) {
+        check(&g)?;
+    }
+}
+
+/// Hand-picked cases that must always run (the property test draws random ones).
+#[test]
+fn fixed_seeds_of_every_family() {
+    for family in Family::ALL {
+        for seed in 0..3 {
+            let g = random_assembly(family, 6, seed);
+            check(&g).unwrap();
+            let mut rng = SplitMix64::new(seed);
+            check(&g.placed(&Placement::random(&mut rng, true, false))).unwrap();
+        }
+    }
+}
+
+/// The brick wall of the benches, small enough for the oracle.
+#[test]
+fn small_walls() {
+    for (rows, cols) in [(2, 2), (3, 2), (2, 3)] {
+        check(&apart::geom2::wall(rows, cols)).unwrap();
+    }
+}
+
+/// The generators make the planner face tight slots — a split free along isolated
+/// directions only (sliding out between two contacts) — not only generic positions.
+#[test]
+fn tight_slots_occur() {
+    let (mut slots, mut assemblies_with_slots) = (0, 0);
+    for family in Family::ALL {
+        for seed in 0..25 {
+            let asm = random_assembly(family, 7, apart::geom2::series_seed(9, seed))
+                .assembly()
+                .unwrap();
+            let found = planner::<Exact>(&asm)
+                .values()
+                .flatten()
+                .filter(|f| matches!(f, FreeDirections::At(_)))
+                .count();
+            slots += found;
+            assemblies_with_slots += (found > 0) as u32;
+        }
+    }
+    // measured: all 100 assemblies, 1628 isolated free directions
+    assert!(
+        assemblies_with_slots >= 80,
+        "{assemblies_with_slots} of 100 ({slots} slots)"
+    );
+}
