@@ -170,6 +170,14 @@ fn separates(n: &V, p: &[V], q: &[V], d: &V) -> bool {
 pub struct Oracle {
     n: usize,
     cells: Vec<Cell>,
+    /// Both signs of every cell edge normal, primitive, distinct.
+    normals: Vec<V>,
+    /// For every ordered pair of cells `(a, b)` of different parts (index `a·cells + b`), the
+    /// normals `n` (bits into `normals`) with `max_a n·x ≤ min_b n·x`: the certificates of
+    /// [`swept_meets`] that do not depend on the direction except through the sign of `n·d`.
+    /// (Normals of all cells are tried, a superset of those of `a` and `b`: every accepted
+    /// certificate is still a valid one, and the needed ones are among them.)
+    static_certificates: Vec<Vec<u64>>,
     /// Candidate directions and midpoints, sorted counter-clockwise from `+x`.
     pub directions: Vec<V>,
     /// `blocked[k][i]`: bit `j` set when part `i` translating along `directions[k]` (part `j`
@@ -189,39 +197,48 @@ impl Oracle {
             den = den.lcm(c.denom());
         }
         let int = |x: &BigRational| -> BigInt { x.numer() * (&den / x.denom()) };
-        let cells: Vec<Cell> = parts
-            .iter()
-            .enumerate()
-            .flat_map(|(part, cs)| cs.iter().map(move |c| (part, c)).collect::<Vec<_>>())
-            .map(|(part, c)| Cell {
-                part,
-                verts: c.iter().map(|[x, y]| [int(x), int(y)]).collect(),
-            })
-            .collect();
+        let mut cells: Vec<Cell> = Vec::new();
+        for (part, cs) in parts.iter().enumerate() {
+            for c in cs {
+                cells.push(Cell {
+                    part,
+                    verts: c.iter().map(|[x, y]| [int(x), int(y)]).collect(),
+                });
+            }
+        }
         // candidates: vertex differences between parts, edge directions, both signs
-        let mut cand: Vec<V> = Vec::new();
-        for a in &cells {
-            for b in &cells {
-                if a.part == b.part {
+        let mut part_verts: Vec<BTreeSet<V>> = vec![BTreeSet::new(); n];
+        for c in &cells {
+            part_verts[c.part].extend(c.verts.iter().cloned());
+        }
+        let mut cand: BTreeSet<V> = BTreeSet::new();
+        for (i, vi) in part_verts.iter().enumerate() {
+            for (j, vj) in part_verts.iter().enumerate() {
+                if i == j {
                     continue;
                 }
-                for p in &a.verts {
-                    for q in &b.verts {
+                for p in vi {
+                    for q in vj {
                         let v = sub(q, p);
                         if !(v[0].is_zero() && v[1].is_zero()) {
-                            cand.push(primitive(&v));
+                            cand.insert(primitive(&v));
                         }
                     }
                 }
             }
-            for k in 0..a.verts.len() {
-                let e = sub(&a.verts[(k + 1) % a.verts.len()], &a.verts[k]);
-                cand.push(primitive(&e));
-                cand.push(primitive(&neg(&e)));
+        }
+        let mut normals: BTreeSet<V> = BTreeSet::new();
+        for c in &cells {
+            for k in 0..c.verts.len() {
+                let e = primitive(&sub(&c.verts[(k + 1) % c.verts.len()], &c.verts[k]));
+                cand.insert(e.clone());
+                cand.insert(neg(&e));
+                normals.insert(perp(&e));
+                normals.insert(neg(&perp(&e)));
             }
         }
-        cand.sort_by(angle_cmp);
-        cand.dedup_by(|a, b| angle_cmp(a, b) == Ordering::Equal);
+        let mut cand: Vec<V> = cand.into_iter().collect();
+        cand.sort_by(angle_cmp); // primitive vectors: equal directions are equal vectors
         let mut directions = Vec::with_capacity(2 * cand.len());
         for k in 0..cand.len() {
             directions.push(cand[k].clone());
@@ -230,9 +247,31 @@ impl Oracle {
         if directions.is_empty() {
             directions.push([BigInt::one(), BigInt::zero()]);
         }
+        let normals: Vec<V> = normals.into_iter().collect();
+        let words = normals.len().div_ceil(64).max(1);
+        let m = cells.len();
+        let mut static_certificates = vec![Vec::new(); m * m];
+        for (a, ca) in cells.iter().enumerate() {
+            for (b, cb) in cells.iter().enumerate() {
+                if ca.part == cb.part {
+                    continue;
+                }
+                let mut bits = vec![0u64; words];
+                for (k, nk) in normals.iter().enumerate() {
+                    let maxa = ca.verts.iter().map(|x| dot(nk, x)).max().expect("cell");
+                    let minb = cb.verts.iter().map(|x| dot(nk, x)).min().expect("cell");
+                    if maxa <= minb {
+                        bits[k / 64] |= 1 << (k % 64);
+                    }
+                }
+                static_certificates[a * m + b] = bits;
+            }
+        }
         let mut o = Oracle {
             n,
             cells,
+            normals,
+            static_certificates,
             directions,
             blocked: Vec::new(),
         };
@@ -242,9 +281,10 @@ impl Oracle {
 
     /// `result[i]`: bit `j` set when part `i` moving along `d` is blocked by part `j`.
     ///
-    /// The separating-axis test of [`swept_meets`], organised so that each direction costs
-    /// one projection of every cell on `perp(d)`: the certificates from cell edges do not
-    /// depend on `d` except through the sign of `n·d`.
+    /// The separating-axis test of [`swept_meets`], organised so that one direction costs a
+    /// projection of every cell on `perp(d)` and one sign per normal: a certificate from a
+    /// cell edge depends on `d` only through the sign of `n·d`. The cross-check against
+    /// [`swept_meets`] itself is the test `fast_blocking_is_the_direct_test`.
     pub fn blocking_at(&self, d: &V) -> Vec<u64> {
         let mut out = vec![0u64; self.n];
         let pd = perp(d);
@@ -259,31 +299,41 @@ impl Oracle {
                 )
             })
             .collect();
+        let words = self.normals.len().div_ceil(64).max(1);
+        let mut allowed = vec![0u64; words]; // normals with n·d ≤ 0
+        for (k, nk) in self.normals.iter().enumerate() {
+            if !dot(nk, d).is_positive() {
+                allowed[k / 64] |= 1 << (k % 64);
+            }
+        }
+        let m = self.cells.len();
         for (a, ca) in self.cells.iter().enumerate() {
             for (b, cb) in self.cells.iter().enumerate() {
                 if ca.part == cb.part || out[ca.part] >> cb.part & 1 == 1 {
                     continue;
                 }
-                // certificate along ±perp(d): projections that overlap at most in a point
+                // certificate along ±perp(d): projections overlapping at most in a point
                 let (pa, pb) = (&proj[a], &proj[b]);
                 if pa.1 <= pb.0 || pb.1 <= pa.0 {
                     continue;
                 }
                 // certificates along edge normals of either cell
-                let mut separated = false;
-                'normals: for poly in [&ca.verts, &cb.verts] {
-                    for k in 0..poly.len() {
-                        let e = sub(&poly[(k + 1) % poly.len()], &poly[k]);
-                        for n in [perp(&e), neg(&perp(&e))] {
-                            if separates(&n, &ca.verts, &cb.verts, d) {
-                                separated = true;
-                                break 'normals;
-                            }
-                        }
-                    }
+                let cert = &self.static_certificates[a * m + b];
+                if cert.iter().zip(&allowed).any(|(c, ok)| c & ok != 0) {
+                    continue;
                 }
-                if !separated {
-                    debug_assert!(swept_meets(&ca.verts, &cb.verts, d));
+                out[ca.part] |= 1 << cb.part;
+            }
+        }
+        out
+    }
+
+    /// The same relation from [`swept_meets`] directly, cell pair by cell pair.
+    pub fn blocking_at_directly(&self, d: &V) -> Vec<u64> {
+        let mut out = vec![0u64; self.n];
+        for ca in &self.cells {
+            for cb in &self.cells {
+                if ca.part != cb.part && swept_meets(&ca.verts, &cb.verts, d) {
                     out[ca.part] |= 1 << cb.part;
                 }
             }
@@ -416,6 +466,28 @@ mod tests {
         let touching = verts(&square(1, 0, 1, 1));
         assert!(!swept_meets(&p, &touching, &v(0, 1)));
         assert!(swept_meets(&p, &touching, &v(1, 7)));
+    }
+
+    #[test]
+    fn fast_blocking_is_the_direct_test() {
+        use apart::geom2::{Family, Placement, SplitMix64, random_assembly};
+        for (k, family) in Family::ALL.into_iter().enumerate() {
+            let mut rng = SplitMix64::new(k as u64);
+            let g = random_assembly(family, 4, 100 + k as u64).placed(&Placement::random(
+                &mut rng,
+                k % 2 == 1,
+                false,
+            ));
+            let o = Oracle::new(&g.pieces);
+            for d in &o.directions {
+                assert_eq!(
+                    o.blocking_at(d),
+                    o.blocking_at_directly(d),
+                    "{} {d:?}",
+                    g.name
+                );
+            }
+        }
     }
 
     #[test]

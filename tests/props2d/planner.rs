@@ -14,7 +14,7 @@ use apart::exact::{Exact, ExactBig, Kernel};
 use apart::geom2::{
     Assembly2, Family, Generated, Placement, Rotation, SplitMix64, random_assembly,
 };
-use apart::plan::{FreeDirections, TranslationNdbg2, partition_all};
+use apart::plan::{FreeDirections, TranslationNdbg2, partition_all, partition_one};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -104,6 +104,12 @@ pub fn check(g: &Generated) -> Result<(), TestCaseError> {
             );
         }
     }
+    // partition_one: some split exactly when there is one, and a real one
+    let ndbg = TranslationNdbg2::<Exact>::new(&asm).expect("fits");
+    match partition_one(&ndbg, &PartSet::full(n)) {
+        None => prop_assert!(found.is_empty(), "partition_one found nothing; {}", json),
+        Some(s) => prop_assert!(found.contains(&mask(&s.moving)), "partition_one; {}", json),
+    }
     // the big-integer kernel on the same grid
     prop_assert_eq!(&planner::<ExactBig>(&asm), &exact, "ExactBig on {}", json);
     // and on a grid beyond 2^60, where only big integers can run
@@ -159,7 +165,7 @@ pub fn cases(default: u32) -> u32 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(40), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(48), ..ProptestConfig::default() })]
 
     #[test]
     fn planner_matches_the_brute_force_oracle(g in arb_assembly()) {
