@@ -5,6 +5,7 @@
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
 pub mod common;
+mod compare;
 mod partition;
 mod sequence;
 
@@ -90,6 +91,8 @@ enum Command {
     Partition(partition::PartitionArgs),
     /// A full disassembly sequence, and the number of assembly trees.
     Sequence(sequence::SequenceArgs),
+    /// How often float kernels give wrong answers on degenerate contacts (exact is the oracle).
+    Compare(compare::CompareArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -112,6 +115,7 @@ where
     match cli.command {
         Command::Partition(a) => partition::run(&a),
         Command::Sequence(a) => sequence::run(&a),
+        Command::Compare(a) => compare::run(&a),
     }
 }
 

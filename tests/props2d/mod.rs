@@ -1,6 +1,7 @@
 //! Property tests of the planar single-translation planner against a brute-force oracle,
 //! on random degenerate assemblies (`apart::geom2::random_assembly`).
 
+mod compare;
 mod generators;
 mod oracle;
 mod planner;
