@@ -83,6 +83,10 @@ pub fn blocked_arc<K: Kernel>(
         return (OriginPosition::Inside, Blocked::Full);
     }
     let pt = |i: usize| -> &P2<K> { &m[i % k].point };
+    // Only a float kernel can meet a repeated vertex (pieces collapsed by rounding to f64):
+    // an arc ending at the zero vector is no set of directions, and the pair is taken as
+    // blocked everywhere, as when the signs are inconsistent.
+    let degenerate = || (OriginPosition::Inside, Blocked::Full);
     // side[e]: sign of orient(m_e, m_{e+1}, origin) = cross(m_e, m_{e+1}); positive = inner side
     let side: Vec<Sign> = (0..k).map(|e| K::cross_sign(pt(e), pt(e + 1))).collect();
     if side.contains(&Sign::Negative) {
@@ -114,6 +118,9 @@ pub fn blocked_arc<K: Kernel>(
         [] => (OriginPosition::Inside, Blocked::Full),
         [e] => {
             let dir = K::sub2(pt(e + 1), pt(*e));
+            if K::is_zero2(&dir) {
+                return degenerate();
+            }
             (
                 OriginPosition::OnEdge,
                 Blocked::Arc(OpenArc {
@@ -127,6 +134,9 @@ pub fn blocked_arc<K: Kernel>(
             let v = if (a + 1) % k == *b { *b } else { *a };
             let out = K::sub2(pt(v + 1), pt(v));
             let back = K::sub2(pt(v + k - 1), pt(v));
+            if K::is_zero2(&out) || K::is_zero2(&back) {
+                return degenerate();
+            }
             (
                 OriginPosition::AtVertex,
                 Blocked::Arc(OpenArc {
@@ -147,6 +157,24 @@ mod tests {
 
     fn arc(fixed: &[[i64; 2]], moving: &[[i64; 2]]) -> (OriginPosition, Blocked<i64>) {
         blocked_arc::<Exact>(&minkowski_difference::<Exact>(fixed, moving))
+    }
+
+    /// Regression (found by `apart compare --offset 9007199254740993`): rounded to `f64`
+    /// near 2^53, two pieces lose vertices to repeated points, their Minkowski difference
+    /// repeats a vertex at the origin, and the arc ended at the zero vector (which then broke
+    /// the total order of arc endpoints and made sorting panic).
+    #[test]
+    fn repeated_vertices_of_float_pieces_block_everywhere() {
+        use crate::exact::RobustF64;
+        let a = 9007199254740994.0f64; // 2^53 + 2: f64 spacing 2 here, neighbours collapse
+        let moving = [[a + 2.0, a], [a + 2.0, a], [a + 2.0, a + 2.0]];
+        let fixed = [[a, a], [a + 2.0, a], [a + 2.0, a + 2.0], [a + 2.0, a + 2.0]];
+        let m = minkowski_difference::<RobustF64>(&fixed, &moving);
+        assert!(m.windows(2).any(|w| w[0].point == w[1].point));
+        assert_eq!(
+            blocked_arc::<RobustF64>(&m),
+            (OriginPosition::Inside, Blocked::Full)
+        );
     }
 
     #[test]

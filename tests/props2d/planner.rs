@@ -10,7 +10,7 @@
 
 use super::oracle::{Oracle, V, on_closed_arc, same_direction};
 use apart::blocking::{Ndbg, PartSet};
-use apart::exact::{Exact, ExactBig, Kernel};
+use apart::exact::{Exact, ExactBig, Kernel, NaiveF64, RobustF64};
 use apart::geom2::{
     Assembly2, Family, Generated, Placement, Rotation, SplitMix64, random_assembly,
 };
@@ -218,4 +218,54 @@ fn tight_slots_occur() {
         assemblies_with_slots >= 80,
         "{assemblies_with_slots} of 100 ({slots} slots)"
     );
+}
+
+/// Runs the whole planner on a float kernel: NDBG, every split, free sets, motions.
+fn run_float<K: Kernel>(asm: &Assembly2) {
+    let ndbg = TranslationNdbg2::<K>::new(asm).expect("coordinates within the f64 range");
+    let all = partition_all(&ndbg, &PartSet::full(asm.parts.len()), 1000);
+    for s in &all.splits {
+        let free = ndbg.free_set(&s.moving, &s.rest);
+        let _ = ndbg.describe(&free);
+        let _ = ndbg.pick_motion(&free);
+    }
+    let _ = apart::plan::disassemble(&ndbg, &PartSet::full(asm.parts.len()));
+}
+
+/// Regression (found by `apart compare --offset 9007199254740993`, input #22 of seed 1):
+/// near 2^53, rounding to f64 collapses pieces to zero-length edges; their Minkowski
+/// differences have repeated vertices, `blocked_arc` returned arcs ending at the zero
+/// vector, and sorting the arc endpoints panicked ("user-provided comparison function does
+/// not correctly implement a total order") in `apart partition --kernel robust`.
+#[test]
+fn float_kernels_survive_inputs_collapsed_by_rounding() {
+    let seed = apart::geom2::series_seed(1, 22);
+    let mut m = Placement::random(&mut SplitMix64::new(seed.rotate_left(17)), false, false);
+    let off = BigRational::from_integer((BigInt::one() << 53u32) + 1);
+    m.translation = [&m.translation[0] + &off, &m.translation[1] + &off];
+    let asm = random_assembly(Family::Triangles, 8, seed)
+        .placed(&m)
+        .assembly()
+        .unwrap();
+    run_float::<RobustF64>(&asm);
+    run_float::<NaiveF64>(&asm);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(24), ..ProptestConfig::default() })]
+
+    /// Whatever rounding does to the input, the float kernels answer (possibly wrongly)
+    /// and never panic.
+    #[test]
+    fn float_kernels_never_panic(
+        g in arb_assembly(),
+        offset in prop::sample::select(vec![0i64, 1 << 40, (1 << 53) + 1, 3 << 60]),
+    ) {
+        let off = BigRational::from_integer(offset.into());
+        let m = Placement::new(Rotation::IDENTITY, BigRational::one(), [off.clone(), off])
+            .expect("scale 1");
+        let asm = g.placed(&m).assembly().expect("valid");
+        run_float::<RobustF64>(&asm);
+        run_float::<NaiveF64>(&asm);
+    }
 }
