@@ -269,3 +269,48 @@ proptest! {
         run_float::<NaiveF64>(&asm);
     }
 }
+
+/// The hand-made fixtures against the oracle. They have no cells of their own, so the
+/// oracle takes the convex pieces `Assembly2` computed (the decomposition is shared with the
+/// planner here; everything after it — Minkowski differences, blocked arcs, the sweep, the
+/// DBGs — is still checked independently).
+#[test]
+fn fixtures_match_the_oracle() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/2d");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "json") {
+            continue;
+        }
+        let asm = apart::io::read_assembly2(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let g = Generated {
+            name: path.display().to_string(),
+            parts: asm
+                .parts
+                .iter()
+                .map(|p| apart::geom2::PartInput {
+                    name: p.name.clone(),
+                    polygons: p
+                        .polygons
+                        .iter()
+                        .map(|r| r.iter().map(|q| asm.rational(q)).collect())
+                        .collect(),
+                })
+                .collect(),
+            pieces: asm
+                .parts
+                .iter()
+                .map(|p| {
+                    p.pieces
+                        .iter()
+                        .map(|r| r.iter().map(|q| asm.rational(q)).collect())
+                        .collect()
+                })
+                .collect(),
+        };
+        check(&g).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        seen += 1;
+    }
+    assert!(seen >= 10, "{seen} fixtures");
+}
