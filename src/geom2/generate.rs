@@ -430,8 +430,8 @@ fn from_integer_parts(name: String, parts: Vec<PartCells>) -> Generated {
 /// `[2k, 2k+2] × [y, y+1]`; odd rows are offset by one and hold `cols − 1` whole bricks
 /// with a `1 × 1` half brick at each end, so every row spans `[0, 2·cols]` and every
 /// brick touches its neighbours along edges (bricks of one row share vertical edges;
-/// each brick rests on two bricks below, whose shared vertex lies inside its bottom
-/// edge). Parts are named `p0, p1, …` row by row from the left; there are
+/// every whole brick above row 0 rests on two bricks, whose shared vertex lies inside its
+/// bottom edge). Parts are named `p0, p1, …` row by row from the left; there are
 /// `rows·cols + ⌊rows/2⌋` of them (`cols ≥ 1`).
 ///
 /// Complexity: O(rows · cols).
@@ -479,7 +479,8 @@ pub fn wall(rows: usize, cols: usize) -> Generated {
 /// (its outline, straight vertices dropped: neighbours' vertices then lie inside its
 /// edges); otherwise it is split greedily into several simple polygons.
 ///
-/// Complexity: O(C²) for C cells in the worst case (outline checks while splitting).
+/// Complexity: O(C log C) for C cells when every part's outline is simple (the common
+/// case), O(C³) in the worst case (outline checks while splitting a part).
 ///
 /// ```
 /// use apart::geom2::{random_assembly, Family};
