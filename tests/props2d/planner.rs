@@ -67,6 +67,12 @@ fn planner<K: Kernel>(asm: &Assembly2) -> BTreeMap<u64, Vec<FreeDirections>> {
     out
 }
 
+/// The split `partition_one` finds, by its side without part 0.
+fn first_split<K: Kernel>(asm: &Assembly2) -> Option<u64> {
+    let ndbg = TranslationNdbg2::<K>::new(asm).expect("the kernel represents the model");
+    partition_one(&ndbg, &PartSet::full(asm.parts.len())).map(|s| mask(&s.moving))
+}
+
 /// The whole comparison for one generated assembly.
 pub fn check(g: &Generated) -> Result<(), TestCaseError> {
     let asm = match g.assembly() {
@@ -77,8 +83,11 @@ pub fn check(g: &Generated) -> Result<(), TestCaseError> {
     let oracle = Oracle::new(&g.pieces);
     let n = asm.parts.len();
     let all = (1u64 << n) - 1;
-    prop_assert!(asm.fits_exact_i64());
-    let exact = planner::<Exact>(&asm);
+    let exact = if asm.fits_exact_i64() {
+        planner::<Exact>(&asm)
+    } else {
+        planner::<ExactBig>(&asm)
+    };
     let found: BTreeSet<u64> = exact.keys().copied().collect();
     prop_assert_eq!(&found, &oracle.splits(), "splits of {}", json);
     for (&moving, free) in &exact {
@@ -105,10 +114,14 @@ pub fn check(g: &Generated) -> Result<(), TestCaseError> {
         }
     }
     // partition_one: some split exactly when there is one, and a real one
-    let ndbg = TranslationNdbg2::<Exact>::new(&asm).expect("fits");
-    match partition_one(&ndbg, &PartSet::full(n)) {
+    let one = if asm.fits_exact_i64() {
+        first_split::<Exact>(&asm)
+    } else {
+        first_split::<ExactBig>(&asm)
+    };
+    match one {
         None => prop_assert!(found.is_empty(), "partition_one found nothing; {}", json),
-        Some(s) => prop_assert!(found.contains(&mask(&s.moving)), "partition_one; {}", json),
+        Some(s) => prop_assert!(found.contains(&s), "partition_one; {}", json),
     }
     // the big-integer kernel on the same grid
     prop_assert_eq!(&planner::<ExactBig>(&asm), &exact, "ExactBig on {}", json);
@@ -280,8 +293,9 @@ fn fixtures_match_the_oracle() {
     let mut seen = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
-        if path.extension().is_none_or(|e| e != "json") {
-            continue;
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        if !name.ends_with(".json") || name.ends_with(".expected.json") {
+            continue; // expected answers live next to their inputs
         }
         let asm = apart::io::read_assembly2(&std::fs::read_to_string(&path).unwrap()).unwrap();
         let g = Generated {
