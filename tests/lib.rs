@@ -3,4 +3,5 @@
 mod cli;
 mod fixtures2d;
 mod fixtures3d;
+mod props2d;
 mod relational;

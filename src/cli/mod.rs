@@ -6,6 +6,7 @@
 
 pub mod andor;
 pub mod common;
+mod compare;
 pub mod cone;
 mod partition;
 mod render;
@@ -103,6 +104,8 @@ enum Command {
     Cone(cone::ConeArgs),
     /// Our numbers beside the paper's: Tables 2 and 3, Figure 22.
     Reproduce(reproduce::ReproduceArgs),
+    /// How often float kernels give wrong answers on degenerate contacts (exact is the oracle).
+    Compare(compare::CompareArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -129,6 +132,7 @@ where
         Command::Andor(a) => andor::run(a),
         Command::Cone(a) => cone::run(a),
         Command::Reproduce(a) => reproduce::run(a),
+        Command::Compare(a) => compare::run(&a),
     }
 }
 
