@@ -13,7 +13,10 @@ use std::hint::black_box;
 use std::time::Duration;
 
 fn walls() -> Vec<Assembly2> {
-    [(2, 5), (5, 10), (10, 20), (25, 40)].iter().map(|&(r, c)| wall(r, c).assembly().expect("valid wall")).collect()
+    [(2, 5), (5, 10), (10, 20), (25, 40)]
+        .iter()
+        .map(|&(r, c)| wall(r, c).assembly().expect("valid wall"))
+        .collect()
 }
 
 fn ndbg_partition<K: Kernel>(asm: &Assembly2) -> bool {
@@ -26,9 +29,15 @@ fn bench_ndbg2(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     for asm in walls() {
         let n = asm.parts.len();
-        g.bench_with_input(BenchmarkId::new("exact", n), &asm, |b, a| b.iter(|| black_box(ndbg_partition::<Exact>(a))));
-        g.bench_with_input(BenchmarkId::new("robust", n), &asm, |b, a| b.iter(|| black_box(ndbg_partition::<RobustF64>(a))));
-        g.bench_with_input(BenchmarkId::new("naive", n), &asm, |b, a| b.iter(|| black_box(ndbg_partition::<NaiveF64>(a))));
+        g.bench_with_input(BenchmarkId::new("exact", n), &asm, |b, a| {
+            b.iter(|| black_box(ndbg_partition::<Exact>(a)))
+        });
+        g.bench_with_input(BenchmarkId::new("robust", n), &asm, |b, a| {
+            b.iter(|| black_box(ndbg_partition::<RobustF64>(a)))
+        });
+        g.bench_with_input(BenchmarkId::new("naive", n), &asm, |b, a| {
+            b.iter(|| black_box(ndbg_partition::<NaiveF64>(a)))
+        });
     }
     g.finish();
 }
@@ -41,7 +50,11 @@ fn bench_sequence2(c: &mut Criterion) {
     g.bench_with_input(BenchmarkId::new("exact", n), &asm, |b, a| {
         b.iter(|| {
             let ndbg = TranslationNdbg2::<Exact>::new(a).expect("coordinates");
-            black_box(disassemble(&ndbg, &PartSet::full(a.parts.len())).expect("a wall comes apart").len())
+            black_box(
+                disassemble(&ndbg, &PartSet::full(a.parts.len()))
+                    .expect("a wall comes apart")
+                    .len(),
+            )
         })
     });
     g.finish();

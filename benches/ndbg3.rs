@@ -25,7 +25,9 @@ fn load(rel: &str) -> Assembly3 {
 
 fn splits<K: Kernel3>(asm: &Assembly3) -> usize {
     let ndbg = TranslationNdbg3::<K>::new(asm).expect("coordinates");
-    partition_all(&ndbg, &PartSet::full(asm.parts.len()), 10_000).splits.len()
+    partition_all(&ndbg, &PartSet::full(asm.parts.len()), 10_000)
+        .splits
+        .len()
 }
 
 fn bench_ndbg3(c: &mut Criterion) {
@@ -33,16 +35,31 @@ fn bench_ndbg3(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(10));
     let cases = [
         ("box_in_open_box", "fixtures/3d/box_in_open_box.json"),
-        ("peg_square_hole_rotated", "fixtures/3d/peg_square_hole_rotated.json"),
+        (
+            "peg_square_hole_rotated",
+            "fixtures/3d/peg_square_hole_rotated.json",
+        ),
         ("split_star", "fixtures/3d/sgal/split_star_decomposed.obj"),
-        ("split_star_8", "fixtures/3d/sgal/split_star_decomposed-8.obj"),
-        ("stick_maze_4", "fixtures/3d/sgal/stick_maze_4_separable.obj"),
+        (
+            "split_star_8",
+            "fixtures/3d/sgal/split_star_decomposed-8.obj",
+        ),
+        (
+            "stick_maze_4",
+            "fixtures/3d/sgal/stick_maze_4_separable.obj",
+        ),
     ];
     for (name, file) in cases {
         let asm = load(file);
-        g.bench_with_input(BenchmarkId::new("exact", name), &asm, |b, a| b.iter(|| black_box(splits::<Exact>(a))));
-        g.bench_with_input(BenchmarkId::new("robust", name), &asm, |b, a| b.iter(|| black_box(splits::<RobustF64>(a))));
-        g.bench_with_input(BenchmarkId::new("naive", name), &asm, |b, a| b.iter(|| black_box(splits::<NaiveF64>(a))));
+        g.bench_with_input(BenchmarkId::new("exact", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<Exact>(a)))
+        });
+        g.bench_with_input(BenchmarkId::new("robust", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<RobustF64>(a)))
+        });
+        g.bench_with_input(BenchmarkId::new("naive", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<NaiveF64>(a)))
+        });
     }
     g.finish();
 }

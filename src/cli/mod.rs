@@ -8,6 +8,7 @@ pub mod andor;
 pub mod common;
 mod compare;
 pub mod cone;
+mod generate;
 mod partition;
 mod render;
 mod render3;
@@ -106,6 +107,8 @@ enum Command {
     Reproduce(reproduce::ReproduceArgs),
     /// How often float kernels give wrong answers on degenerate contacts (exact is the oracle).
     Compare(compare::CompareArgs),
+    /// Generated planar assemblies (walls, random degenerate families) as JSON.
+    Generate(generate::GenerateArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -133,6 +136,7 @@ where
         Command::Cone(a) => cone::run(a),
         Command::Reproduce(a) => reproduce::run(a),
         Command::Compare(a) => compare::run(&a),
+        Command::Generate(a) => generate::run(&a),
     }
 }
 

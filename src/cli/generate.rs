@@ -1,0 +1,88 @@
+//! `apart generate wall|random …`: the planar assemblies the benches and experiments use,
+//! written in the planar JSON format (exact coordinates).
+
+use super::{Error, Outcome, write_output};
+use crate::geom2::{Family, Generated, Placement, SplitMix64, random_assembly, wall};
+use crate::io::assembly2_to_json;
+use std::path::PathBuf;
+
+/// Arguments of `apart generate`.
+#[derive(clap::Args, Debug)]
+pub struct GenerateArgs {
+    #[command(subcommand)]
+    what: What,
+    /// Output file (`-` for stdout).
+    #[arg(short, long, default_value = "-", global = true)]
+    output: PathBuf,
+}
+
+#[derive(clap::Subcommand, Debug)]
+enum What {
+    /// A running-bond brick wall (every brick touching its neighbours).
+    Wall {
+        /// Courses of bricks.
+        #[arg(long)]
+        rows: usize,
+        /// Bricks per course.
+        #[arg(long)]
+        cols: usize,
+    },
+    /// A random degenerate assembly on an integer grid (shared edges, tight slots).
+    Random {
+        /// rectangles, polyominoes, triangles or mixed.
+        #[arg(long, default_value = "mixed")]
+        family: String,
+        /// Number of parts.
+        #[arg(long, default_value_t = 8)]
+        parts: usize,
+        /// Seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Rotate by an exact Pythagorean rotation and translate by fractions.
+        #[arg(long)]
+        rotate: bool,
+        /// Decimal coordinates (scale 1/10 or 1/100, decimal translation).
+        #[arg(long)]
+        decimal: bool,
+    },
+}
+
+/// Runs `apart generate`.
+pub fn run(args: &GenerateArgs) -> Result<Outcome, Error> {
+    let g: Generated = match &args.what {
+        What::Wall { rows, cols } => {
+            if *rows == 0 || *cols == 0 || rows * cols > 1_000_000 {
+                return Err(Error::new(format!(
+                    "generate wall: --rows and --cols must be positive, with at most 10^6 bricks (got {rows} × {cols})"
+                )));
+            }
+            wall(*rows, *cols)
+        }
+        What::Random {
+            family,
+            parts,
+            seed,
+            rotate,
+            decimal,
+        } => {
+            let fam = Family::ALL
+                .into_iter()
+                .find(|f| f.name() == family)
+                .ok_or_else(|| Error::new(format!("generate random: unknown family '{family}' (rectangles, polyominoes, triangles, mixed)")))?;
+            if *parts < 2 || *parts > 100_000 {
+                return Err(Error::new(format!(
+                    "generate random: --parts must be between 2 and 100000 (got {parts})"
+                )));
+            }
+            let g = random_assembly(fam, *parts, *seed);
+            let mut rng = SplitMix64::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ 0xA5A5);
+            g.placed(&Placement::random(&mut rng, *rotate, *decimal))
+        }
+    };
+    let asm = g
+        .assembly()
+        .map_err(|e| Error::new(format!("generate: {e}")))?;
+    let text = serde_json::to_string(&assembly2_to_json(&asm)).expect("json") + "\n";
+    write_output(&args.output, &text)?;
+    Ok(Outcome::Yes)
+}
