@@ -1,0 +1,244 @@
+//! Exact rows of linear forms on R^d: the input of the linear algebra, the LP and
+//! the hyperplane arrangements.
+//!
+//! A [`RowSet`] keeps every row twice: as the exact rationals it was given, and as
+//! its primitive integer multiple (multiply by the lcm of the denominators, divide
+//! by the gcd of the numerators). The integer row is a *positive* multiple of the
+//! rational one, so the sign of every linear form, every determinant up to a
+//! positive factor and every face of an arrangement is the same on both.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+use std::fmt;
+
+/// Why a set of rows is not valid.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RowError {
+    /// The dimension is 0.
+    ZeroDimension,
+    /// A row does not have `dimension` entries.
+    WrongLength {
+        /// Index of the row (0-based, as in the input array).
+        row: usize,
+        /// Entries found.
+        found: usize,
+        /// The dimension.
+        expected: usize,
+    },
+}
+
+impl fmt::Display for RowError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RowError::ZeroDimension => write!(f, "the dimension must be at least 1"),
+            RowError::WrongLength {
+                row,
+                found,
+                expected,
+            } => write!(
+                f,
+                "rows[{row}] has {found} entries, expected {expected} (the dimension)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for RowError {}
+
+/// Exact rows `a_i ∈ Q^d`, each standing for the linear form `x ↦ a_i · x`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RowSet {
+    dimension: usize,
+    rationals: Vec<Vec<BigRational>>,
+    integers: Vec<Vec<BigInt>>,
+    scales: Vec<BigRational>,
+}
+
+impl RowSet {
+    /// Rows from exact rationals.
+    ///
+    /// Arguments: the dimension `d ≥ 1` and the rows, each with `d` entries.
+    /// Returns the row set, or the first row of the wrong length.
+    /// Complexity: `O(m·d)` big-number operations.
+    ///
+    /// ```
+    /// use apart::exact::{RowSet, parse_rational};
+    /// let r = |s: &str| parse_rational(s).unwrap();
+    /// let rows = RowSet::new(2, vec![vec![r("1/2"), r("-0.75")], vec![r("0"), r("0")]]).unwrap();
+    /// assert_eq!(rows.integer(0), &[2.into(), (-3).into()]);
+    /// assert_eq!(rows.integer(1), &[0.into(), 0.into()]);
+    /// ```
+    pub fn new(dimension: usize, rows: Vec<Vec<BigRational>>) -> Result<RowSet, RowError> {
+        if dimension == 0 {
+            return Err(RowError::ZeroDimension);
+        }
+        if let Some((row, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != dimension) {
+            return Err(RowError::WrongLength {
+                row,
+                found: r.len(),
+                expected: dimension,
+            });
+        }
+        let mut integers = Vec::with_capacity(rows.len());
+        let mut scales = Vec::with_capacity(rows.len());
+        for r in &rows {
+            let (ints, scale) = primitive_row(r);
+            integers.push(ints);
+            scales.push(scale);
+        }
+        Ok(RowSet {
+            dimension,
+            rationals: rows,
+            integers,
+            scales,
+        })
+    }
+
+    /// Rows from machine integers (a convenience for tests, fixtures and benches).
+    pub fn from_i64(dimension: usize, rows: &[Vec<i64>]) -> Result<RowSet, RowError> {
+        RowSet::new(
+            dimension,
+            rows.iter()
+                .map(|r| {
+                    r.iter()
+                        .map(|&x| BigRational::from_integer(x.into()))
+                        .collect()
+                })
+                .collect(),
+        )
+    }
+
+    /// Rows from big integers.
+    pub fn from_bigints(dimension: usize, rows: &[Vec<BigInt>]) -> Result<RowSet, RowError> {
+        RowSet::new(
+            dimension,
+            rows.iter()
+                .map(|r| {
+                    r.iter()
+                        .map(|x| BigRational::from_integer(x.clone()))
+                        .collect()
+                })
+                .collect(),
+        )
+    }
+
+    /// The dimension `d` of the space the rows act on.
+    pub fn dimension(&self) -> usize {
+        self.dimension
+    }
+
+    /// The number of rows.
+    pub fn len(&self) -> usize {
+        self.rationals.len()
+    }
+
+    /// Whether there are no rows.
+    pub fn is_empty(&self) -> bool {
+        self.rationals.is_empty()
+    }
+
+    /// Row `i` as given.
+    pub fn rational(&self, i: usize) -> &[BigRational] {
+        &self.rationals[i]
+    }
+
+    /// All rows as given.
+    pub fn rationals(&self) -> &[Vec<BigRational>] {
+        &self.rationals
+    }
+
+    /// Row `i` as its primitive integer multiple (zero rows stay zero).
+    pub fn integer(&self, i: usize) -> &[BigInt] {
+        &self.integers[i]
+    }
+
+    /// All rows as primitive integer multiples.
+    pub fn integers(&self) -> &[Vec<BigInt>] {
+        &self.integers
+    }
+
+    /// `s_i > 0` with `integer(i) = s_i · rational(i)` (1 for zero rows).
+    pub fn scales(&self) -> &[BigRational] {
+        &self.scales
+    }
+
+    /// Whether row `i` is zero.
+    pub fn is_zero_row(&self, i: usize) -> bool {
+        self.integers[i].iter().all(Zero::is_zero)
+    }
+
+    /// The rows with the given indices, in that order.
+    pub fn select(&self, indices: &[usize]) -> RowSet {
+        RowSet {
+            dimension: self.dimension,
+            rationals: indices.iter().map(|&i| self.rationals[i].clone()).collect(),
+            integers: indices.iter().map(|&i| self.integers[i].clone()).collect(),
+            scales: indices.iter().map(|&i| self.scales[i].clone()).collect(),
+        }
+    }
+
+    /// Largest number of bits of an entry of the integer rows.
+    pub fn max_bits(&self) -> u64 {
+        self.integers
+            .iter()
+            .flatten()
+            .map(|x| x.bits())
+            .max()
+            .unwrap_or(0)
+    }
+}
+
+/// The primitive integer multiple of a rational row and the positive factor used.
+pub fn primitive_row(r: &[BigRational]) -> (Vec<BigInt>, BigRational) {
+    let mut den = BigInt::one();
+    for x in r {
+        if !x.denom().is_one() {
+            den = den.lcm(x.denom());
+        }
+    }
+    let mut ints: Vec<BigInt> = r.iter().map(|x| x.numer() * (&den / x.denom())).collect();
+    let mut g = BigInt::zero();
+    for x in &ints {
+        g = g.gcd(x);
+    }
+    if g.is_zero() {
+        return (ints, BigRational::one());
+    }
+    for x in &mut ints {
+        *x /= &g;
+    }
+    debug_assert!(g.is_positive());
+    (ints, BigRational::new(den, g))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::parse_rational;
+
+    #[test]
+    fn primitive_multiples_keep_signs() {
+        let r = |s: &str| parse_rational(s).unwrap();
+        let rows = RowSet::new(3, vec![vec![r("-1/6"), r("1/4"), r("0.5")]]).unwrap();
+        assert_eq!(rows.integer(0), &[(-2).into(), 3.into(), 6.into()]);
+        let s = &rows.scales()[0];
+        for (a, b) in rows.rational(0).iter().zip(rows.integer(0)) {
+            assert_eq!(a * s, BigRational::from_integer(b.clone()));
+        }
+        assert_eq!(
+            RowSet::new(2, vec![vec![r("1")]]),
+            Err(RowError::WrongLength {
+                row: 0,
+                found: 1,
+                expected: 2
+            })
+        );
+        assert_eq!(RowSet::new(0, vec![]), Err(RowError::ZeroDimension));
+        let z = RowSet::from_i64(2, &[vec![0, 0], vec![4, -6]]).unwrap();
+        assert!(z.is_zero_row(0) && !z.is_zero_row(1));
+        assert_eq!(z.integer(1), &[2.into(), (-3).into()]);
+        assert_eq!(z.max_bits(), 2);
+    }
+}
