@@ -2,3 +2,5 @@
 //! on S², central hyperplanes in R^d (S⁵ for rigid motion).
 //!
 //! Depends on `exact` and the geometry modules.
+
+pub mod hyperplane;

@@ -4,6 +4,8 @@
 //! and the answer is printed. Exit codes: 0 answered yes, 1 answered no,
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
+pub mod arrangement;
+
 use clap::{Parser, Subcommand, ValueEnum};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -81,7 +83,11 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// The central hyperplane arrangement of a set of rows: lineality space, rays, faces and
+    /// their sign vectors, f-vector.
+    Arrangement(arrangement::ArrangementArgs),
+}
 
 /// Runs the command line on `args` (including the program name).
 pub fn run<I, T>(args: I) -> Result<Outcome, Error>
@@ -100,7 +106,9 @@ where
             return Err(Error::new(e.to_string().trim_end().to_string()));
         }
     };
-    match cli.command {}
+    match cli.command {
+        Command::Arrangement(args) => arrangement::run(&args),
+    }
 }
 
 /// Writes `text` to `path`, or to stdout when `path` is `-`.

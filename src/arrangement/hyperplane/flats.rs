@@ -1,0 +1,355 @@
+//! The lattice of flats of a central arrangement and its rays, by a canonical
+//! depth-first search over restrictions.
+//!
+//! A *flat* is an intersection of hyperplanes; it is identified by its zero set
+//! `Z(X) = {j : H_j ⊇ X}`. The rays of the arrangement (its minimal faces above the
+//! lineality space `L`) lie on the flats of dimension `dim L + 1`, two per flat.
+//!
+//! # Method
+//!
+//! Every flat `X` is represented by the restriction of the arrangement to it: for every
+//! hyperplane not containing `X`, its linear form restricted to `X`, in coordinates of
+//! `X` (the original coordinates minus the pivot coordinates eliminated on the way).
+//! Restricted forms that are parallel define the same hyperplane of `X`, so the
+//! *classes* of parallel restricted forms are exactly the flats covered by `X`
+//! (`Y = X ∩ H_C`, `Z(Y) = Z(X) ∪ C`), found by hashing primitive forms — repeated,
+//! opposite and dependent rows (four contacts on one face) collapse here for free.
+//!
+//! Each flat has a canonical chain `R^d = X_0 ⊃ X_1 ⊃ … ⊃ X_t = Y` with
+//! `X_{s+1} = X_s ∩ H_{i_s}`, `i_s = min(Z(Y) ∖ Z(X_s))`; the indices increase, and `Y` is
+//! the canonical child of `X` through class `C` iff `min C` exceeds the last index of the
+//! chain of `X`. So the search visits every flat exactly once, and the work is
+//! `O(#flats · m · d)` arithmetic operations — output-sensitive, where enumerating
+//! `(d−1)`-subsets of rows costs `O(m^(d−1))` determinants whatever the answer.
+//!
+//! Arithmetic: going from `X` to `Y = X ∩ {h = 0}` with pivot coordinate `p` (`h_p ≠ 0`),
+//! a form `r` becomes `|h_p|·r_q − sgn(h_p)·r_p·h_q` (`q ≠ p`), a *positive* multiple of the
+//! restriction, then is divided by its gcd. On a flat of codimension `t` the primitive
+//! forms are the primitive directions of the vectors of `(t+1)`-minors of the rows, so
+//! with every `k`-minor below `2^h_k` (Hadamard) every product stays below
+//! `2^(2·h_(d−1)+1)`: the exact kernels pick the integer width from that bound.
+//! The sign of a ray on a hyperplane is the orientation of its restricted form against
+//! the class representative — no determinant is ever evaluated.
+//!
+//! Paper: Wilson et al. 1995, Section 6 (the arrangement on S⁵ of the point-plane
+//! contact constraints; its vertices are the rays found here).
+
+use super::signs::{BitSet, SignVector};
+use crate::exact::Sign;
+use crate::exact::row_kernel::{RowNum, RowTask};
+use crate::exact::wide::{minor_bits, norms_sq};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use std::collections::HashMap;
+
+/// A flat of dimension `dim L + 1` and one of its two rays.
+#[derive(Clone, Debug)]
+pub(crate) struct RayFlat {
+    /// The sign vector (over hyperplanes) of one of the two rays; the other is its negative.
+    pub signs: SignVector,
+    /// Hyperplanes whose intersection is the flat (its canonical chain).
+    pub chain: Vec<usize>,
+}
+
+/// A flat with its upper covers, for the face enumeration.
+#[derive(Clone, Debug)]
+pub(crate) struct Flat {
+    /// The hyperplanes containing the flat.
+    pub zero: BitSet,
+    /// Its dimension.
+    pub dim: usize,
+    /// Flats `W` covering this flat `V`, each with the sign vector `τ` (over hyperplanes,
+    /// nonzero exactly on `Z(V) ∖ Z(W)`) of the points of `W` on one side of `V`.
+    pub upper: Vec<(usize, SignVector)>,
+}
+
+/// The result of the search.
+#[derive(Clone, Debug)]
+pub(crate) struct Lattice {
+    /// The number type the search ran on.
+    pub number_type: &'static str,
+    /// For each input row: its hyperplane and its orientation, `None` for a zero row.
+    pub row_map: Vec<Option<(usize, Sign)>>,
+    /// For each hyperplane: its representative input row (the first one).
+    pub hyperplane_rep: Vec<usize>,
+    /// Dimension of the lineality space `L` (the bottom flat).
+    pub lineality: usize,
+    /// The ray flats.
+    pub rays: Vec<RayFlat>,
+    /// Number of flats of each dimension `0..=d`.
+    pub flat_counts: Vec<u64>,
+    /// All flats with their upper covers (only when requested), the bottom one last.
+    pub flats: Vec<Flat>,
+}
+
+/// The search as a [`RowTask`].
+pub(crate) struct LatticeTask {
+    /// The dimension `d`.
+    pub dimension: usize,
+    /// Whether to keep all flats and their covers (for the faces).
+    pub want_flats: bool,
+}
+
+impl RowTask for LatticeTask {
+    type Output = Lattice;
+    fn required_bits(&self, rows: &[Vec<BigInt>]) -> u64 {
+        if self.dimension < 2 {
+            return 1;
+        }
+        2 * minor_bits(&norms_sq(rows), self.dimension - 1) + 1
+    }
+    fn run<N: RowNum>(self, rows: Vec<Vec<N>>, _scales: &[BigRational]) -> Lattice {
+        lattice(rows, self.dimension, self.want_flats)
+    }
+}
+
+struct Search {
+    m: usize,
+    want_flats: bool,
+    rays: Vec<RayFlat>,
+    counts: Vec<u64>,
+    flats: Vec<Flat>,
+    covers: Vec<(BitSet, usize, SignVector)>,
+    bottom: Option<(BitSet, usize)>,
+}
+
+/// Runs the search on rows of type `N` (any scaling; zero rows allowed).
+pub(crate) fn lattice<N: RowNum>(mut rows: Vec<Vec<N>>, d: usize, want_flats: bool) -> Lattice {
+    let mut nonzero = Vec::new();
+    for (i, r) in rows.iter_mut().enumerate() {
+        if N::normalize(r) {
+            nonzero.push(i);
+        }
+    }
+    let refs: Vec<&[N]> = nonzero.iter().map(|&i| rows[i].as_slice()).collect();
+    let classes = N::group_parallel(&refs);
+    let mut row_map = vec![None; rows.len()];
+    for (k, &i) in nonzero.iter().enumerate() {
+        row_map[i] = Some((classes.class[k], classes.orientation[k]));
+    }
+    let hyperplane_rep: Vec<usize> = classes.reps.iter().map(|&k| nonzero[k]).collect();
+    let m = hyperplane_rep.len();
+    let mut search = Search {
+        m,
+        want_flats,
+        rays: Vec::new(),
+        counts: vec![0; d + 1],
+        flats: Vec::new(),
+        covers: Vec::new(),
+        bottom: None,
+    };
+    let root: Vec<(usize, Vec<N>)> = hyperplane_rep
+        .iter()
+        .enumerate()
+        .map(|(j, &i)| (j, rows[i].clone()))
+        .collect();
+    search.visit(BitSet::new(m), None, &mut Vec::new(), root, d);
+    let (bottom_zero, lineality) = search.bottom.take().expect("the search reaches the bottom");
+    let mut flats = std::mem::take(&mut search.flats);
+    if want_flats {
+        if lineality < d {
+            flats.push(Flat {
+                zero: bottom_zero,
+                dim: lineality,
+                upper: Vec::new(),
+            });
+        }
+        let index: HashMap<BitSet, usize> = flats
+            .iter()
+            .enumerate()
+            .map(|(k, f)| (f.zero.clone(), k))
+            .collect();
+        for (lower, upper, tau) in std::mem::take(&mut search.covers) {
+            // in exact arithmetic every cover's lower flat is a visited flat; a naive run
+            // may produce inconsistent restrictions, which are dropped here
+            if let Some(&v) = index.get(&lower) {
+                if flats[v].dim + 1 == flats[upper].dim {
+                    flats[v].upper.push((upper, tau));
+                }
+            }
+        }
+    }
+    Lattice {
+        number_type: N::NAME,
+        row_map,
+        hyperplane_rep,
+        lineality,
+        rays: search.rays,
+        flat_counts: search.counts,
+        flats,
+    }
+}
+
+impl Search {
+    fn flat_id(&mut self, zero: &BitSet, dim: usize) -> Option<usize> {
+        if !self.want_flats {
+            return None;
+        }
+        self.flats.push(Flat {
+            zero: zero.clone(),
+            dim,
+            upper: Vec::new(),
+        });
+        Some(self.flats.len() - 1)
+    }
+
+    /// A flat all of whose restricted forms are parallel: it covers the bottom flat.
+    fn ray_flat(&mut self, zero: BitSet, chain: &[usize], signs: SignVector, dim: usize) {
+        let id = self.flat_id(&zero, dim);
+        let mut all = zero.clone();
+        for j in 0..self.m {
+            if !signs.get(j).is_zero() {
+                all.insert(j);
+            }
+        }
+        if let Some(id) = id {
+            self.covers.push((all.clone(), id, signs.clone()));
+        }
+        if self.bottom.is_none() {
+            self.counts[dim - 1] += 1;
+            self.bottom = Some((all, dim - 1));
+        }
+        self.rays.push(RayFlat {
+            signs,
+            chain: chain.to_vec(),
+        });
+    }
+
+    fn visit<N: RowNum>(
+        &mut self,
+        mut zero: BitSet,
+        last: Option<usize>,
+        chain: &mut Vec<usize>,
+        rows: Vec<(usize, Vec<N>)>,
+        dim: usize,
+    ) {
+        self.counts[dim] += 1;
+        if rows.is_empty() {
+            // only the root without hyperplanes: R^d is the lineality space
+            self.flat_id(&zero, dim);
+            self.bottom = Some((zero, dim));
+            return;
+        }
+        if dim == 1 {
+            // restricted forms are scalars: one class, oriented by their signs
+            let mut signs = SignVector::zero(self.m);
+            for (j, r) in &rows {
+                match r[0].sign() {
+                    Sign::Zero => zero.insert(*j), // naive only
+                    s => signs.set(*j, s),
+                }
+            }
+            self.ray_flat(zero, chain, signs, dim);
+            return;
+        }
+        let refs: Vec<&[N]> = rows.iter().map(|(_, r)| r.as_slice()).collect();
+        let classes = N::group_parallel(&refs);
+        if classes.len() == 1 {
+            let mut signs = SignVector::zero(self.m);
+            for (k, (j, _)) in rows.iter().enumerate() {
+                signs.set(*j, classes.orientation[k]);
+            }
+            self.ray_flat(zero, chain, signs, dim);
+            return;
+        }
+        let id = self.flat_id(&zero, dim);
+        let mut members: Vec<Vec<usize>> = vec![Vec::new(); classes.len()];
+        for (k, &c) in classes.class.iter().enumerate() {
+            members[c].push(k);
+        }
+        for (c, class_members) in members.iter().enumerate() {
+            let rep = classes.reps[c];
+            let rep_j = rows[rep].0;
+            let canonical = last.is_none_or(|l| rep_j > l);
+            if !canonical && id.is_none() {
+                continue;
+            }
+            let mut child_zero = zero.clone();
+            for &k in class_members {
+                child_zero.insert(rows[k].0);
+            }
+            if let Some(id) = id {
+                let mut tau = SignVector::zero(self.m);
+                for &k in class_members {
+                    tau.set(rows[k].0, classes.orientation[k]);
+                }
+                self.covers.push((child_zero.clone(), id, tau));
+            }
+            if !canonical {
+                continue;
+            }
+            let h = &rows[rep].1;
+            let mut p = None;
+            for (q, x) in h.iter().enumerate() {
+                if !x.sign().is_zero() && p.is_none_or(|pp: usize| N::better_pivot(x, &h[pp])) {
+                    p = Some(q);
+                }
+            }
+            let p = p.expect("a normalised nonzero form has a nonzero entry");
+            let a = h[p].abs();
+            let negate = h[p].sign().is_negative();
+            let mut child_rows = Vec::with_capacity(rows.len() - class_members.len());
+            for (k, (j, r)) in rows.iter().enumerate() {
+                if classes.class[k] == c {
+                    continue;
+                }
+                let b = if negate { r[p].neg() } else { r[p].clone() };
+                let mut g: Vec<N> = Vec::with_capacity(dim - 1);
+                for q in (0..dim).filter(|&q| q != p) {
+                    g.push(a.mul(&r[q]).sub(&b.mul(&h[q])));
+                }
+                let nonzero = if dim == 2 {
+                    !g[0].sign().is_zero()
+                } else {
+                    N::normalize(&mut g)
+                };
+                if nonzero {
+                    child_rows.push((*j, g));
+                } else {
+                    // impossible in exact arithmetic (a form not parallel to h stays nonzero)
+                    child_zero.insert(*j);
+                }
+            }
+            chain.push(rep_j);
+            self.visit(child_zero, Some(rep_j), chain, child_rows, dim - 1);
+            chain.pop();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coordinate_planes() {
+        let rows = vec![
+            vec![1i64, 0, 0],
+            vec![0, 1, 0],
+            vec![0, 0, 2],
+            vec![0, 0, -1],
+        ];
+        let l = lattice(rows, 3, true);
+        assert_eq!(l.hyperplane_rep, vec![0, 1, 2]);
+        assert_eq!(l.row_map[3], Some((2, Sign::Negative)));
+        assert_eq!(l.lineality, 0);
+        assert_eq!(l.rays.len(), 3);
+        assert_eq!(l.flat_counts, vec![1, 3, 3, 1]);
+        assert_eq!(l.flats.len(), 8);
+        // the bottom (origin) is covered by the three lines
+        assert_eq!(l.flats.last().unwrap().upper.len(), 3);
+    }
+
+    #[test]
+    fn lineality_of_a_rank_deficient_set() {
+        // three planes through the z-axis in R^3
+        let rows = vec![vec![1i128, 0, 0], vec![0, 1, 0], vec![1, 1, 0]];
+        let l = lattice(rows, 3, false);
+        assert_eq!(l.lineality, 1);
+        assert_eq!(l.rays.len(), 3);
+        assert_eq!(l.flat_counts, vec![0, 1, 3, 1]);
+        let empty: Vec<Vec<i64>> = vec![vec![0, 0]];
+        let l = lattice(empty, 2, true);
+        assert_eq!((l.lineality, l.rays.len(), l.flats.len()), (2, 0, 1));
+    }
+}

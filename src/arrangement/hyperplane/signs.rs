@@ -1,0 +1,281 @@
+//! Sign vectors (covectors) and sets of hyperplanes, as bit sets.
+//!
+//! A face of a central arrangement is identified by its sign vector
+//! `σ ∈ {−, 0, +}^m`, `σ_i = sign(a_i · x)` for any `x` in the face. Stored as two
+//! bit sets (positive entries, negative entries), so composition and hashing cost a
+//! few word operations for the usual sizes.
+
+use crate::exact::Sign;
+use std::fmt;
+
+/// A set of indices in `0..len`, as bits.
+#[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BitSet {
+    words: Box<[u64]>,
+}
+
+impl BitSet {
+    /// The empty set over `0..len`.
+    pub fn new(len: usize) -> BitSet {
+        BitSet {
+            words: vec![0; len.div_ceil(64)].into_boxed_slice(),
+        }
+    }
+
+    /// Inserts `i`.
+    #[inline]
+    pub fn insert(&mut self, i: usize) {
+        self.words[i / 64] |= 1 << (i % 64);
+    }
+
+    /// Whether `i` is in the set.
+    #[inline]
+    pub fn contains(&self, i: usize) -> bool {
+        self.words[i / 64] >> (i % 64) & 1 == 1
+    }
+
+    /// Number of elements.
+    pub fn count(&self) -> usize {
+        self.words.iter().map(|w| w.count_ones() as usize).sum()
+    }
+
+    /// The elements, increasing.
+    pub fn iter(&self) -> impl Iterator<Item = usize> + '_ {
+        self.words.iter().enumerate().flat_map(|(k, &w)| {
+            let mut w = w;
+            std::iter::from_fn(move || {
+                if w == 0 {
+                    return None;
+                }
+                let b = w.trailing_zeros() as usize;
+                w &= w - 1;
+                Some(k * 64 + b)
+            })
+        })
+    }
+}
+
+impl fmt::Debug for BitSet {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_set().entries(self.iter()).finish()
+    }
+}
+
+/// A sign vector in `{−, 0, +}^len`.
+///
+/// ```
+/// use apart::arrangement::hyperplane::SignVector;
+/// use apart::exact::Sign;
+/// let x: SignVector = "+0-0".parse().unwrap();
+/// let y: SignVector = "-++-".parse().unwrap();
+/// assert_eq!(x.compose(&y).to_string(), "++--");
+/// assert_eq!(x.get(2), Sign::Negative);
+/// assert_eq!((-&x).to_string(), "-0+0");
+/// ```
+#[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct SignVector {
+    len: usize,
+    /// positive bits in `words[..w]`, negative bits in `words[w..]`.
+    words: Box<[u64]>,
+}
+
+impl SignVector {
+    /// The zero vector of length `len`.
+    pub fn zero(len: usize) -> SignVector {
+        SignVector {
+            len,
+            words: vec![0; 2 * len.div_ceil(64)].into_boxed_slice(),
+        }
+    }
+
+    /// The vector with the given entries.
+    pub fn from_signs(signs: &[Sign]) -> SignVector {
+        let mut v = SignVector::zero(signs.len());
+        for (i, &s) in signs.iter().enumerate() {
+            v.set(i, s);
+        }
+        v
+    }
+
+    #[inline]
+    fn half(&self) -> usize {
+        self.words.len() / 2
+    }
+
+    /// Number of entries.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether the vector has no entries.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Entry `i`.
+    #[inline]
+    pub fn get(&self, i: usize) -> Sign {
+        let (k, b) = (i / 64, i % 64);
+        if self.words[k] >> b & 1 == 1 {
+            Sign::Positive
+        } else if self.words[self.half() + k] >> b & 1 == 1 {
+            Sign::Negative
+        } else {
+            Sign::Zero
+        }
+    }
+
+    /// Sets entry `i`.
+    #[inline]
+    pub fn set(&mut self, i: usize, s: Sign) {
+        let (k, b) = (i / 64, i % 64);
+        let h = self.half();
+        self.words[k] &= !(1 << b);
+        self.words[h + k] &= !(1 << b);
+        match s {
+            Sign::Positive => self.words[k] |= 1 << b,
+            Sign::Negative => self.words[h + k] |= 1 << b,
+            Sign::Zero => {}
+        }
+    }
+
+    /// The composition `self ∘ other`: `self_i` where it is nonzero, `other_i` elsewhere.
+    /// (The sign vector of `x + εy` for small `ε > 0`, `x` in the face of `self`, `y` in that
+    /// of `other`.)
+    pub fn compose(&self, other: &SignVector) -> SignVector {
+        debug_assert_eq!(self.len, other.len);
+        let h = self.half();
+        let mut words = self.words.clone();
+        for k in 0..h {
+            let zero = !(self.words[k] | self.words[h + k]);
+            words[k] |= other.words[k] & zero;
+            words[h + k] |= other.words[h + k] & zero;
+        }
+        SignVector {
+            len: self.len,
+            words,
+        }
+    }
+
+    /// The entries, in order.
+    pub fn iter(&self) -> impl Iterator<Item = Sign> + '_ {
+        (0..self.len).map(|i| self.get(i))
+    }
+
+    /// The indices of the zero entries (the hyperplanes containing the face).
+    pub fn zero_set(&self) -> BitSet {
+        let h = self.half();
+        let mut z = BitSet::new(self.len);
+        for k in 0..h {
+            let mut w = !(self.words[k] | self.words[h + k]);
+            if k == h - 1 && self.len % 64 != 0 {
+                w &= (1u64 << (self.len % 64)) - 1;
+            }
+            z.words[k] = w;
+        }
+        z
+    }
+
+    /// Number of zero entries.
+    pub fn zeros(&self) -> usize {
+        self.len - self.support()
+    }
+
+    /// Number of nonzero entries.
+    pub fn support(&self) -> usize {
+        self.words.iter().map(|w| w.count_ones() as usize).sum()
+    }
+
+    /// Whether the face of `self` lies in the closure of the face of `other`:
+    /// `self ≤ other`, i.e. `self_i ∈ {0, other_i}` for every `i`.
+    pub fn is_face_of(&self, other: &SignVector) -> bool {
+        let h = self.half();
+        (0..h).all(|k| {
+            let (sp, sn) = (self.words[k], self.words[h + k]);
+            let (op, on) = (other.words[k], other.words[h + k]);
+            sp & !op == 0 && sn & !on == 0
+        })
+    }
+}
+
+impl std::ops::Neg for &SignVector {
+    type Output = SignVector;
+    fn neg(self) -> SignVector {
+        let h = self.half();
+        let mut words = self.words.clone();
+        let (p, n) = words.split_at_mut(h);
+        p.swap_with_slice(n);
+        SignVector {
+            len: self.len,
+            words,
+        }
+    }
+}
+
+impl fmt::Display for SignVector {
+    /// `+`, `0`, `-` per entry.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for s in self.iter() {
+            f.write_str(match s {
+                Sign::Positive => "+",
+                Sign::Zero => "0",
+                Sign::Negative => "-",
+            })?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Debug for SignVector {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "[{self}]")
+    }
+}
+
+impl std::str::FromStr for SignVector {
+    type Err = String;
+    /// Reads `+`, `0`, `-` per entry.
+    fn from_str(s: &str) -> Result<SignVector, String> {
+        let signs: Result<Vec<Sign>, String> = s
+            .chars()
+            .map(|c| match c {
+                '+' => Ok(Sign::Positive),
+                '0' => Ok(Sign::Zero),
+                '-' => Ok(Sign::Negative),
+                other => Err(format!("'{other}' is not a sign (+, 0 or -)")),
+            })
+            .collect();
+        Ok(SignVector::from_signs(&signs?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_vectors() {
+        let mut v = SignVector::zero(130);
+        v.set(0, Sign::Positive);
+        v.set(64, Sign::Negative);
+        v.set(129, Sign::Positive);
+        assert_eq!(v.get(64), Sign::Negative);
+        assert_eq!(v.support(), 3);
+        let z = v.zero_set();
+        assert_eq!(z.count(), 127);
+        assert!(!z.contains(129) && z.contains(128));
+        let mut w = SignVector::zero(130);
+        w.set(64, Sign::Positive);
+        w.set(1, Sign::Negative);
+        let c = v.compose(&w);
+        assert_eq!(c.get(64), Sign::Negative);
+        assert_eq!(c.get(1), Sign::Negative);
+        assert!(v.is_face_of(&c));
+        assert!(!w.is_face_of(&c));
+        let mut b = BitSet::new(70);
+        b.insert(3);
+        b.insert(69);
+        assert_eq!(b.iter().collect::<Vec<_>>(), vec![3, 69]);
+        assert!("+x".parse::<SignVector>().is_err());
+    }
+}
