@@ -279,35 +279,38 @@ impl RowNum for f64 {
                 (s, c)
             })
             .collect();
+        // sort by the first coordinate; a row joins the group of the first earlier row that
+        // is within the epsilon in every coordinate (only rows whose first coordinate is
+        // within the epsilon need to be looked at)
+        let first = |i: usize| canon[i].1.first().copied().unwrap_or(0.0);
         let mut order: Vec<usize> = (0..rows.len()).collect();
-        order.sort_by(|&a, &b| {
-            for (x, y) in canon[a].1.iter().zip(&canon[b].1) {
-                match x.total_cmp(y) {
-                    Ordering::Equal => continue,
-                    o => return o,
+        order.sort_by(|&a, &b| first(a).total_cmp(&first(b)).then(a.cmp(&b)));
+        let close = |a: usize, b: usize| {
+            canon[a]
+                .1
+                .iter()
+                .zip(&canon[b].1)
+                .all(|(x, y)| (x - y).abs() <= NAIVE_EPS)
+        };
+        let mut group_of = vec![usize::MAX; rows.len()];
+        let mut groups: Vec<Vec<(usize, Sign)>> = Vec::new();
+        for (pos, &i) in order.iter().enumerate() {
+            let mut found = None;
+            for &j in order[..pos].iter().rev() {
+                if first(i) - first(j) > NAIVE_EPS {
+                    break;
+                }
+                if close(i, j) {
+                    found = Some(group_of[j]);
+                    break;
                 }
             }
-            a.cmp(&b)
-        });
-        let mut groups: Vec<Vec<(usize, Sign)>> = Vec::new();
-        let mut lead: Option<usize> = None;
-        for &i in &order {
-            let close = lead.is_some_and(|l| {
-                canon[l]
-                    .1
-                    .iter()
-                    .zip(&canon[i].1)
-                    .all(|(x, y)| (x - y).abs() <= NAIVE_EPS)
+            let g = found.unwrap_or_else(|| {
+                groups.push(Vec::new());
+                groups.len() - 1
             });
-            if close {
-                groups
-                    .last_mut()
-                    .expect("a group is open")
-                    .push((i, canon[i].0));
-            } else {
-                groups.push(vec![(i, canon[i].0)]);
-                lead = Some(i);
-            }
+            group_of[i] = g;
+            groups[g].push((i, canon[i].0));
         }
         Classes::from_groups(rows.len(), groups)
     }
