@@ -77,8 +77,8 @@ impl<N: RowNum> Echelon<N> {
 /// use apart::exact::linalg::echelon;
 /// let e = echelon(vec![vec![2i64, 4, 6], vec![1, 2, 3], vec![0, 1, 1]], 3);
 /// assert_eq!(e.rank(), 2);
-/// // the null space of the rows is spanned by (1, 1, -1)
-/// assert_eq!(e.null_space(), vec![vec![1, 1, -1]]);
+/// // the null space of the rows is spanned by (1, 1, -1) (here found with the other sign)
+/// assert_eq!(e.null_space(), vec![vec![-1, -1, 1]]);
 /// ```
 pub fn echelon<N: RowNum>(mut matrix: Vec<Vec<N>>, columns: usize) -> Echelon<N> {
     let m = matrix.len();

@@ -106,21 +106,22 @@ pub struct Classes {
 }
 
 impl Classes {
-    pub(crate) fn from_groups(n: usize, mut groups: Vec<Vec<(usize, Sign)>>) -> Classes {
-        for g in &mut groups {
-            g.sort_unstable_by_key(|e| e.0);
-        }
-        groups.sort_unstable_by_key(|g| g[0].0);
+    /// Classes from a leader per row (`leader[i] ≤ i`, `leader[leader[i]] = leader[i]`) and the
+    /// orientation of each row relative to the canonical direction.
+    pub(crate) fn from_leaders(leader: &[usize], canonical: &[Sign]) -> Classes {
+        let n = leader.len();
         let mut class = vec![0; n];
         let mut orientation = vec![Sign::Zero; n];
-        let mut reps = Vec::with_capacity(groups.len());
-        for (c, g) in groups.iter().enumerate() {
-            let s0 = g[0].1;
-            reps.push(g[0].0);
-            for &(i, s) in g {
-                class[i] = c;
-                orientation[i] = s * s0;
+        let mut reps = Vec::new();
+        for i in 0..n {
+            let l = leader[i];
+            if l == i {
+                class[i] = reps.len();
+                reps.push(i);
+            } else {
+                class[i] = class[l];
             }
+            orientation[i] = canonical[i] * canonical[l];
         }
         Classes {
             class,
@@ -292,27 +293,33 @@ impl RowNum for f64 {
                 .zip(&canon[b].1)
                 .all(|(x, y)| (x - y).abs() <= NAIVE_EPS)
         };
-        let mut group_of = vec![usize::MAX; rows.len()];
-        let mut groups: Vec<Vec<(usize, Sign)>> = Vec::new();
+        // the leader of a group is its smallest row
+        let mut leader: Vec<usize> = (0..rows.len()).collect();
         for (pos, &i) in order.iter().enumerate() {
-            let mut found = None;
             for &j in order[..pos].iter().rev() {
                 if first(i) - first(j) > NAIVE_EPS {
                     break;
                 }
                 if close(i, j) {
-                    found = Some(group_of[j]);
+                    let (a, b) = (leader[j], i);
+                    if a < b {
+                        leader[b] = a;
+                    } else {
+                        // i is smaller than the group's leader: it becomes the leader
+                        let old = a;
+                        for l in leader.iter_mut() {
+                            if *l == old {
+                                *l = b;
+                            }
+                        }
+                        leader[b] = b;
+                    }
                     break;
                 }
             }
-            let g = found.unwrap_or_else(|| {
-                groups.push(Vec::new());
-                groups.len() - 1
-            });
-            group_of[i] = g;
-            groups[g].push((i, canon[i].0));
         }
-        Classes::from_groups(rows.len(), groups)
+        let signs: Vec<Sign> = canon.iter().map(|c| c.0).collect();
+        Classes::from_leaders(&leader, &signs)
     }
     #[inline]
     fn pivot_update(x: &Self, x_r: &Self, alpha_i: &Self, alpha_r: &Self, _d: &Self) -> Self {

@@ -243,36 +243,35 @@ fn canonical_eq<I: Int>(a: &[I], sa: Sign, b: &[I], sb: Sign) -> bool {
 /// Classes of parallel primitive rows: rows with the same canonical form (first nonzero
 /// entry positive) are parallel. Hash, then compare exactly within a bucket.
 fn int_group_parallel<I: Int>(rows: &[&[I]]) -> Classes {
-    let mut keyed: Vec<(u64, usize, Sign)> = rows
+    let n = rows.len();
+    let signs: Vec<Sign> = rows.iter().map(|r| first_sign(r)).collect();
+    let mut keyed: Vec<(u64, usize)> = rows
         .iter()
         .enumerate()
-        .map(|(i, r)| {
-            let s = first_sign(r);
-            (canonical_hash(r, s), i, s)
-        })
+        .map(|(i, r)| (canonical_hash(r, signs[i]), i))
         .collect();
-    keyed.sort_unstable_by_key(|k| (k.0, k.1));
-    let mut groups: Vec<Vec<(usize, Sign)>> = Vec::new();
+    keyed.sort_unstable();
+    let mut leader: Vec<usize> = (0..n).collect();
     let mut start = 0;
-    while start < keyed.len() {
+    while start < n {
         let mut end = start + 1;
-        while end < keyed.len() && keyed[end].0 == keyed[start].0 {
+        while end < n && keyed[end].0 == keyed[start].0 {
             end += 1;
         }
-        let first_group = groups.len();
-        for &(_, i, s) in &keyed[start..end] {
-            let found = groups[first_group..].iter_mut().find(|g| {
-                let (j, sj) = g[0];
-                canonical_eq(rows[i], s, rows[j], sj)
-            });
-            match found {
-                Some(g) => g.push((i, s)),
-                None => groups.push(vec![(i, s)]),
+        // within a bucket (indices increasing) a row follows the first equal earlier row
+        for a in start + 1..end {
+            let i = keyed[a].1;
+            for b in start..a {
+                let j = keyed[b].1;
+                if leader[j] == j && canonical_eq(rows[i], signs[i], rows[j], signs[j]) {
+                    leader[i] = j;
+                    break;
+                }
             }
         }
         start = end;
     }
-    Classes::from_groups(rows.len(), groups)
+    Classes::from_leaders(&leader, &signs)
 }
 
 #[inline]

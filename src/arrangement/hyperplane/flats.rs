@@ -47,8 +47,9 @@ use std::collections::HashMap;
 pub(crate) struct RayFlat {
     /// The sign vector (over hyperplanes) of one of the two rays; the other is its negative.
     pub signs: SignVector,
-    /// Hyperplanes whose intersection is the flat (its canonical chain).
-    pub chain: Vec<usize>,
+    /// Where its canonical chain (hyperplanes whose intersection is the flat) starts in
+    /// [`Lattice::chains`], and its length.
+    pub chain: (usize, usize),
 }
 
 /// A flat with its upper covers, for the face enumeration.
@@ -76,6 +77,8 @@ pub(crate) struct Lattice {
     pub lineality: usize,
     /// The ray flats.
     pub rays: Vec<RayFlat>,
+    /// The chains of the ray flats, one after the other.
+    pub chains: Vec<usize>,
     /// Number of flats of each dimension `0..=d`.
     pub flat_counts: Vec<u64>,
     /// All flats with their upper covers (only when requested), the bottom one last.
@@ -107,10 +110,25 @@ struct Search {
     m: usize,
     want_flats: bool,
     rays: Vec<RayFlat>,
+    chains: Vec<usize>,
     counts: Vec<u64>,
     flats: Vec<Flat>,
     covers: Vec<(BitSet, usize, SignVector)>,
     bottom: Option<(BitSet, usize)>,
+}
+
+/// The restriction of the arrangement to a flat: the hyperplanes not containing it
+/// (increasing) and their restricted forms, `dim` entries each, one after the other.
+struct Node<N> {
+    ids: Vec<usize>,
+    data: Vec<N>,
+    dim: usize,
+}
+
+impl<N> Node<N> {
+    fn row(&self, k: usize) -> &[N] {
+        &self.data[k * self.dim..(k + 1) * self.dim]
+    }
 }
 
 /// Runs the search on rows of type `N` (any scaling; zero rows allowed).
@@ -133,17 +151,23 @@ pub(crate) fn lattice<N: RowNum>(mut rows: Vec<Vec<N>>, d: usize, want_flats: bo
         m,
         want_flats,
         rays: Vec::new(),
+        chains: Vec::new(),
         counts: vec![0; d + 1],
         flats: Vec::new(),
         covers: Vec::new(),
         bottom: None,
     };
-    let root: Vec<(usize, Vec<N>)> = hyperplane_rep
-        .iter()
-        .enumerate()
-        .map(|(j, &i)| (j, rows[i].clone()))
-        .collect();
-    search.visit(BitSet::new(m), None, &mut Vec::new(), root, d);
+    let mut root = Node {
+        ids: (0..m).collect(),
+        data: Vec::with_capacity(m * d),
+        dim: d,
+    };
+    for &i in &hyperplane_rep {
+        root.data.extend_from_slice(&rows[i]);
+    }
+    // zero sets are kept only with the flats (an empty set otherwise: no allocation)
+    let zero = BitSet::new(if want_flats { m } else { 0 });
+    search.visit(zero, None, &mut Vec::new(), root);
     let (bottom_zero, lineality) = search.bottom.take().expect("the search reaches the bottom");
     let mut flats = std::mem::take(&mut search.flats);
     if want_flats {
@@ -175,6 +199,7 @@ pub(crate) fn lattice<N: RowNum>(mut rows: Vec<Vec<N>>, d: usize, want_flats: bo
         hyperplane_rep,
         lineality,
         rays: search.rays,
+        chains: search.chains,
         flat_counts: search.counts,
         flats,
     }
@@ -194,38 +219,49 @@ impl Search {
     }
 
     /// A flat all of whose restricted forms are parallel: it covers the bottom flat.
-    fn ray_flat(&mut self, zero: BitSet, chain: &[usize], signs: SignVector, dim: usize) {
-        let id = self.flat_id(&zero, dim);
-        let mut all = zero.clone();
-        for j in 0..self.m {
-            if !signs.get(j).is_zero() {
-                all.insert(j);
-            }
-        }
-        if let Some(id) = id {
-            self.covers.push((all.clone(), id, signs.clone()));
-        }
+    /// `zero` is its zero set when flats are kept (otherwise unused).
+    fn ray_flat(&mut self, zero: &BitSet, chain: &[usize], signs: SignVector, dim: usize) {
+        self.counts[dim] += 1;
         if self.bottom.is_none() {
             self.counts[dim - 1] += 1;
-            self.bottom = Some((all, dim - 1));
         }
+        if self.want_flats {
+            let mut all = zero.clone();
+            for j in 0..self.m {
+                if !signs.get(j).is_zero() {
+                    all.insert(j);
+                }
+            }
+            let id = self.flat_id(zero, dim).expect("flats are kept");
+            self.covers.push((all.clone(), id, signs.clone()));
+            if self.bottom.is_none() {
+                self.bottom = Some((all, dim - 1));
+            }
+        } else if self.bottom.is_none() {
+            self.bottom = Some((BitSet::new(0), dim - 1));
+        }
+        let start = self.chains.len();
+        self.chains.extend_from_slice(chain);
         self.rays.push(RayFlat {
             signs,
-            chain: chain.to_vec(),
+            chain: (start, chain.len()),
         });
     }
 
+    /// Visits the flat with zero set `zero` (maintained only when flats are kept), reached by
+    /// the canonical chain `chain` (last index `last`), with restriction `node`.
     fn visit<N: RowNum>(
         &mut self,
-        mut zero: BitSet,
+        zero: BitSet,
         last: Option<usize>,
         chain: &mut Vec<usize>,
-        rows: Vec<(usize, Vec<N>)>,
-        dim: usize,
+        node: Node<N>,
     ) {
-        self.counts[dim] += 1;
-        if rows.is_empty() {
+        let dim = node.dim;
+        let n = node.ids.len();
+        if n == 0 {
             // only the root without hyperplanes: R^d is the lineality space
+            self.counts[dim] += 1;
             self.flat_id(&zero, dim);
             self.bottom = Some((zero, dim));
             return;
@@ -233,52 +269,65 @@ impl Search {
         if dim == 1 {
             // restricted forms are scalars: one class, oriented by their signs
             let mut signs = SignVector::zero(self.m);
-            for (j, r) in &rows {
-                match r[0].sign() {
-                    Sign::Zero => zero.insert(*j), // naive only
-                    s => signs.set(*j, s),
-                }
+            for (k, &j) in node.ids.iter().enumerate() {
+                signs.set(j, node.data[k].sign());
             }
-            self.ray_flat(zero, chain, signs, dim);
+            self.ray_flat(&zero, chain, signs, dim);
             return;
         }
-        let refs: Vec<&[N]> = rows.iter().map(|(_, r)| r.as_slice()).collect();
+        let refs: Vec<&[N]> = (0..n).map(|k| node.row(k)).collect();
         let classes = N::group_parallel(&refs);
+        drop(refs);
         if classes.len() == 1 {
             let mut signs = SignVector::zero(self.m);
-            for (k, (j, _)) in rows.iter().enumerate() {
-                signs.set(*j, classes.orientation[k]);
+            for (k, &j) in node.ids.iter().enumerate() {
+                signs.set(j, classes.orientation[k]);
             }
-            self.ray_flat(zero, chain, signs, dim);
+            self.ray_flat(&zero, chain, signs, dim);
             return;
         }
+        self.counts[dim] += 1;
         let id = self.flat_id(&zero, dim);
-        let mut members: Vec<Vec<usize>> = vec![Vec::new(); classes.len()];
-        for (k, &c) in classes.class.iter().enumerate() {
-            members[c].push(k);
+        // the rows of each class, contiguous
+        let nc = classes.len();
+        let mut start = vec![0usize; nc + 1];
+        for &c in &classes.class {
+            start[c + 1] += 1;
         }
-        for (c, class_members) in members.iter().enumerate() {
+        for c in 0..nc {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut by_class = vec![0usize; n];
+        for (k, &c) in classes.class.iter().enumerate() {
+            by_class[fill[c]] = k;
+            fill[c] += 1;
+        }
+        for c in 0..nc {
+            let members = &by_class[start[c]..start[c + 1]];
             let rep = classes.reps[c];
-            let rep_j = rows[rep].0;
+            let rep_j = node.ids[rep];
             let canonical = last.is_none_or(|l| rep_j > l);
             if !canonical && id.is_none() {
                 continue;
             }
-            let mut child_zero = zero.clone();
-            for &k in class_members {
-                child_zero.insert(rows[k].0);
-            }
+            let mut child_zero = if id.is_some() {
+                zero.clone()
+            } else {
+                BitSet::new(0)
+            };
             if let Some(id) = id {
                 let mut tau = SignVector::zero(self.m);
-                for &k in class_members {
-                    tau.set(rows[k].0, classes.orientation[k]);
+                for &k in members {
+                    child_zero.insert(node.ids[k]);
+                    tau.set(node.ids[k], classes.orientation[k]);
                 }
                 self.covers.push((child_zero.clone(), id, tau));
             }
             if !canonical {
                 continue;
             }
-            let h = &rows[rep].1;
+            let h = node.row(rep);
             let mut p = None;
             for (q, x) in h.iter().enumerate() {
                 if !x.sign().is_zero() && p.is_none_or(|pp: usize| N::better_pivot(x, &h[pp])) {
@@ -288,30 +337,57 @@ impl Search {
             let p = p.expect("a normalised nonzero form has a nonzero entry");
             let a = h[p].abs();
             let negate = h[p].sign().is_negative();
-            let mut child_rows = Vec::with_capacity(rows.len() - class_members.len());
-            for (k, (j, r)) in rows.iter().enumerate() {
-                if classes.class[k] == c {
-                    continue;
-                }
-                let b = if negate { r[p].neg() } else { r[p].clone() };
-                let mut g: Vec<N> = Vec::with_capacity(dim - 1);
-                for q in (0..dim).filter(|&q| q != p) {
-                    g.push(a.mul(&r[q]).sub(&b.mul(&h[q])));
-                }
-                let nonzero = if dim == 2 {
-                    !g[0].sign().is_zero()
-                } else {
-                    N::normalize(&mut g)
-                };
-                if nonzero {
-                    child_rows.push((*j, g));
-                } else {
-                    // impossible in exact arithmetic (a form not parallel to h stays nonzero)
-                    child_zero.insert(*j);
-                }
-            }
             chain.push(rep_j);
-            self.visit(child_zero, Some(rep_j), chain, child_rows, dim - 1);
+            if dim == 2 {
+                // the child is a line: its restricted forms are scalars, only their signs matter
+                let q = 1 - p;
+                let mut signs = SignVector::zero(self.m);
+                for (k, &j) in node.ids.iter().enumerate() {
+                    if classes.class[k] == c {
+                        continue;
+                    }
+                    let r = node.row(k);
+                    let b = if negate { r[p].neg() } else { r[p].clone() };
+                    let s = a.mul(&r[q]).sub(&b.mul(&h[q])).sign();
+                    if s.is_zero() {
+                        // impossible in exact arithmetic
+                        if id.is_some() {
+                            child_zero.insert(j);
+                        }
+                    } else {
+                        signs.set(j, s);
+                    }
+                }
+                self.ray_flat(&child_zero, chain, signs, 1);
+            } else {
+                let cd = dim - 1;
+                let mut child = Node {
+                    ids: Vec::with_capacity(n - members.len()),
+                    data: Vec::with_capacity((n - members.len()) * cd),
+                    dim: cd,
+                };
+                for (k, &j) in node.ids.iter().enumerate() {
+                    if classes.class[k] == c {
+                        continue;
+                    }
+                    let r = node.row(k);
+                    let b = if negate { r[p].neg() } else { r[p].clone() };
+                    let at = child.data.len();
+                    for q in (0..dim).filter(|&q| q != p) {
+                        child.data.push(a.mul(&r[q]).sub(&b.mul(&h[q])));
+                    }
+                    if N::normalize(&mut child.data[at..]) {
+                        child.ids.push(j);
+                    } else {
+                        // impossible in exact arithmetic (a form not parallel to h stays nonzero)
+                        child.data.truncate(at);
+                        if id.is_some() {
+                            child_zero.insert(j);
+                        }
+                    }
+                }
+                self.visit(child_zero, Some(rep_j), chain, child);
+            }
             chain.pop();
         }
     }

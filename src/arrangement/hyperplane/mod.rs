@@ -173,14 +173,17 @@ impl Arrangement {
                 hyperplanes[*h].push((i, *o));
             }
         }
+        let identity = lattice
+            .row_map
+            .iter()
+            .enumerate()
+            .all(|(i, e)| *e == Some((i, Sign::Positive)));
         let expand = |s: &SignVector| -> SignVector {
-            let mut v = SignVector::zero(lattice.row_map.len());
-            for (i, e) in lattice.row_map.iter().enumerate() {
-                if let Some((h, o)) = e {
-                    v.set(i, *o * s.get(*h));
-                }
+            if identity {
+                s.clone()
+            } else {
+                s.expand(&lattice.row_map)
             }
-            v
         };
         let seen = if options.directions {
             Some(K::seen_rows(rows)?)
@@ -196,14 +199,16 @@ impl Arrangement {
             let neg_direction = direction
                 .as_ref()
                 .map(|v| v.iter().map(|x| -x).collect::<Vec<_>>());
+            let signs = expand(&ray.signs);
+            let negative = -&signs;
             rays.push(Face {
                 dimension: lattice.lineality + 1,
-                signs: expand(&ray.signs),
+                signs,
                 direction,
             });
             rays.push(Face {
                 dimension: lattice.lineality + 1,
-                signs: expand(&-&ray.signs),
+                signs: negative,
                 direction: neg_direction,
             });
         }
@@ -349,8 +354,8 @@ fn ray_direction<K: RowKernel>(
     lattice: &flats::Lattice,
     ray: &flats::RayFlat,
 ) -> Result<Vec<BigRational>, KernelError> {
-    let chain: Vec<usize> = ray
-        .chain
+    let (start, len) = ray.chain;
+    let chain: Vec<usize> = lattice.chains[start..start + len]
         .iter()
         .map(|&h| lattice.hyperplane_rep[h])
         .collect();

@@ -157,6 +157,24 @@ impl SignVector {
         }
     }
 
+    /// The sign vector over rows of a sign vector over hyperplanes: row `i` of hyperplane `h`
+    /// with orientation `o` gets `o · self_h`; rows mapped to `None` get 0.
+    pub(crate) fn expand(&self, map: &[Option<(usize, Sign)>]) -> SignVector {
+        let mut out = SignVector::zero(map.len());
+        let (h, oh) = (self.half(), out.half());
+        for (i, e) in map.iter().enumerate() {
+            if let Some((j, o)) = e {
+                let (k, b) = (j / 64, j % 64);
+                let p = self.words[k] >> b & 1;
+                let n = self.words[h + k] >> b & 1;
+                let (p, n) = if o.is_negative() { (n, p) } else { (p, n) };
+                out.words[i / 64] |= p << (i % 64);
+                out.words[oh + i / 64] |= n << (i % 64);
+            }
+        }
+        out
+    }
+
     /// The entries, in order.
     pub fn iter(&self) -> impl Iterator<Item = Sign> + '_ {
         (0..self.len).map(|i| self.get(i))
