@@ -173,18 +173,8 @@ impl Arrangement {
                 hyperplanes[*h].push((i, *o));
             }
         }
-        let identity = lattice
-            .row_map
-            .iter()
-            .enumerate()
-            .all(|(i, e)| *e == Some((i, Sign::Positive)));
-        let expand = |s: &SignVector| -> SignVector {
-            if identity {
-                s.clone()
-            } else {
-                s.expand(&lattice.row_map)
-            }
-        };
+        let expansion = signs::RowExpansion::new(&lattice.row_map, m);
+        let expand = |s: &SignVector| expansion.expand(s);
         let seen = if options.directions {
             Some(K::seen_rows(rows)?)
         } else {

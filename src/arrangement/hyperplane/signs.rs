@@ -157,24 +157,6 @@ impl SignVector {
         }
     }
 
-    /// The sign vector over rows of a sign vector over hyperplanes: row `i` of hyperplane `h`
-    /// with orientation `o` gets `o · self_h`; rows mapped to `None` get 0.
-    pub(crate) fn expand(&self, map: &[Option<(usize, Sign)>]) -> SignVector {
-        let mut out = SignVector::zero(map.len());
-        let (h, oh) = (self.half(), out.half());
-        for (i, e) in map.iter().enumerate() {
-            if let Some((j, o)) = e {
-                let (k, b) = (j / 64, j % 64);
-                let p = self.words[k] >> b & 1;
-                let n = self.words[h + k] >> b & 1;
-                let (p, n) = if o.is_negative() { (n, p) } else { (p, n) };
-                out.words[i / 64] |= p << (i % 64);
-                out.words[oh + i / 64] |= n << (i % 64);
-            }
-        }
-        out
-    }
-
     /// The entries, in order.
     pub fn iter(&self) -> impl Iterator<Item = Sign> + '_ {
         (0..self.len).map(|i| self.get(i))
@@ -213,6 +195,95 @@ impl SignVector {
             let (op, on) = (other.words[k], other.words[h + k]);
             sp & !op == 0 && sn & !on == 0
         })
+    }
+}
+
+/// Turns sign vectors over hyperplanes into sign vectors over rows: row `i` of hyperplane
+/// `h` with orientation `o` gets `o · σ_h`, a zero row gets 0. With many rows per hyperplane
+/// (contact rows) it ORs one precomputed row mask per nonzero hyperplane.
+pub(crate) struct RowExpansion {
+    rows: usize,
+    map: Vec<Option<(usize, Sign)>>,
+    identity: bool,
+    /// per hyperplane: rows of orientation +, then rows of orientation − (row bit sets)
+    masks: Option<Vec<(Box<[u64]>, Box<[u64]>)>>,
+}
+
+impl RowExpansion {
+    pub(crate) fn new(map: &[Option<(usize, Sign)>], hyperplanes: usize) -> RowExpansion {
+        let rows = map.len();
+        let identity = rows == hyperplanes
+            && map
+                .iter()
+                .enumerate()
+                .all(|(i, e)| *e == Some((i, Sign::Positive)));
+        let w = rows.div_ceil(64);
+        // masks cost about `hyperplanes · w` word operations, the loop about `4 · rows`
+        let masks = (!identity && hyperplanes * w < 4 * rows).then(|| {
+            let mut m = vec![
+                (
+                    vec![0u64; w].into_boxed_slice(),
+                    vec![0u64; w].into_boxed_slice()
+                );
+                hyperplanes
+            ];
+            for (i, e) in map.iter().enumerate() {
+                if let Some((h, o)) = e {
+                    let target = if o.is_negative() {
+                        &mut m[*h].1
+                    } else {
+                        &mut m[*h].0
+                    };
+                    target[i / 64] |= 1 << (i % 64);
+                }
+            }
+            m
+        });
+        RowExpansion {
+            rows,
+            map: map.to_vec(),
+            identity,
+            masks,
+        }
+    }
+
+    pub(crate) fn expand(&self, s: &SignVector) -> SignVector {
+        if self.identity {
+            return s.clone();
+        }
+        let mut out = SignVector::zero(self.rows);
+        let (h, oh) = (s.half(), out.half());
+        if let Some(masks) = &self.masks {
+            for k in 0..h {
+                for (word, flip) in [(s.words[k], false), (s.words[h + k], true)] {
+                    let mut w = word;
+                    while w != 0 {
+                        let j = k * 64 + w.trailing_zeros() as usize;
+                        w &= w - 1;
+                        let (p, n) = &masks[j];
+                        let (p, n) = if flip { (n, p) } else { (p, n) };
+                        for (t, x) in out.words[..oh].iter_mut().zip(p.iter()) {
+                            *t |= x;
+                        }
+                        for (t, x) in out.words[oh..].iter_mut().zip(n.iter()) {
+                            *t |= x;
+                        }
+                    }
+                }
+            }
+            return out;
+        }
+        for (i, e) in self.map.iter().enumerate() {
+            if let Some((j, o)) = e {
+                let (k, b) = (j / 64, j % 64);
+                let p = s.words[k] >> b & 1;
+                let n = s.words[h + k] >> b & 1;
+                let (p, n) = if o.is_negative() { (n, p) } else { (p, n) };
+                out.words[i / 64] |= p << (i % 64);
+                out.words[oh + i / 64] |= n << (i % 64);
+            }
+        }
+        out
     }
 }
 
@@ -295,5 +366,24 @@ mod tests {
         b.insert(69);
         assert_eq!(b.iter().collect::<Vec<_>>(), vec![3, 69]);
         assert!("+x".parse::<SignVector>().is_err());
+        // expansion to rows, by masks (many rows per hyperplane) and by the loop
+        let map: Vec<Option<(usize, Sign)>> = (0..200)
+            .map(|i| match i % 5 {
+                0 => None,
+                1 => Some((i % 3, Sign::Negative)),
+                _ => Some((i % 3, Sign::Positive)),
+            })
+            .collect();
+        let hyper: SignVector = "+-0".parse().unwrap();
+        let want: Vec<Sign> = map
+            .iter()
+            .map(|e| e.map_or(Sign::Zero, |(h, o)| o * hyper.get(h)))
+            .collect();
+        let by_masks = RowExpansion::new(&map, 3);
+        assert!(by_masks.masks.is_some());
+        assert_eq!(by_masks.expand(&hyper), SignVector::from_signs(&want));
+        let mut by_loop = RowExpansion::new(&map, 3);
+        by_loop.masks = None;
+        assert_eq!(by_loop.expand(&hyper), SignVector::from_signs(&want));
     }
 }
