@@ -44,7 +44,7 @@ impl<N: RowNum> Echelon<N> {
     }
 
     /// A basis of the null space `{x : A x = 0}`, one vector per non-pivot column,
-    /// normalised (primitive for rings).
+    /// normalised (primitive for rings) with its first nonzero entry positive.
     ///
     /// For a non-pivot column `f` the vector has `x_f = D` and `x_c = −T_{r,f}` for each
     /// pivot `(r, c)`: entries are minors of the input of size at most the rank.
@@ -61,6 +61,12 @@ impl<N: RowNum> Echelon<N> {
                 v[c] = self.matrix[r][f].neg();
             }
             N::normalize(&mut v);
+            if v.iter()
+                .find(|x| !x.sign().is_zero())
+                .is_some_and(|x| x.sign().is_negative())
+            {
+                v = v.iter().map(RowNum::neg).collect();
+            }
             basis.push(v);
         }
         basis
@@ -77,8 +83,8 @@ impl<N: RowNum> Echelon<N> {
 /// use apart::exact::linalg::echelon;
 /// let e = echelon(vec![vec![2i64, 4, 6], vec![1, 2, 3], vec![0, 1, 1]], 3);
 /// assert_eq!(e.rank(), 2);
-/// // the null space of the rows is spanned by (1, 1, -1) (here found with the other sign)
-/// assert_eq!(e.null_space(), vec![vec![-1, -1, 1]]);
+/// // the null space of the rows is spanned by (1, 1, -1)
+/// assert_eq!(e.null_space(), vec![vec![1, 1, -1]]);
 /// ```
 pub fn echelon<N: RowNum>(mut matrix: Vec<Vec<N>>, columns: usize) -> Echelon<N> {
     let m = matrix.len();
@@ -404,7 +410,7 @@ pub fn rank<K: RowKernel>(rows: &RowSet) -> Result<usize, KernelError> {
 /// let basis = linalg::null_space::<Exact>(&rows).unwrap();
 /// assert_eq!(basis.len(), 2);
 /// let int = |x: i64| BigRational::from_integer(x.into());
-/// assert_eq!(basis[0], vec![int(-1), int(1), int(0)]);
+/// assert_eq!(basis[0], vec![int(1), int(-1), int(0)]);
 /// ```
 pub fn null_space<K: RowKernel>(rows: &RowSet) -> Result<Vec<Vec<BigRational>>, KernelError> {
     Ok(K::run_rows(
@@ -446,6 +452,7 @@ mod tests {
     use crate::exact::wide::I256;
     use crate::exact::{Exact, ExactBig, NaiveF64, RobustF64};
 
+    #[allow(clippy::needless_range_loop)] // textbook form, the oracle
     fn rational_det(a: &[Vec<i64>]) -> BigRational {
         // textbook Gaussian elimination over the rationals: the oracle
         let n = a.len();

@@ -398,10 +398,10 @@ pub fn simplex<N: RowNum>(
             *a = if s < nc {
                 let c = &columns[s];
                 let mut acc = N::zero();
-                for q in 0..nr {
+                for (q, b) in binv[k].iter().enumerate() {
                     let e = entry(c, q);
                     if !e.sign().is_zero() {
-                        acc = acc.add(&binv[k][q].mul(&e));
+                        acc = acc.add(&b.mul(&e));
                     }
                 }
                 acc

@@ -261,8 +261,7 @@ fn int_group_parallel<I: Int>(rows: &[&[I]]) -> Classes {
         // within a bucket (indices increasing) a row follows the first equal earlier row
         for a in start + 1..end {
             let i = keyed[a].1;
-            for b in start..a {
-                let j = keyed[b].1;
+            for &(_, j) in &keyed[start..a] {
                 if leader[j] == j && canonical_eq(rows[i], signs[i], rows[j], signs[j]) {
                     leader[i] = j;
                     break;

@@ -19,6 +19,7 @@ pub fn to_q(rows: &[Vec<i64>]) -> Vec<Vec<Q>> {
 }
 
 /// Reduced row echelon form over Q: (rows, pivot columns).
+#[allow(clippy::needless_range_loop)] // textbook form, the oracle
 pub fn rref(rows: &[Vec<Q>], d: usize) -> (Vec<Vec<Q>>, Vec<usize>) {
     let mut m: Vec<Vec<Q>> = rows.to_vec();
     let mut pivots = Vec::new();
@@ -220,7 +221,7 @@ pub fn whitney_cells(rows: &[Vec<Q>], d: usize) -> i64 {
             .map(|i| nonzero[i].clone())
             .collect();
         let e = sub.len() + rank(&sub, d);
-        total += if e % 2 == 0 { 1 } else { -1 };
+        total += if e.is_multiple_of(2) { 1 } else { -1 };
     }
     total
 }

@@ -93,7 +93,7 @@ pub fn euler_characteristic(f: &[u64]) -> i128 {
 
 /// The value `(−1)^d` the Euler characteristic of every central arrangement in R^d takes.
 pub fn euler_expected(d: usize) -> i128 {
-    if d % 2 == 0 { 1 } else { -1 }
+    if d.is_multiple_of(2) { 1 } else { -1 }
 }
 
 #[cfg(test)]

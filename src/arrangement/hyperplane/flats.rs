@@ -186,10 +186,10 @@ pub(crate) fn lattice<N: RowNum>(mut rows: Vec<Vec<N>>, d: usize, want_flats: bo
         for (lower, upper, tau) in std::mem::take(&mut search.covers) {
             // in exact arithmetic every cover's lower flat is a visited flat; a naive run
             // may produce inconsistent restrictions, which are dropped here
-            if let Some(&v) = index.get(&lower) {
-                if flats[v].dim + 1 == flats[upper].dim {
-                    flats[v].upper.push((upper, tau));
-                }
+            if let Some(&v) = index.get(&lower)
+                && flats[v].dim + 1 == flats[upper].dim
+            {
+                flats[v].upper.push((upper, tau));
             }
         }
     }

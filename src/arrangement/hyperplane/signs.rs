@@ -168,7 +168,7 @@ impl SignVector {
         let mut z = BitSet::new(self.len);
         for k in 0..h {
             let mut w = !(self.words[k] | self.words[h + k]);
-            if k == h - 1 && self.len % 64 != 0 {
+            if k == h - 1 && !self.len.is_multiple_of(64) {
                 w &= (1u64 << (self.len % 64)) - 1;
             }
             z.words[k] = w;
@@ -206,8 +206,11 @@ pub(crate) struct RowExpansion {
     map: Vec<Option<(usize, Sign)>>,
     identity: bool,
     /// per hyperplane: rows of orientation +, then rows of orientation − (row bit sets)
-    masks: Option<Vec<(Box<[u64]>, Box<[u64]>)>>,
+    masks: Option<Vec<RowMasks>>,
 }
+
+/// The rows of one hyperplane with orientation + and with orientation −, as bit sets.
+type RowMasks = (Box<[u64]>, Box<[u64]>);
 
 impl RowExpansion {
     pub(crate) fn new(map: &[Option<(usize, Sign)>], hyperplanes: usize) -> RowExpansion {
