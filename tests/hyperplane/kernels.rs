@@ -86,3 +86,27 @@ proptest! {
         prop_assert_eq!(&faces(Arrangement::build::<NaiveF64>(&set, &Options::faces()).unwrap()), &want);
     }
 }
+
+#[test]
+fn robust_answers_are_exact_on_the_rounded_rows() {
+    // exactly: (0.3, 0.3, 2) = row 0 + row 1, so "rows 0 and 1 > 0, row 2 = 0" is infeasible;
+    // after rounding the rows are independent and the pattern is feasible
+    let rows = rows_of(
+        3,
+        &[
+            &["0.1", "0.2", "1"],
+            &["0.2", "0.1", "1"],
+            &["0.3", "0.3", "2"],
+        ],
+    );
+    let p = [Constraint::Positive, Constraint::Positive, Constraint::Zero];
+    let exact = feasible::<Exact>(&rows, &p).unwrap();
+    assert!(!exact.is_feasible());
+    check(rows.rationals(), &p, &exact).unwrap();
+    let robust = feasible::<RobustF64>(&rows, &p).unwrap();
+    assert!(robust.is_feasible());
+    let seen = RobustF64::seen_rows(&rows).unwrap();
+    check(&seen, &p, &robust).unwrap();
+    // its point is exact for the rounded rows, not for the input
+    assert!(check(rows.rationals(), &p, &robust).is_err());
+}
