@@ -4,16 +4,15 @@
 //!   enumeration and full face enumeration of `m` random rows (general position), `m` growing;
 //! - `hyperplane/{exact,robust,naive}/contact_rays_d6/{parts}`: rays of the point-plane contact
 //!   rows of a grid of unit cubes (4 rows per shared face: 328 rows for 40 cubes);
-//! - `det6/{i64,i128,i256,bigint}/{input}`: 6×6 Bareiss determinants on each width of the
-//!   widening chain, random and singular, small (|a| ≤ 7) and medium (|a| ≤ 1000) entries;
-//!   `det6/minors_{i64,i128}`: the division-free expansion by minors; `det6/chain` and
-//!   `chain_sign`: the chain (bound, then minors on the narrowest width);
+//! - `det6/{i64,i128,i256,bigint,chain,chain_sign}/{input}`: 6×6 Bareiss determinants on each
+//!   width of the widening chain, random and singular, small (|a| ≤ 7) and medium
+//!   (|a| ≤ 1000) entries; `chain` picks the width from the Hadamard bound;
 //! - `lp/{exact,naive}/d6/{m}`: one feasibility LP with certificate on contact rows.
 //!
 //! Figures are recorded in `proofs/hyperplane_arrangement_counts.md`.
 
 use apart::arrangement::hyperplane::{Arrangement, Options};
-use apart::exact::linalg::{det, det_chain, det_chain_sign, det_minors};
+use apart::exact::linalg::{det, det_chain, det_chain_sign};
 use apart::exact::lp::{Constraint, feasible};
 use apart::exact::wide::{I256, Int};
 use apart::exact::{Exact, NaiveF64, RobustF64, RowKernel, RowSet};
@@ -146,16 +145,10 @@ fn det6(c: &mut Criterion) {
             g.bench_function(BenchmarkId::new("i64", &input), |b| {
                 b.iter(|| det::<i64>(black_box(&a), 6))
             });
-            g.bench_function(BenchmarkId::new("minors_i64", &input), |b| {
-                b.iter(|| det_minors::<i64>(black_box(&a), 6))
-            });
         }
         let a = widen::<i128>(&m);
         g.bench_function(BenchmarkId::new("i128", &input), |b| {
             b.iter(|| det::<i128>(black_box(&a), 6))
-        });
-        g.bench_function(BenchmarkId::new("minors_i128", &input), |b| {
-            b.iter(|| det_minors::<i128>(black_box(&a), 6))
         });
         let a = widen::<I256>(&m);
         g.bench_function(BenchmarkId::new("i256", &input), |b| {

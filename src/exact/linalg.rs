@@ -185,70 +185,11 @@ fn det_in_place<I: Int>(a: &mut [I], n: usize) -> I {
     if negate { d.neg() } else { d }
 }
 
-/// The determinant of a square integer matrix of size `n ≤ 6` without any division: the
-/// minors of the first `r` rows on every set of `r` columns, `r = 1 … n`, each expanded
-/// along its last row (Laplace). For `n = 6`: 192 multiplications.
-///
-/// Arguments: `n × n` entries in row-major order, `n ≤ 6`. Returns the exact determinant.
-/// Bound: with entries below `2^b` and every `(n−1)`-minor below `2^h`, every value is below
-/// `n · 2^(b+h)` (see [`det_minors_bits_i64`]) — about half the bits Bareiss needs.
-///
-/// ```
-/// use apart::exact::linalg::det_minors;
-/// assert_eq!(det_minors::<i64>(&[2, 1, 1, 3], 2), 5);
-/// assert_eq!(det_minors::<i64>(&[1, 2, 3, 4, 5, 6, 7, 8, 10], 3), -3);
-/// ```
-pub fn det_minors<I: Int>(entries: &[I], n: usize) -> I {
-    assert!(n <= 6, "det_minors is for n <= 6");
+/// Bits needed by Bareiss on an `n × n` matrix of `i64` entries: every product is
+/// below `2^(2h+1)` with `2^h` bounding the `(n−1)`-minors (Hadamard on the rows, with the
+/// bit length of a squared norm as its logarithm: cheap, at most `n` bits loose).
+pub fn det_bits_i64(entries: &[i64], n: usize) -> u64 {
     debug_assert_eq!(entries.len(), n * n);
-    if n == 0 {
-        return I::one();
-    }
-    // minors[mask]: the minor of rows 0..popcount(mask) on the columns of mask
-    let mut minors: [I; 64] = std::array::from_fn(|_| I::zero());
-    minors[0] = I::one();
-    for r in 1..=n {
-        let row = &entries[(r - 1) * n..r * n];
-        for mask in 1usize..(1 << n) {
-            if mask.count_ones() as usize != r {
-                continue;
-            }
-            let mut acc = I::zero();
-            let mut above = 0; // columns of the mask to the right of j
-            for j in (0..n).rev() {
-                if mask >> j & 1 == 0 {
-                    continue;
-                }
-                let a = &row[j];
-                if !a.sign().is_zero() {
-                    let sub = &minors[mask & !(1 << j)];
-                    if !sub.sign().is_zero() {
-                        let t = a.mul(sub);
-                        acc = if above % 2 == 0 {
-                            acc.add(&t)
-                        } else {
-                            acc.sub(&t)
-                        };
-                    }
-                }
-                above += 1;
-            }
-            minors[mask] = acc;
-        }
-    }
-    minors[(1 << n) - 1].clone()
-}
-
-/// Bits needed by [`det_minors`]: `b + h + ⌈log₂ n⌉ + 1` with entries below `2^b` and the
-/// `(n−1)`-minors below `2^h` (Hadamard on the rows, as in [`det_bits_i64`]).
-pub fn det_minors_bits_i64(entries: &[i64], n: usize) -> u64 {
-    let (input, h) = row_bounds(entries, n);
-    let log = (n as u64).next_power_of_two().trailing_zeros() as u64;
-    input + h + log + 1
-}
-
-/// `(b, h)`: entries below `2^b`, `(n−1)`-minors below `2^h`.
-fn row_bounds(entries: &[i64], n: usize) -> (u64, u64) {
     let mut stack = [0u64; 8];
     let mut heap = Vec::new();
     let bits: &mut [u64] = if n <= stack.len() {
@@ -270,15 +211,7 @@ fn row_bounds(entries: &[i64], n: usize) -> (u64, u64) {
     bits.sort_unstable_by(|a, b| b.cmp(a));
     // prod of the n-1 largest squared norms < 2^sum, so every (n-1)-minor < 2^ceil(sum/2)
     let sum: u64 = bits.iter().take(n.saturating_sub(1)).sum();
-    (input, sum.div_ceil(2).max(1))
-}
-
-/// Bits needed by Bareiss on an `n × n` matrix of `i64` entries: every product is
-/// below `2^(2h+1)` with `2^h` bounding the `(n−1)`-minors (Hadamard on the rows, with the
-/// bit length of a squared norm as its logarithm: cheap, at most `n` bits loose).
-pub fn det_bits_i64(entries: &[i64], n: usize) -> u64 {
-    debug_assert_eq!(entries.len(), n * n);
-    let (input, h) = row_bounds(entries, n);
+    let h = sum.div_ceil(2).max(1);
     (2 * h + 1).max(input + 1)
 }
 
@@ -290,20 +223,8 @@ struct DetTask<'a> {
 impl IntTask for DetTask<'_> {
     type Output = BigInt;
     fn run<I: Int>(self) -> BigInt {
-        chain_det::<I>(self.entries, self.n).to_bigint()
-    }
-}
-
-fn chain_det<I: Int>(entries: &[i64], n: usize) -> I {
-    if n <= 6 {
-        let mut a: [I; 36] = std::array::from_fn(|_| I::zero());
-        for (x, &e) in a.iter_mut().zip(entries) {
-            *x = I::from_i64(e);
-        }
-        det_minors(&a[..n * n], n)
-    } else {
-        let mut a: Vec<I> = entries.iter().map(|&x| I::from_i64(x)).collect();
-        det_in_place(&mut a, n)
+        let mut a: Vec<I> = self.entries.iter().map(|&x| I::from_i64(x)).collect();
+        det_in_place(&mut a, self.n).to_bigint()
     }
 }
 
@@ -315,23 +236,18 @@ struct DetSignTask<'a> {
 impl IntTask for DetSignTask<'_> {
     type Output = Sign;
     fn run<I: Int>(self) -> Sign {
-        chain_det::<I>(self.entries, self.n).sign()
+        let mut a: Vec<I> = self.entries.iter().map(|&x| I::from_i64(x)).collect();
+        det_in_place(&mut a, self.n).sign()
     }
 }
 
-/// The width the widening chain picks for the determinant of these entries (expansion by
-/// minors up to `n = 6`, Bareiss beyond).
+/// The width the widening chain picks for the determinant of these entries.
 pub fn det_width(entries: &[i64], n: usize) -> Width {
-    Width::for_bits(if n <= 6 {
-        det_minors_bits_i64(entries, n)
-    } else {
-        det_bits_i64(entries, n)
-    })
+    Width::for_bits(det_bits_i64(entries, n))
 }
 
 /// The exact determinant of an `n × n` matrix of `i64` entries through the widening chain:
-/// `i64` / `i128` / 256-bit / `BigInt`, the narrowest that the Hadamard bound allows;
-/// division-free expansion by minors up to `n = 6` ([`det_minors`]), Bareiss beyond.
+/// `i64` / `i128` / 256-bit / `BigInt`, the narrowest that the Hadamard bound allows.
 ///
 /// ```
 /// use apart::exact::linalg::det_chain;
@@ -602,11 +518,6 @@ mod tests {
                 );
                 let b: Vec<BigInt> = flat.iter().map(|&x| BigInt::from(x)).collect();
                 assert_eq!(BigRational::from_integer(det::<BigInt>(&b, n)), want);
-                assert_eq!(BigRational::from_integer(det_minors::<BigInt>(&b, n)), want);
-                assert_eq!(
-                    BigRational::from_integer(det_minors::<i64>(&flat, n).into()),
-                    want
-                );
                 let sign = Sign::of(&want);
                 assert_eq!(det_chain_sign(&flat, n), sign);
                 let rows = RowSet::from_i64(n, &a).unwrap();
@@ -623,16 +534,7 @@ mod tests {
         let id = |x: i64| vec![x, 0, 0, 0, x, 0, 0, 0, x];
         assert_eq!(det_width(&id(3), 3), Width::I64);
         assert_eq!(det_width(&id(1 << 20), 3), Width::I128);
-        // expansion by minors: 41 + 81 + 3 bits for 2^40 entries (Bareiss would need 163)
-        assert_eq!(det_width(&id(1 << 40), 3), Width::I128);
-        assert_eq!(det_width(&id(i64::MAX), 3), Width::I256);
-        let m = id(i64::MAX);
-        let want = rational_det(&[
-            vec![i64::MAX, 0, 0],
-            vec![0, i64::MAX, 0],
-            vec![0, 0, i64::MAX],
-        ]);
-        assert_eq!(BigRational::from_integer(det_chain(&m, 3)), want);
+        assert_eq!(det_width(&id(1 << 40), 3), Width::I256);
         let big = 1i64 << 60;
         let m = vec![big, 1, 0, 1, big, 1, 0, 1, big];
         let want = rational_det(&[vec![big, 1, 0], vec![1, big, 1], vec![0, 1, big]]);
