@@ -17,8 +17,8 @@
 //! May depend on `exact` only.
 
 pub mod counts;
-mod faces;
-mod flats;
+pub mod faces;
+pub mod flats;
 mod signs;
 
 pub use signs::{BitSet, SignVector};
