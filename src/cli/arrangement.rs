@@ -15,6 +15,10 @@ use serde_json::{Map, Value, json};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
+/// Largest dimension the command accepts (the f-vector and the lineality basis have `d + 1`
+/// and up to `d²` entries).
+pub const MAX_DIMENSION: u64 = 256;
+
 /// Arguments of `apart arrangement`.
 #[derive(clap::Args, Debug)]
 pub struct ArrangementArgs {
@@ -55,7 +59,14 @@ pub fn parse_rows(path: &Path, text: &str) -> Result<RowSet, Error> {
             path,
             format!("\"dimension\" must be a positive integer, found {dim}"),
         )
-    })? as usize;
+    })?;
+    if d > MAX_DIMENSION {
+        return Err(Error::file(
+            path,
+            format!("\"dimension\" {d} is beyond the supported maximum {MAX_DIMENSION}"),
+        ));
+    }
+    let d = d as usize;
     let rows = obj
         .get("rows")
         .ok_or_else(|| Error::file(path, "missing field \"rows\""))?;

@@ -218,6 +218,51 @@ pub fn solve<K: RowKernel>(rows: &RowSet, pattern: &[Constraint]) -> Result<LpRe
     )?
 }
 
+/// As [`solve`], and the answer checked by [`crate::exact::certificate::check`] against the
+/// rows the kernel sees: the result carries a verified proof, or the checker's complaint.
+///
+/// The check is rational arithmetic (an oracle, `O(m·d)` big-number operations, often
+/// slower than the LP itself). For the exact kernels and [`crate::exact::RobustF64`] it
+/// always passes (property-tested); for [`crate::exact::NaiveF64`] it reports when the
+/// float answer is not a proof.
+///
+/// ```
+/// use apart::exact::{Exact, RowSet, lp::{Constraint, solve_checked}};
+/// let rows = RowSet::from_i64(2, &[vec![1, 0], vec![-1, 1]]).unwrap();
+/// let r = solve_checked::<Exact>(&rows, &[Constraint::Positive, Constraint::Zero]).unwrap();
+/// assert!(r.answer.is_feasible());
+/// ```
+pub fn solve_checked<K: RowKernel>(
+    rows: &RowSet,
+    pattern: &[Constraint],
+) -> Result<LpReport, CheckedLpError> {
+    let report = solve::<K>(rows, pattern).map_err(CheckedLpError::Lp)?;
+    let seen = K::seen_rows(rows).map_err(|e| CheckedLpError::Lp(LpError::Kernel(e)))?;
+    crate::exact::certificate::check(&seen, pattern, &report.answer)
+        .map_err(CheckedLpError::NotAProof)?;
+    Ok(report)
+}
+
+/// Why [`solve_checked`] has no verified answer.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum CheckedLpError {
+    /// The LP could not be answered.
+    Lp(LpError),
+    /// The answer does not prove itself (only possible on a float kernel).
+    NotAProof(crate::exact::certificate::CertificateError),
+}
+
+impl fmt::Display for CheckedLpError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CheckedLpError::Lp(e) => write!(f, "{e}"),
+            CheckedLpError::NotAProof(e) => write!(f, "the LP answer is not a proof: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for CheckedLpError {}
+
 /// The LP as a [`RowTask`] (public for benches and the arrangement code).
 pub struct Lp<'a> {
     /// The dimension `d`.

@@ -143,6 +143,11 @@ fn bad_input_is_one_line_exit_2() {
             "{\"dimension\": 1, \"rows\": [[true]]}",
             "rows[0][0]",
         ),
+        (
+            "huge_dim.json",
+            "{\"dimension\": 1000000000, \"rows\": []}",
+            "beyond the supported maximum",
+        ),
     ];
     for (name, text, want) in cases {
         let p = temp_file(name, text);
