@@ -108,11 +108,22 @@ pub fn run(args: &ArrangementArgs) -> Result<Outcome, Error> {
     if args.json {
         let out = serde_json::to_string_pretty(&report_json(&arrangement, args.faces))
             .expect("a JSON value serialises");
-        println!("{out}");
+        print_quietly(&format!("{out}\n"))?;
     } else {
-        print!("{}", report_text(&args.rows, &arrangement, args.faces));
+        print_quietly(&report_text(&args.rows, &arrangement, args.faces))?;
     }
     Ok(Outcome::Yes)
+}
+
+/// Prints to stdout; a closed pipe (`apart arrangement … | head`) ends the output quietly.
+fn print_quietly(text: &str) -> Result<(), Error> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Error::new(format!("cannot write to stdout: {e}"))),
+    }
 }
 
 fn build<K: RowKernel>(

@@ -172,3 +172,31 @@ fn bad_input_is_one_line_exit_2() {
     let (code, _, _) = apart(&["arrangement", p.to_str().unwrap()]);
     assert_eq!(code, 0, "the exact kernel takes any size");
 }
+
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let p = fixture("cube_in_corner_d6.json");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_apart"))
+        .args(["arrangement", p.to_str().unwrap(), "--faces"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child
+        .stdout
+        .as_mut()
+        .unwrap()
+        .read_exact(&mut first)
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
