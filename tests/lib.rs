@@ -3,5 +3,6 @@
 mod cli;
 mod fixtures2d;
 mod fixtures3d;
+mod hyperplane;
 mod props2d;
 mod relational;

@@ -3,6 +3,7 @@
 //!
 //! Depends on `exact` and the geometry modules.
 
+pub mod hyperplane;
 mod s1;
 mod s2;
 mod sort;

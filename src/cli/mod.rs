@@ -5,6 +5,7 @@
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
 pub mod andor;
+pub mod arrangement;
 pub mod common;
 mod compare;
 pub mod cone;
@@ -109,6 +110,9 @@ enum Command {
     Compare(compare::CompareArgs),
     /// Generated planar assemblies (walls, random degenerate families) as JSON.
     Generate(generate::GenerateArgs),
+    /// The central hyperplane arrangement of a set of rows: lineality space, rays, faces and
+    /// their sign vectors, f-vector.
+    Arrangement(arrangement::ArrangementArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -137,6 +141,7 @@ where
         Command::Reproduce(a) => reproduce::run(a),
         Command::Compare(a) => compare::run(&a),
         Command::Generate(a) => generate::run(&a),
+        Command::Arrangement(args) => arrangement::run(&args),
     }
 }
 
