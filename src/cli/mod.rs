@@ -14,6 +14,8 @@ mod partition;
 mod render;
 mod render3;
 pub mod reproduce;
+mod scaling;
+mod scaling3;
 mod sequence;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -110,6 +112,8 @@ enum Command {
     Compare(compare::CompareArgs),
     /// Generated planar assemblies (walls, random degenerate families) as JSON.
     Generate(generate::GenerateArgs),
+    /// How the NDBG grows with the assembly: sizes, times and fitted exponents beside the papers' bounds.
+    Scaling(scaling::ScalingArgs),
     /// The central hyperplane arrangement of a set of rows: lineality space, rays, faces and
     /// their sign vectors, f-vector.
     Arrangement(arrangement::ArrangementArgs),
@@ -141,6 +145,7 @@ where
         Command::Reproduce(a) => reproduce::run(a),
         Command::Compare(a) => compare::run(&a),
         Command::Generate(a) => generate::run(&a),
+        Command::Scaling(a) => scaling::run(&a),
         Command::Arrangement(args) => arrangement::run(&args),
     }
 }
