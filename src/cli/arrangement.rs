@@ -117,13 +117,7 @@ pub fn run(args: &ArrangementArgs) -> Result<Outcome, Error> {
 
 /// Prints to stdout; a closed pipe (`apart arrangement … | head`) ends the output quietly.
 fn print_quietly(text: &str) -> Result<(), Error> {
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(Error::new(format!("cannot write to stdout: {e}"))),
-    }
+    super::print_out(text)
 }
 
 fn build<K: RowKernel>(

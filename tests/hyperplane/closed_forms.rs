@@ -66,7 +66,7 @@ fn repeated_and_opposite_copies_do_not_change_the_counts() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    #![proptest_config(crate::prop_config(24))]
 
     #[test]
     fn random_generic_rows_reproduce_the_closed_forms(

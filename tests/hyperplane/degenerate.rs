@@ -95,7 +95,7 @@ fn check_faces(d: usize, rows: &[Vec<i64>]) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(crate::prop_config(64))]
 
     #[test]
     fn small_degenerate_arrangements_match_brute_force((d, rows) in degenerate_rows(1, 4, 7)) {

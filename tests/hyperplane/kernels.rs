@@ -70,7 +70,7 @@ fn a_tiny_but_nonzero_entry() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(crate::prop_config(48))]
 
     #[test]
     fn on_small_integer_rows_every_kernel_agrees((d, rows) in degenerate_rows(1, 5, 8)) {

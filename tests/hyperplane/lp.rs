@@ -30,7 +30,7 @@ fn verified<K: RowKernel>(rows: &RowSet, p: &[Constraint]) -> Result<LpAnswer, T
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    #![proptest_config(crate::prop_config(200))]
 
     #[test]
     fn certificates_always_verify(
@@ -52,7 +52,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(crate::prop_config(48))]
 
     #[test]
     fn a_sign_pattern_is_feasible_iff_it_is_a_face((d, rows) in degenerate_rows(2, 4, 6)) {

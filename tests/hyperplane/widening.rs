@@ -45,7 +45,7 @@ fn faces_of(a: &Arrangement) -> Vec<(usize, String)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    #![proptest_config(crate::prop_config(24))]
 
     #[test]
     fn every_width_gives_the_same_arrangement(

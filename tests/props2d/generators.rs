@@ -49,7 +49,7 @@ fn cells_tile_parts(g: &Generated) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(64), ..ProptestConfig::default() })]
+    #![proptest_config(crate::prop_config(cases(64)))]
 
     #[test]
     fn random_assemblies_are_valid_and_exact_in_size(

@@ -178,7 +178,7 @@ pub fn cases(default: u32) -> u32 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(48), ..ProptestConfig::default() })]
+    #![proptest_config(crate::prop_config(cases(48)))]
 
     #[test]
     fn planner_matches_the_brute_force_oracle(g in arb_assembly()) {
@@ -265,7 +265,7 @@ fn float_kernels_survive_inputs_collapsed_by_rounding() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(24), ..ProptestConfig::default() })]
+    #![proptest_config(crate::prop_config(cases(24)))]
 
     /// Whatever rounding does to the input, the float kernels answer (possibly wrongly)
     /// and never panic.

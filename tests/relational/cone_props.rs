@@ -287,7 +287,7 @@ fn build(recipe: &[Step]) -> Vec<B> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 600, .. ProptestConfig::default() })]
+    #![proptest_config(crate::prop_config(600))]
 
     #[test]
     fn solve_matches_brute_force(recipe in prop::collection::vec(

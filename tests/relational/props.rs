@@ -176,7 +176,7 @@ fn hyperarc_set(
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+    #![proptest_config(crate::prop_config(300))]
 
     #[test]
     fn cut_sets_match_all_subsets(n in 2usize..8, extra in prop::collection::vec((0usize..8, 0usize..8), 0..10),
