@@ -45,11 +45,16 @@ fn answer<N: Describe>(
     kernel: (&str, bool),
 ) -> Answer {
     let all = PartSet::full(names.len());
-    let (splits, truncated, visited) = if args.all {
+    let (splits, truncated, visited, at_cap) = if args.all {
         let r = partition_all(ndbg, &all, args.cap);
-        (r.splits, r.truncated, Some(r.cells_visited))
+        (r.splits, r.truncated, Some(r.cells_visited), r.count_at_cap)
     } else {
-        (partition_one(ndbg, &all).into_iter().collect(), false, None)
+        (
+            partition_one(ndbg, &all).into_iter().collect(),
+            false,
+            None,
+            None,
+        )
     };
     let cells = ndbg.cell_count();
     let mut text = String::new();
@@ -94,6 +99,14 @@ fn answer<N: Describe>(
     if args.all {
         out["truncated"] = json!(truncated);
         out["cells_visited"] = json!(visited);
+        if truncated {
+            out["free_subassemblies_at_cap"] = json!(at_cap.as_ref().map(|c| c.to_string()));
+            text.push_str(&format!(
+                "(stopped at --cap {}: the cell where it stopped alone has {} free subassemblies)\n",
+                args.cap,
+                at_cap.map(|c| c.to_string()).unwrap_or_else(|| "too many to count".into())
+            ));
+        }
     }
     Answer {
         json: out,

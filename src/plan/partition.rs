@@ -38,6 +38,11 @@ pub struct AllSplits<C> {
     pub cells_visited: usize,
     /// Visited cells whose DBG is not strongly connected.
     pub free_cells: usize,
+    /// When truncated: the exact number of free subassemblies of the cell where the cap was
+    /// hit (the splits number at least half of it, a free side and its complement being
+    /// possibly both free in one cell); `None` if counting ran out of its budget (counting
+    /// down-sets of a DAG is #P-complete in general).
+    pub count_at_cap: Option<num_bigint::BigUint>,
 }
 
 fn normalise<C: Copy>(sub: &PartSet, free_side: PartSet, cell: C) -> CellSplit<C> {
@@ -93,6 +98,7 @@ pub fn partition_all<N: Ndbg>(ndbg: &N, sub: &PartSet, cap: usize) -> AllSplits<
         truncated: false,
         cells_visited: 0,
         free_cells: 0,
+        count_at_cap: None,
     };
     let universe = ndbg.part_count();
     ndbg.visit(sub, &mut |cell, dbg| {
@@ -111,6 +117,7 @@ pub fn partition_all<N: Ndbg>(ndbg: &N, sub: &PartSet, cap: usize) -> AllSplits<
             }
             if out.splits.len() == cap {
                 out.truncated = true;
+                out.count_at_cap = crate::blocking::count_free_subassemblies(&comps, 1 << 20);
                 return ControlFlow::Break(());
             }
             seen.insert(split.moving.clone());
