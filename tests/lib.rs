@@ -2,4 +2,5 @@
 
 mod cli;
 mod fixtures2d;
+mod props3d;
 mod relational;

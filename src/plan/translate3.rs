@@ -9,7 +9,8 @@
 //! cell. The DBG of a vertex is contained in the DBGs of the edges and faces
 //! around it (regions are open), so the planners visit vertices only; a
 //! subassembly visits the vertices of its own (coarser) arrangement, those
-//! where its own arcs end or cross.
+//! where its own arcs end or cross, and one edge of every whole circle of its
+//! arcs that none of those vertices lies on.
 
 use crate::arrangement::{S2Arrangement, SphericalRegion, arc_midpoint, in_region};
 use crate::blocking::{Dbg, Ndbg, PartSet};
@@ -23,7 +24,8 @@ use std::ops::ControlFlow;
 pub enum S2Cell {
     /// A vertex of the arrangement (its index).
     Vertex(u32),
-    /// A piece of edge (its index), visited when a subassembly's arrangement has no vertex.
+    /// A piece of edge (its index), on a whole circle of a subassembly's arcs that none of its
+    /// vertices lies on.
     Edge(u32),
     /// The whole sphere (no arc at all).
     Sphere,
@@ -224,7 +226,9 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             local[p] = k as u32;
         }
         let arr = &self.arrangement;
-        let mut visited = false;
+        let in_sub = |r: u32| self.pair_in(arr.regions[r as usize].label, sub, sub);
+        // circles through a visited vertex (on one of sub's arcs)
+        let mut circle_seen = vec![false; arr.circles.len()];
         for (v, vert) in arr.vertices.iter().enumerate() {
             if !vert.real {
                 continue;
@@ -233,7 +237,7 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             let mut circle = None;
             let mut is_vertex = false;
             for &(r, c, end) in &vert.incidence {
-                if !self.pair_in(arr.regions[r as usize].label, sub, sub) {
+                if !in_sub(r) {
                     continue;
                 }
                 if end || circle.is_some_and(|x| x != c) {
@@ -245,30 +249,38 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             if !is_vertex {
                 continue;
             }
-            visited = true;
+            for &(r, c, _) in &vert.incidence {
+                if c != u32::MAX && in_sub(r) {
+                    circle_seen[c as usize] = true;
+                }
+            }
             let dbg = self.dbg_of(&parts, &local, &vert.inside);
             if visitor(S2Cell::Vertex(v as u32), &dbg).is_break() {
                 return;
             }
         }
-        if visited {
-            return;
+        // A circle of sub's arcs through none of sub's vertices is a whole boundary circle
+        // that no other arc of sub meets: the DBG is constant along it, and the open
+        // hemisphere beside it may hold no vertex of sub at all (a part sandwiched between
+        // two others that touch nothing else near its equator), so it is a cell of its own.
+        let mut any_arc = false;
+        for (e, edge) in arr.edges.iter().enumerate() {
+            if !edge.bounding.iter().any(|&(r, _)| in_sub(r)) {
+                continue;
+            }
+            any_arc = true;
+            if circle_seen[edge.circle] {
+                continue;
+            }
+            circle_seen[edge.circle] = true;
+            let dbg = self.dbg_of(&parts, &local, &edge.inside);
+            if visitor(S2Cell::Edge(e as u32), &dbg).is_break() {
+                return;
+            }
         }
-        // no vertex of its own: sub's arcs lie on one whole circle, or there are none
-        let on_circle = arr.edges.iter().enumerate().find(|(_, e)| {
-            e.bounding
-                .iter()
-                .any(|&(r, _)| self.pair_in(arr.regions[r as usize].label, sub, sub))
-        });
-        match on_circle {
-            Some((e, edge)) => {
-                let dbg = self.dbg_of(&parts, &local, &edge.inside);
-                let _ = visitor(S2Cell::Edge(e as u32), &dbg);
-            }
-            None => {
-                let dbg = self.dbg_of(&parts, &local, &[]);
-                let _ = visitor(S2Cell::Sphere, &dbg);
-            }
+        if !any_arc {
+            let dbg = self.dbg_of(&parts, &local, &[]);
+            let _ = visitor(S2Cell::Sphere, &dbg);
         }
     }
 
