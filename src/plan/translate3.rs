@@ -27,7 +27,7 @@ pub enum S2Cell {
     /// A piece of edge (its index), on a whole circle of a subassembly's arcs that none of its
     /// vertices lies on.
     Edge(u32),
-    /// The whole sphere (no arc at all).
+    /// The whole sphere (no arc of the subassembly at all).
     Sphere,
 }
 
@@ -279,7 +279,18 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             }
         }
         if !any_arc {
-            let dbg = self.dbg_of(&parts, &local, &[]);
+            // no boundary: each of sub's blocked sets is empty or the whole sphere (an open
+            // set without boundary), so the sets containing one direction are the DBG's
+            let up = K::from_ints3([0, 0, 1]);
+            let inside: Vec<u32> = (0..arr.regions.len() as u32)
+                .filter(|&r| {
+                    arr.regions[r as usize]
+                        .regions
+                        .iter()
+                        .any(|reg| in_region::<K>(reg, &up))
+                })
+                .collect();
+            let dbg = self.dbg_of(&parts, &local, &inside);
             let _ = visitor(S2Cell::Sphere, &dbg);
         }
     }

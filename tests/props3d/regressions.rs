@@ -3,8 +3,8 @@
 
 use apart::blocking::{Ndbg, PartSet};
 use apart::exact::Exact;
-use apart::geom3::{Assembly3, box_stack};
-use apart::plan::{TranslationNdbg3, partition_all};
+use apart::geom3::{Assembly3, GridBox, box_stack, parts_from_boxes};
+use apart::plan::{FreeCell3, TranslationNdbg3, partition_all, partition_one};
 use num_traits::Zero;
 use std::collections::BTreeSet;
 
@@ -19,6 +19,13 @@ fn splits(ndbg: &TranslationNdbg3<Exact>) -> BTreeSet<Vec<usize>> {
         .iter()
         .map(|s| s.moving.to_vec())
         .collect()
+}
+
+fn free_cells(ndbg: &TranslationNdbg3<Exact>, moving: &[usize]) -> Vec<FreeCell3> {
+    let n = ndbg.part_count();
+    let m = PartSet::from_indices(n, moving.iter().copied());
+    let rest = PartSet::full(n).difference(&m);
+    ndbg.describe(&ndbg.free_set(&m, &rest))
 }
 
 /// Origin: `structured_families_match_the_oracle`, `box_stack(4)`: part `S1`, between `S0`
@@ -42,4 +49,28 @@ fn sandwiched_box_slides_out_along_its_equator() {
         d[2].is_zero() && !(d[0].is_zero() && d[1].is_zero()),
         "{d:?}"
     );
+}
+
+/// Origin: `structured_families_match_the_oracle`, the enclosed cube: a cube inside a closed
+/// shell of six boxes is blocked by six open hemispheres, whose union is the whole sphere and
+/// has no boundary at all. Without arcs the planner visited the sphere with an empty DBG and
+/// reported the interlocked assembly as partitionable.
+#[test]
+fn enclosed_cube_is_interlocked() {
+    let b = GridBox::new;
+    let layout = vec![
+        vec![
+            b([0, 0, 0], [3, 3, 1]),
+            b([0, 0, 2], [3, 3, 3]),
+            b([0, 0, 1], [1, 3, 2]),
+            b([2, 0, 1], [3, 3, 2]),
+            b([1, 0, 1], [2, 1, 2]),
+            b([1, 2, 1], [2, 3, 2]),
+        ],
+        vec![b([1, 1, 1], [2, 2, 2])],
+    ];
+    let ndbg = ndbg(parts_from_boxes(&layout, "E"));
+    assert!(splits(&ndbg).is_empty());
+    assert!(partition_one(&ndbg, &PartSet::full(2)).is_none());
+    assert!(free_cells(&ndbg, &[1]).is_empty());
 }
