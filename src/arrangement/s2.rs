@@ -1085,7 +1085,7 @@ impl<K: Kernel3> S2Arrangement<K> {
                 if any_half[f] != usize::MAX {
                     self.edges[any_half[f] / 2].inside.clone()
                 } else {
-                    direct(&self.regions, &K::from_ints3([0, 0, 1]))
+                    direct(&self.regions, &self.off_vertices())
                 }
             } else {
                 let e = &self.edges[h / 2];
@@ -1128,12 +1128,26 @@ impl<K: Kernel3> S2Arrangement<K> {
         )
     }
 
+    /// A direction that is no vertex: the first of `+z`, `(1, k, k²)` for `k = 0, 1, …` (pairwise
+    /// independent, so at most V + 1 tries) not among the vertices. Without real arcs the only
+    /// face is the sphere minus the isolated points, and `+z` may be one of them.
+    fn off_vertices(&self) -> K::Dir {
+        let taken: std::collections::HashSet<K::DirKey> =
+            self.vertices.iter().map(|v| K::key3(&v.dir)).collect();
+        std::iter::once([0, 0, 1])
+            .chain((0i64..).map(|k| [1, k, k * k]))
+            .map(K::from_ints3)
+            .find(|d| !taken.contains(&K::key3(d)))
+            .expect("finitely many vertices")
+    }
+
     /// A direction strictly inside a true face: from the midpoint of a boundary edge, towards
-    /// the face, stopping halfway to the first arc met.
+    /// the face, stopping halfway to the first arc met (without a real boundary, a direction
+    /// that is no vertex).
     pub fn face_interior(&self, f: usize) -> K::Dir {
         let h = self.true_faces[f].boundary;
         if h == usize::MAX {
-            return K::from_ints3([0, 0, 1]);
+            return self.off_vertices();
         }
         let e = &self.edges[h / 2];
         let n = &self.circles[e.circle];

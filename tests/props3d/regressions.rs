@@ -1,10 +1,12 @@
 //! Regression tests of the 3D planner and its S² arrangement: bugs found by the oracle of
 //! the `props3d` property tests, each test naming the case it came from.
 
+use apart::arrangement::{S2Arrangement, SphericalRegion};
 use apart::blocking::{Ndbg, PartSet};
-use apart::exact::Exact;
-use apart::geom3::{Assembly3, GridBox, box_stack, parts_from_boxes};
+use apart::exact::{Exact, IntVec3, Kernel3};
+use apart::geom3::{Assembly3, GridBox, box_stack, cube_slab, parts_from_boxes};
 use apart::plan::{FreeCell3, TranslationNdbg3, partition_all, partition_one};
+use num_bigint::BigInt;
 use num_traits::Zero;
 use std::collections::BTreeSet;
 
@@ -26,6 +28,14 @@ fn free_cells(ndbg: &TranslationNdbg3<Exact>, moving: &[usize]) -> Vec<FreeCell3
     let m = PartSet::from_indices(n, moving.iter().copied());
     let rest = PartSet::full(n).difference(&m);
     ndbg.describe(&ndbg.free_set(&m, &rest))
+}
+
+fn ints(v: [i64; 3]) -> [BigInt; 3] {
+    v.map(BigInt::from)
+}
+
+fn dir(v: [i64; 3]) -> IntVec3 {
+    Exact::from_ints3(v)
 }
 
 /// Origin: `structured_families_match_the_oracle`, `box_stack(4)`: part `S1`, between `S0`
@@ -73,4 +83,41 @@ fn enclosed_cube_is_interlocked() {
     assert!(splits(&ndbg).is_empty());
     assert!(partition_one(&ndbg, &PartSet::full(2)).is_none());
     assert!(free_cells(&ndbg, &[1]).is_empty());
+}
+
+/// Origin: `structured_families_match_the_oracle`, `cube_slab(2)`, split
+/// `{C0_1, C1_0} | {C0_0, C1_1}` (the two diagonals): the blocked set is the union of four open
+/// hemispheres, free only at the poles. Its arrangement has no arc, two isolated vertices and
+/// one face; the face's sets were evaluated at `+z`, which is one of the free poles, so the
+/// face was reported free (and `+z` was its "interior").
+#[test]
+fn tight_poles_are_not_a_free_face() {
+    let ndbg = ndbg(cube_slab(2));
+    let cells: BTreeSet<String> = free_cells(&ndbg, &[1, 2])
+        .iter()
+        .map(|c| format!("{c:?}"))
+        .collect();
+    let expected: BTreeSet<String> = [
+        FreeCell3::At(ints([0, 0, 1])),
+        FreeCell3::At(ints([0, 0, -1])),
+    ]
+    .iter()
+    .map(|c| format!("{c:?}"))
+    .collect();
+    assert_eq!(cells, expected);
+    // the arrangement of that set on its own
+    let cross = SphericalRegion {
+        label: 0,
+        regions: vec![
+            vec![dir([1, 0, 0])],
+            vec![dir([-1, 0, 0])],
+            vec![dir([0, 1, 0])],
+            vec![dir([0, -1, 0])],
+        ],
+    };
+    let arr = S2Arrangement::<Exact>::new(vec![cross]);
+    assert_eq!(arr.true_faces.len(), 1);
+    assert_eq!(arr.true_faces[0].inside, vec![0]);
+    let p = arr.face_interior(0);
+    assert!(arr.vertices.iter().all(|v| v.dir != p), "{p:?} is a vertex");
 }
