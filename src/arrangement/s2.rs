@@ -785,11 +785,10 @@ impl<K: Kernel3> S2Arrangement<K> {
                 .enumerate()
                 .map(|(i, &e)| (edges[e].from, i))
                 .collect();
-            let ends_at: std::collections::HashSet<usize> = real
-                .iter()
-                .filter(|&&e| edges[e].from != edges[e].to)
-                .map(|&e| edges[e].to)
-                .collect();
+            // a piece from v to v (a circle whose only vertex is v) ends at v too: a virtual v
+            // starts no true edge, and the circle is one without true vertices
+            let ends_at: std::collections::HashSet<usize> =
+                real.iter().map(|&e| edges[e].to).collect();
             let starts: Vec<usize> = (0..real.len())
                 .filter(|&i| {
                     is_true(edges[real[i]].from) || !ends_at.contains(&edges[real[i]].from)

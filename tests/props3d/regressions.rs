@@ -121,3 +121,29 @@ fn tight_poles_are_not_a_free_face() {
     let p = arr.face_interior(0);
     assert!(arr.vertices.iter().all(|v| v.dir != p), "{p:?} is a vertex");
 }
+
+/// Origin: `structured_families_match_the_oracle`, `box_stack(4)`: the free set of `S1` (the
+/// whole equator) was reported as the arc "(1, 0, 0) → (1, 0, 0)": a whole circle whose only
+/// vertex is virtual became a true edge from that virtual vertex to itself, against
+/// [`apart::arrangement::TrueEdge`]'s contract (ends are true vertices, `None` for a circle
+/// without any).
+#[test]
+fn whole_free_circle_is_a_circle() {
+    let ndbg = ndbg(box_stack(3));
+    let cells = free_cells(&ndbg, &[1]);
+    assert_eq!(cells.len(), 1, "{cells:?}");
+    match &cells[0] {
+        FreeCell3::Circle { normal } => {
+            assert!(normal[0].is_zero() && normal[1].is_zero() && !normal[2].is_zero())
+        }
+        c => panic!("expected the equator, got {c:?}"),
+    }
+    // two open hemispheres, one set: the equator is a crack without true vertices
+    let slab = SphericalRegion {
+        label: 0,
+        regions: vec![vec![dir([0, 0, 1])], vec![dir([0, 0, -1])]],
+    };
+    let arr = S2Arrangement::<Exact>::new(vec![slab]);
+    assert_eq!(arr.cell_counts(), (0, 1, 2));
+    assert_eq!(arr.true_edges[0].ends, None);
+}
