@@ -549,26 +549,34 @@ impl<K: Kernel3> S2Arrangement<K> {
                 if comp.contains(&hub) {
                     continue;
                 }
-                let Some(&v) = comp.iter().find(|&&v| K::key3(&b.points[v]) != anti) else {
-                    continue;
+                // a vertex and the hub span a circle unless they are antipodal: a component
+                // that is only −z (an isolated tight direction) is joined through +x
+                let legs = match comp.iter().find(|&&v| K::key3(&b.points[v]) != anti) {
+                    Some(&v) => vec![(v, hub)],
+                    None => {
+                        let via = b.point(K::from_ints3([1, 0, 0]));
+                        vec![(comp[0], via), (via, hub)]
+                    }
                 };
-                let n = K::cross3(&b.points[v], &b.points[hub]);
-                if K::is_zero3(&n) {
-                    continue;
+                for (v, w) in legs {
+                    let n = K::cross3(&b.points[v], &b.points[w]);
+                    if K::is_zero3(&n) {
+                        continue;
+                    }
+                    let (c, _) = b.circle(&n);
+                    let cn = b.circles[c].clone();
+                    let ends = if K::det3(&cn, &b.points[v], &b.points[w]) == Sign::Positive {
+                        (v, w)
+                    } else {
+                        (w, v)
+                    };
+                    arcs.push(CircleArc {
+                        circle: c,
+                        region: None,
+                        inside_positive: true,
+                        ends: Some(ends),
+                    });
                 }
-                let (c, _) = b.circle(&n);
-                let cn = b.circles[c].clone();
-                let ends = if K::det3(&cn, &b.points[v], &b.points[hub]) == Sign::Positive {
-                    (v, hub)
-                } else {
-                    (hub, v)
-                };
-                arcs.push(CircleArc {
-                    circle: c,
-                    region: None,
-                    inside_positive: true,
-                    ends: Some(ends),
-                });
             }
             on_circle = Self::vertices(&mut b, &arcs, &isolated);
             if Self::components(&b, &arcs, &on_circle, &isolated).len() > 1 {

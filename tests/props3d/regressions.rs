@@ -147,3 +147,28 @@ fn whole_free_circle_is_a_circle() {
     assert_eq!(arr.cell_counts(), (0, 1, 2));
     assert_eq!(arr.true_edges[0].ends, None);
 }
+
+/// Origin: `box_assemblies_match_the_oracle`, `BoxGridParams { k: 2, parts: 2, boxes: 5,
+/// empty_percent: 0 }`, seed 766497870930975908 (the layout below): each part can leave only
+/// along one direction, `+z` and `−z`, two isolated points. The arrangement joins every
+/// component to the hub `+z` by a great-circle arc, and none exists from the antipode `−z`:
+/// the exact arrangement flagged itself inconsistent.
+#[test]
+fn antipodal_tight_directions_are_consistent() {
+    let b = GridBox::new;
+    let layout = vec![
+        vec![
+            b([0, 0, 1], [1, 1, 2]),
+            b([0, 1, 0], [1, 2, 2]),
+            b([1, 0, 0], [2, 1, 2]),
+        ],
+        vec![b([0, 0, 0], [1, 1, 1]), b([1, 1, 0], [2, 2, 2])],
+    ];
+    let ndbg = ndbg(parts_from_boxes(&layout, "P"));
+    assert!(ndbg.arrangement.consistent);
+    assert_eq!(ndbg.arrangement.cell_counts(), (2, 0, 1));
+    let expected: BTreeSet<Vec<usize>> = [vec![1]].into_iter().collect();
+    assert_eq!(splits(&ndbg), expected);
+    let cells = free_cells(&ndbg, &[1]);
+    assert_eq!(cells, vec![FreeCell3::At(ints([0, 0, -1]))]);
+}
