@@ -84,8 +84,8 @@ impl GridBox {
     pub fn corners(&self) -> [[i64; 3]; 8] {
         let mut out = [[0; 3]; 8];
         for (k, c) in out.iter_mut().enumerate() {
-            for t in 0..3 {
-                c[t] = if k >> (2 - t) & 1 == 0 {
+            for (t, x) in c.iter_mut().enumerate() {
+                *x = if k >> (2 - t) & 1 == 0 {
                     self.lo[t]
                 } else {
                     self.hi[t]
