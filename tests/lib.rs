@@ -5,6 +5,7 @@ mod fixtures2d;
 mod fixtures3d;
 mod hyperplane;
 mod props2d;
+mod props3d;
 mod relational;
 
 /// The proptest configuration of every property test: `cases` cases (overridden by

@@ -1158,7 +1158,8 @@ impl<K: Kernel3> S2Arrangement<K> {
     pub fn face_interior(&self, f: usize) -> K::Dir {
         let h = self.true_faces[f].boundary;
         if h == usize::MAX {
-            return K::from_ints3([0, 0, 1]);
+            // no real arc at all: the face is the sphere minus isolated points
+            return self.probe_off_vertices();
         }
         let e = &self.edges[h / 2];
         let n = &self.circles[e.circle];

@@ -331,14 +331,17 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
         if nowhere {
             return free;
         }
-        let regions = if blocking.is_empty() {
-            Vec::new()
-        } else {
-            vec![SphericalRegion {
-                label: 0,
-                regions: blocking,
-            }]
-        };
+        // one blocked set per pair between the sides (each already the union of its piece
+        // pairs): an arc of one pair's boundary has that pair's set on one side, so free
+        // faces stay maximal, and directions free between blocked sets of different pairs
+        // are vertices where their arcs meet — without the cost of one merged union
+        let regions: Vec<SphericalRegion<K::Dir>> = self
+            .arrangement
+            .regions
+            .iter()
+            .filter(|r| self.pair_in(r.label, moving, rest))
+            .cloned()
+            .collect();
         let arr = S2Arrangement::<K>::new(regions);
         let nh = 2 * arr.edges.len();
         let origin = |h: usize| {
@@ -416,7 +419,14 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
         if let Some((ends, n)) = free.arcs.first() {
             return Some(match ends {
                 Some((a, b)) => K::ints3(&arc_midpoint::<K>(n, a, b)),
-                None => K::ints3(&K::cross3(n, &K::from_ints3([0, 0, 1]))),
+                None => {
+                    let x = K::cross3(n, &K::from_ints3([0, 0, 1]));
+                    K::ints3(&if K::is_zero3(&x) {
+                        K::cross3(n, &K::from_ints3([1, 0, 0]))
+                    } else {
+                        x
+                    })
+                }
             });
         }
         free.points.first().map(|p| K::ints3(p))
