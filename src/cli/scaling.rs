@@ -20,7 +20,8 @@ pub struct ScalingArgs {
     /// Dimension: 2 (planar, S¹) or 3 (polyhedral, S²).
     #[arg(long, default_value_t = 2)]
     pub dim: u8,
-    /// Family: for 2D `wall` or a random family (rectangles, polyominoes, triangles, mixed).
+    /// Family: 2D `wall` or a random family (rectangles, polyominoes, triangles, mixed); 3D
+    /// `stack`, `slab`, `wall` (brick wall) or `boxes` (random box grids).
     #[arg(long, default_value = "wall")]
     pub family: String,
     /// Largest number of parts (2D).
