@@ -101,6 +101,33 @@ impl<K: Kernel> S1Arrangement<K> {
         S1Arrangement { directions, arcs }
     }
 
+    /// Checks the invariants: directions strictly increasing in the kernel's order (exact
+    /// kernels: no two equal), arcs with valid endpoints, distinct and of angle at most π.
+    pub fn sanity_check(&self) -> Result<(), String> {
+        let k = self.directions.len() as u32;
+        for w in self.directions.windows(2) {
+            if K::dir_cmp(&w[0], &w[1]) != Ordering::Less && K::EXACT {
+                return Err(format!(
+                    "critical directions out of order: {:?} then {:?}",
+                    w[0], w[1]
+                ));
+            }
+        }
+        for a in &self.arcs {
+            if a.from >= k || a.to >= k || a.from == a.to {
+                return Err(format!("arc {a:?} has invalid endpoints"));
+            }
+            let (f, t) = (
+                &self.directions[a.from as usize],
+                &self.directions[a.to as usize],
+            );
+            if K::EXACT && K::cross_sign(f, t) == Sign::Negative {
+                return Err(format!("arc {a:?} spans more than a half-circle"));
+            }
+        }
+        Ok(())
+    }
+
     /// Number of cells: `2k` for `k ≥ 1` critical directions, 1 (the whole circle) for none.
     pub fn cell_count(&self) -> usize {
         if self.directions.is_empty() {
@@ -221,6 +248,7 @@ mod tests {
             ),
         ];
         let arr = S1Arrangement::<Exact>::new(arcs);
+        assert_eq!(arr.sanity_check(), Ok(()));
         assert_eq!(arr.directions.len(), 4);
         assert_eq!(
             arr.arcs[0],

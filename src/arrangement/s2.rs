@@ -678,7 +678,7 @@ impl<K: Kernel3> S2Arrangement<K> {
         // half-edges: 2e along (from → to), 2e + 1 against
         let nh = 2 * edges.len();
         let origin = |h: usize| {
-            if h % 2 == 0 {
+            if h.is_multiple_of(2) {
                 edges[h / 2].from
             } else {
                 edges[h / 2].to
@@ -687,7 +687,7 @@ impl<K: Kernel3> S2Arrangement<K> {
         let tangent = |h: usize| -> K::Dir {
             let e = &edges[h / 2];
             let t = K::cross3(&b.circles[e.circle], &b.points[origin(h)]);
-            if h % 2 == 0 { t } else { K::neg3(&t) }
+            if h.is_multiple_of(2) { t } else { K::neg3(&t) }
         };
         let mut out: Vec<Vec<usize>> = vec![Vec::new(); np];
         for h in 0..nh {
@@ -1096,7 +1096,7 @@ impl<K: Kernel3> S2Arrangement<K> {
                 }
             } else {
                 let e = &self.edges[h / 2];
-                let left_positive = h % 2 == 0;
+                let left_positive = h.is_multiple_of(2);
                 let mut inside = e.inside.clone();
                 for &(r, pos) in &e.bounding {
                     if pos == left_positive {
@@ -1109,6 +1109,45 @@ impl<K: Kernel3> S2Arrangement<K> {
             };
             self.true_faces[f].inside = inside;
         }
+    }
+
+    /// Checks the invariants (exact kernels): the construction was consistent (every vertex
+    /// reached from several circles got the same sets, the graph is connected, Euler's
+    /// relation V − E + F = 2 holds for the refined arrangement); vertices are distinct
+    /// directions; every edge lies on its circle; a set contains a face iff it contains a
+    /// direct test point of it. Returns the first violation.
+    pub fn sanity_check(&self) -> Result<(), String> {
+        if !self.consistent {
+            return Err(
+                "inconsistent construction (contradictory signs, or a disconnected graph)".into(),
+            );
+        }
+        let mut keys = std::collections::HashSet::new();
+        for (i, v) in self.vertices.iter().enumerate() {
+            if !keys.insert(K::key3(&v.dir)) {
+                return Err(format!("vertex {i} repeats another"));
+            }
+        }
+        for (i, e) in self.edges.iter().enumerate() {
+            let n = &self.circles[e.circle];
+            for v in [e.from, e.to] {
+                if !K::dot3(n, &self.vertices[v].dir).is_zero() {
+                    return Err(format!("edge {i} has an endpoint off its circle"));
+                }
+            }
+        }
+        for f in 0..self.true_faces.len() {
+            let p = self.face_interior(f);
+            let direct: Vec<u32> = (0..self.regions.len() as u32)
+                .filter(|&r| in_set::<K>(&self.regions[r as usize], &p))
+                .collect();
+            if direct != self.true_faces[f].inside {
+                return Err(format!(
+                    "face {f}: its sets differ from a direct test at an interior point"
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// A direction that is not a vertex (for an arrangement without edges).
@@ -1164,7 +1203,11 @@ impl<K: Kernel3> S2Arrangement<K> {
         let e = &self.edges[h / 2];
         let n = &self.circles[e.circle];
         let m = arc_midpoint::<K>(n, &self.vertices[e.from].dir, &self.vertices[e.to].dir);
-        let side = if h % 2 == 0 { n.clone() } else { K::neg3(n) };
+        let side = if h.is_multiple_of(2) {
+            n.clone()
+        } else {
+            K::neg3(n)
+        };
         let g = K::cross3(&m, &side);
         let mut closest = side.clone();
         for arc in self.arcs.iter().filter(|a| a.region.is_some()) {
@@ -1208,6 +1251,7 @@ mod tests {
         let oct = SphericalRegion::convex(0, vec![d(1, 0, 0), d(0, 1, 0), d(0, 0, 1)]);
         let arr = S2Arrangement::<Exact>::new(vec![oct.clone()]);
         assert!(arr.consistent);
+        assert_eq!(arr.sanity_check(), Ok(()));
         assert_eq!(arr.cell_counts(), (3, 3, 2));
         let inside: Vec<usize> = (0..arr.true_faces.len())
             .filter(|&f| arr.true_faces[f].inside == vec![0])

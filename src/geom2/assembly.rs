@@ -54,7 +54,7 @@ pub enum AssemblyError {
         /// Second part.
         b: String,
         /// A point in both interiors.
-        witness: RatPoint,
+        witness: Box<RatPoint>,
     },
 }
 
@@ -351,7 +351,7 @@ where
                         return Err(AssemblyError::Overlap {
                             a: names[i].clone(),
                             b: names[j].clone(),
-                            witness,
+                            witness: Box::new(witness),
                         });
                     }
                 }

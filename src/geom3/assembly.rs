@@ -74,7 +74,7 @@ pub enum Assembly3Error {
         /// Second part.
         b: String,
         /// A point in both interiors.
-        witness: RatPoint3,
+        witness: Box<RatPoint3>,
     },
 }
 
@@ -465,7 +465,7 @@ where
                         return Err(Assembly3Error::Overlap {
                             a: parts[i].name.clone(),
                             b: parts[j].name.clone(),
-                            witness,
+                            witness: Box::new(witness),
                         });
                     }
                 }

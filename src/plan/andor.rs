@@ -94,6 +94,39 @@ impl<M> AndOrGraph<M> {
         h
     }
 
+    /// Checks the graph's invariants: node 0 is the root; every hyperarc splits its parent
+    /// into two nonempty disjoint children whose union is the parent; the node index is a
+    /// bijection. Returns a description of the first violation.
+    pub fn sanity_check(&self) -> Result<(), String> {
+        if self.nodes.is_empty() || self.out.len() != self.nodes.len() {
+            return Err("node and out-list counts differ".into());
+        }
+        for (i, set) in self.nodes.iter().enumerate() {
+            if self.index.get(set) != Some(&i) {
+                return Err(format!("node {i} is not indexed under its set"));
+            }
+            if i > 0 && !set.is_subset(&self.nodes[0]) {
+                return Err(format!("node {i} is not a subassembly of the root"));
+            }
+        }
+        for (h, arc) in self.hyperarcs.iter().enumerate() {
+            let [a, b] = arc.children;
+            if arc.parent >= self.nodes.len() || a >= self.nodes.len() || b >= self.nodes.len() {
+                return Err(format!("hyperarc {h} refers to a missing node"));
+            }
+            let (p, x, y) = (&self.nodes[arc.parent], &self.nodes[a], &self.nodes[b]);
+            if x.is_empty() || y.is_empty() || !x.is_disjoint(y) || x.union(y) != *p {
+                return Err(format!(
+                    "hyperarc {h} does not split its parent into two parts"
+                ));
+            }
+            if !self.out[arc.parent].contains(&h) {
+                return Err(format!("hyperarc {h} is missing from its parent's list"));
+            }
+        }
+        Ok(())
+    }
+
     /// Nodes in order of increasing size (children before parents).
     fn bottom_up(&self) -> Vec<usize> {
         let mut order: Vec<usize> = (0..self.nodes.len()).collect();
@@ -160,10 +193,10 @@ impl<M> AndOrGraph<M> {
         counts: &[BigUint],
         memo: &mut HashMap<usize, Vec<AssemblyTree>>,
     ) -> Vec<AssemblyTree> {
-        if let Some(t) = memo.get(&node) {
-            if t.len() >= limit || BigUint::from(t.len()) == counts[node] {
-                return t.iter().take(limit).cloned().collect();
-            }
+        if let Some(t) = memo.get(&node)
+            && (t.len() >= limit || BigUint::from(t.len()) == counts[node])
+        {
+            return t.iter().take(limit).cloned().collect();
         }
         let mut result = Vec::new();
         if self.nodes[node].len() <= 1 {
@@ -579,6 +612,7 @@ mod tests {
         let g = complete(4);
         assert_eq!(g.trees(1000).len(), 15);
         assert_eq!(g.trees(7).len(), 7);
+        assert_eq!(g.sanity_check(), Ok(()));
         assert!(
             g.to_dot(&|i| format!("P{i}"), &|_| String::new())
                 .contains("digraph")

@@ -81,10 +81,11 @@ pub fn and_or_graph<N: Ndbg>(
             }
         }
         next += 1;
-        if next % 64 == 0 {
+        if next.is_multiple_of(64) {
             progress(next, g.nodes.len());
         }
     }
     progress(next, g.nodes.len());
+    debug_assert_eq!(g.sanity_check(), Ok(()));
     Ok(g)
 }

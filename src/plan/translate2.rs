@@ -116,7 +116,7 @@ impl<K: Kernel> TranslationNdbg2<K> {
                     full.push((j as u32, i as u32));
                 }
                 done += 1;
-                if done % 4096 == 0 {
+                if done.is_multiple_of(4096) {
                     progress(done, total);
                 }
             }

@@ -345,7 +345,7 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
         let arr = S2Arrangement::<K>::new(regions);
         let nh = 2 * arr.edges.len();
         let origin = |h: usize| {
-            if h % 2 == 0 {
+            if h.is_multiple_of(2) {
                 arr.edges[h / 2].from
             } else {
                 arr.edges[h / 2].to

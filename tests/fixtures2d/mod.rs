@@ -21,6 +21,12 @@ use std::path::{Path, PathBuf};
 /// The answer of one kernel, in the expected file's format (splits sorted).
 fn answer<K: Kernel>(asm: &Assembly2) -> Value {
     let ndbg = TranslationNdbg2::<K>::new(asm).expect("kernel coordinates");
+    assert_eq!(
+        ndbg.arrangement.sanity_check(),
+        Ok(()),
+        "{}: S¹ arrangement invariants",
+        K::NAME
+    );
     let names = asm.names();
     let all = PartSet::full(asm.parts.len());
     let found = partition_all(&ndbg, &all, 10_000);
