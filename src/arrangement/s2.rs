@@ -108,17 +108,6 @@ pub struct S2Edge {
     pub inside: Vec<u32>,
 }
 
-/// A cell of the true arrangement.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum S2CellRef {
-    /// A true vertex (index into [`S2Arrangement::vertices`]).
-    Vertex(u32),
-    /// A true edge (index into [`S2Arrangement::true_edges`]).
-    Edge(u32),
-    /// A true face (index into [`S2Arrangement::true_faces`]).
-    Face(u32),
-}
-
 /// An edge of the true arrangement: consecutive pieces along one circle.
 #[derive(Clone, Debug)]
 pub struct TrueEdge {
@@ -541,7 +530,7 @@ impl<K: Kernel3> S2Arrangement<K> {
         let real_arcs = arcs.len();
         // 3. vertices of the real arcs; 4. connectors
         let mut on_circle = Self::vertices(&mut b, &arcs, &isolated);
-        let components = Self::components(&b, &arcs, &on_circle, &isolated);
+        let components = Self::components(&b, &arcs, &on_circle);
         if components.len() > 1 {
             let hub = b.point(K::from_ints3([0, 0, 1]));
             let anti = K::key3(&K::from_ints3([0, 0, -1]));
@@ -571,7 +560,7 @@ impl<K: Kernel3> S2Arrangement<K> {
                 });
             }
             on_circle = Self::vertices(&mut b, &arcs, &isolated);
-            if Self::components(&b, &arcs, &on_circle, &isolated).len() > 1 {
+            if Self::components(&b, &arcs, &on_circle).len() > 1 {
                 b.consistent = false;
             }
         }
@@ -932,12 +921,7 @@ impl<K: Kernel3> S2Arrangement<K> {
 
     /// Connected components of the vertex graph (consecutive vertices on covered parts, and
     /// isolated points on their own).
-    fn components(
-        b: &Builder<K>,
-        arcs: &[CircleArc],
-        on: &[Vec<usize>],
-        isolated: &[(usize, usize)],
-    ) -> Vec<Vec<usize>> {
+    fn components(b: &Builder<K>, arcs: &[CircleArc], on: &[Vec<usize>]) -> Vec<Vec<usize>> {
         let np = b.points.len();
         let mut uf = UnionFind::new(np);
         let mut present = vec![false; np];
@@ -966,7 +950,6 @@ impl<K: Kernel3> S2Arrangement<K> {
         }
         // isolated points are holes of dimension 0: they never split a face, so they need no
         // connector (those on a circle's arcs are already in its vertex list)
-        let _ = isolated;
         let mut groups: HashMap<usize, Vec<usize>> = HashMap::new();
         for v in 0..np {
             if present[v] {

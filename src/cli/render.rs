@@ -240,7 +240,6 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
             draw3,
             &asm,
             &args.file,
-            args.kernel,
             args.max_splits
         )?,
     };

@@ -6,8 +6,8 @@
 //! subassembly can leave along them), grey elsewhere; free faces get a green dot at an
 //! interior direction. Isolated free vertices (tight insertions) are ringed.
 
+use super::Error;
 use super::common::{Describe, names_text};
-use super::{Error, KernelChoice};
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::exact::Kernel3;
 use crate::geom3::Assembly3;
@@ -79,7 +79,6 @@ fn sample(a: [f64; 3], b: Option<[f64; 3]>, n: [f64; 3]) -> Vec<[f64; 3]> {
 pub fn draw3<K: Kernel3>(
     asm: &Assembly3,
     file: &std::path::Path,
-    kernel: KernelChoice,
     max_splits: usize,
 ) -> Result<String, Error> {
     let ndbg = TranslationNdbg3::<K>::new(asm).map_err(|e| Error::file(file, e))?;
@@ -121,7 +120,6 @@ pub fn draw3<K: Kernel3>(
             K::NAME
         ),
     );
-    let _ = kernel;
     svg.text((40.0, 44.0), 11.0, "start", "directions of translation on S²: green = some subassembly can leave (blocking graph not strongly connected)");
     svg.text(centres[0], 0.0, "middle", "");
     svg.text(
@@ -179,8 +177,7 @@ pub fn draw3<K: Kernel3>(
     }
     for vert in arr.vertices.iter().filter(|v| v.real) {
         let free = !dbg_of(&vert.inside).is_strongly_connected();
-        let (k, p) = project(ints(&vert.dir), disc, centres);
-        let _ = k;
+        let (_, p) = project(ints(&vert.dir), disc, centres);
         svg.circle(
             p,
             if free { 3.5 } else { 1.6 },

@@ -583,7 +583,6 @@ mod tests {
                         .map(|(_, &p)| p),
                 );
                 let stay = set.difference(&moving);
-                let _ = first;
                 let (a, na) = g.node(moving);
                 let (b, nb) = g.node(stay);
                 g.add_hyperarc(v, [a, b], ());

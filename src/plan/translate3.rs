@@ -385,7 +385,6 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
                 free.points.push(vert.dir.clone());
             }
         }
-        let _ = &arr.isolated;
         if arr.regions.is_empty() {
             free.faces.push(K::from_ints3([0, 0, 1]));
         }
