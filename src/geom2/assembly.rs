@@ -13,7 +13,7 @@ use super::convex::convex_pieces;
 use super::polygon::{P2, PolygonError, normalize_ring};
 use super::{blocked_arc, minkowski_difference};
 use crate::exact::{EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, KernelError, bits};
-use num_bigint::BigInt;
+use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
 use std::collections::HashSet;
 use std::fmt;
@@ -234,20 +234,6 @@ impl Assembly2 {
     }
 }
 
-trait ToBig {
-    fn to_big(&self) -> BigInt;
-}
-impl ToBig for i64 {
-    fn to_big(&self) -> BigInt {
-        BigInt::from(*self)
-    }
-}
-impl ToBig for BigInt {
-    fn to_big(&self) -> BigInt {
-        self.clone()
-    }
-}
-
 /// Axis-aligned bounding box in kernel coordinates.
 fn bbox<K: Kernel>(pts: &[P2<K>]) -> [K::Coord; 4] {
     let mut b = [
@@ -287,7 +273,7 @@ fn build<K: Kernel>(
     grid: &Grid,
 ) -> Result<Vec<Part2>, AssemblyError>
 where
-    K::Coord: ToBig,
+    K::Coord: ToBigInt,
 {
     let zero = BigRational::from_integer(0.into());
     let mut rings: Vec<Vec<Vec<P2<K>>>> = Vec::with_capacity(scaled.len());
@@ -343,7 +329,14 @@ where
                         let rat = |poly: &Vec<P2<K>>| -> Vec<RatPoint> {
                             poly.iter()
                                 .map(|p| {
-                                    [grid.unscale(&p[0].to_big()), grid.unscale(&p[1].to_big())]
+                                    [
+                                        grid.unscale(
+                                            &p[0].to_bigint().expect("an integer coordinate"),
+                                        ),
+                                        grid.unscale(
+                                            &p[1].to_bigint().expect("an integer coordinate"),
+                                        ),
+                                    ]
                                 })
                                 .collect()
                         };
@@ -362,7 +355,12 @@ where
         rs.into_iter()
             .map(|r| {
                 r.into_iter()
-                    .map(|p| [p[0].to_big(), p[1].to_big()])
+                    .map(|p| {
+                        [
+                            p[0].to_bigint().expect("an integer coordinate"),
+                            p[1].to_bigint().expect("an integer coordinate"),
+                        ]
+                    })
                     .collect()
             })
             .collect()

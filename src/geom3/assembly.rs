@@ -12,7 +12,7 @@ use super::hull::{Hull, HullError, P3};
 use crate::exact::{
     EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, Kernel3, Sign, bits, format_rational,
 };
-use num_bigint::BigInt;
+use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 use std::collections::HashSet;
@@ -137,20 +137,6 @@ pub struct Assembly3 {
     pub parts: Vec<Part3>,
     /// Bits of the largest grid coordinate.
     pub max_bits: u64,
-}
-
-trait ToBig {
-    fn to_big(&self) -> BigInt;
-}
-impl ToBig for i64 {
-    fn to_big(&self) -> BigInt {
-        BigInt::from(*self)
-    }
-}
-impl ToBig for BigInt {
-    fn to_big(&self) -> BigInt {
-        self.clone()
-    }
 }
 
 impl Assembly3 {
@@ -361,7 +347,7 @@ pub fn interior_witness3(a: &[RatPoint3], b: &[RatPoint3]) -> Option<RatPoint3> 
 
 fn build<K: Kernel3>(parts: &[PartInput3], grid: &Grid) -> Result<Vec<Part3>, Assembly3Error>
 where
-    K::Coord: ToBig,
+    K::Coord: ToBigInt,
 {
     let zero = BigRational::zero();
     let mut pieces: Vec<Vec<Vec<P3<K>>>> = Vec::new();
@@ -453,9 +439,15 @@ where
                             poly.iter()
                                 .map(|p| {
                                     [
-                                        grid.unscale(&p[0].to_big()),
-                                        grid.unscale(&p[1].to_big()),
-                                        grid.unscale(&p[2].to_big()),
+                                        grid.unscale(
+                                            &p[0].to_bigint().expect("an integer coordinate"),
+                                        ),
+                                        grid.unscale(
+                                            &p[1].to_bigint().expect("an integer coordinate"),
+                                        ),
+                                        grid.unscale(
+                                            &p[2].to_bigint().expect("an integer coordinate"),
+                                        ),
                                     ]
                                 })
                                 .collect()
@@ -482,7 +474,13 @@ where
                 .into_iter()
                 .map(|q| {
                     q.into_iter()
-                        .map(|v| [v[0].to_big(), v[1].to_big(), v[2].to_big()])
+                        .map(|v| {
+                            [
+                                v[0].to_bigint().expect("an integer coordinate"),
+                                v[1].to_bigint().expect("an integer coordinate"),
+                                v[2].to_bigint().expect("an integer coordinate"),
+                            ]
+                        })
                         .collect()
                 })
                 .collect(),

@@ -87,14 +87,13 @@ fn fixtures() -> Vec<PathBuf> {
 
 #[test]
 fn every_fixture_on_every_kernel() {
-    let bless = std::env::var("APART_BLESS").is_ok();
     let files = fixtures();
     assert!(files.len() >= 8, "fixtures found: {files:?}");
     for file in files {
         let exp_path = file.with_extension("expected.json");
         let text = std::fs::read_to_string(&file).unwrap();
         let asm = read_assembly2(&text).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
-        let mut expected: Value = serde_json::from_str(
+        let expected: Value = serde_json::from_str(
             &std::fs::read_to_string(&exp_path)
                 .unwrap_or_else(|_| panic!("{} missing", exp_path.display())),
         )
@@ -113,53 +112,13 @@ fn every_fixture_on_every_kernel() {
             "{}: big-integer kernel",
             file.display()
         );
-        let mut changed = false;
-        for (name, got) in [
-            ("robust", answer::<RobustF64>(&asm)),
-            ("naive", answer::<NaiveF64>(&asm)),
-        ] {
-            let record = expected.get("kernels").and_then(|k| k.get(name)).cloned();
-            if bless {
-                let kernels = expected
-                    .as_object_mut()
-                    .unwrap()
-                    .entry("kernels")
-                    .or_insert_with(|| json!({}));
-                if got == want {
-                    kernels.as_object_mut().unwrap().remove(name);
-                } else {
-                    kernels[name] = got.clone();
-                }
-                changed = true;
-                continue;
-            }
-            match record {
-                None => assert_eq!(
-                    got,
-                    want,
-                    "{}: kernel {name} disagrees with exact and no disagreement is recorded",
-                    file.display()
-                ),
-                Some(r) => assert_eq!(
-                    got,
-                    r,
-                    "{}: kernel {name} no longer gives its recorded answer",
-                    file.display()
-                ),
-            }
-        }
-        if changed {
-            if expected
-                .get("kernels")
-                .is_some_and(|k| k.as_object().is_some_and(|o| o.is_empty()))
-            {
-                expected.as_object_mut().unwrap().remove("kernels");
-            }
-            std::fs::write(
-                &exp_path,
-                serde_json::to_string_pretty(&expected).unwrap() + "\n",
-            )
-            .unwrap();
-        }
+        crate::check_float_records(
+            &exp_path,
+            &want,
+            vec![
+                ("robust", answer::<RobustF64>(&asm)),
+                ("naive", answer::<NaiveF64>(&asm)),
+            ],
+        );
     }
 }

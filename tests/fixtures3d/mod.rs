@@ -139,9 +139,9 @@ fn fixtures(dir: &str) -> Vec<PathBuf> {
     v
 }
 
-fn check(file: &Path, bless: bool) {
+fn check(file: &Path) {
     let exp_path = file.with_extension("expected.json");
-    let mut expected: Value =
+    let expected: Value =
         serde_json::from_str(&std::fs::read_to_string(&exp_path).unwrap()).unwrap();
     let asm = load(file);
     let with_sequence = expected.get("sequence").is_some();
@@ -158,71 +158,32 @@ fn check(file: &Path, bless: bool) {
         "{}: a probe direction is on the wrong side",
         file.display()
     );
-    let mut changed = false;
-    for (name, (got, _)) in [
-        ("robust", answer::<RobustF64>(&asm, with_sequence, &probes)),
-        ("naive", answer::<NaiveF64>(&asm, with_sequence, &probes)),
-    ] {
-        let record = expected.get("kernels").and_then(|k| k.get(name)).cloned();
-        if bless {
-            let kernels = expected
-                .as_object_mut()
-                .unwrap()
-                .entry("kernels")
-                .or_insert_with(|| json!({}));
-            if got == want {
-                kernels.as_object_mut().unwrap().remove(name);
-            } else {
-                kernels[name] = got.clone();
-            }
-            changed = true;
-            continue;
-        }
-        match record {
-            None => assert_eq!(
-                got,
-                want,
-                "{}: kernel {name} disagrees with exact and no disagreement is recorded",
-                file.display()
+    crate::check_float_records(
+        &exp_path,
+        &want,
+        vec![
+            (
+                "robust",
+                answer::<RobustF64>(&asm, with_sequence, &probes).0,
             ),
-            Some(r) => assert_eq!(
-                got,
-                r,
-                "{}: kernel {name} no longer gives its recorded answer",
-                file.display()
-            ),
-        }
-    }
-    if changed {
-        if expected
-            .get("kernels")
-            .is_some_and(|k| k.as_object().is_some_and(|o| o.is_empty()))
-        {
-            expected.as_object_mut().unwrap().remove("kernels");
-        }
-        std::fs::write(
-            &exp_path,
-            serde_json::to_string_pretty(&expected).unwrap() + "\n",
-        )
-        .unwrap();
-    }
+            ("naive", answer::<NaiveF64>(&asm, with_sequence, &probes).0),
+        ],
+    );
 }
 
 #[test]
 fn every_polyhedral_fixture_on_every_kernel() {
-    let bless = std::env::var("APART_BLESS").is_ok();
     let files = fixtures("fixtures/3d");
     assert!(files.len() >= 5, "{files:?}");
     for f in files {
-        check(&f, bless);
+        check(&f);
     }
 }
 
 #[test]
 fn sgal_stick_maze() {
-    let bless = std::env::var("APART_BLESS").is_ok();
     for f in fixtures("fixtures/3d/sgal") {
-        check(&f, bless);
+        check(&f);
     }
 }
 
