@@ -1193,10 +1193,24 @@ impl<K: Kernel3> S2Arrangement<K> {
         };
         let g = K::cross3(&m, &side);
         let mut closest = side.clone();
+        // strictly between m and the current closest point, on the way towards `side`
+        let ahead = |p: &K::Dir, closest: &K::Dir| {
+            K::det3(&g, &m, p) == Sign::Positive && K::det3(&g, p, closest) == Sign::Positive
+        };
         for arc in self.arcs.iter().filter(|a| a.region.is_some()) {
             let nc = &self.circles[arc.circle];
             let x = K::cross3(&g, nc);
             if K::is_zero3(&x) {
+                // the arc lies on the circle we walk along (a crack, say): it starts where we
+                // would first meet it — one of its endpoints (it cannot contain m: m would be
+                // a vertex)
+                if let Some((s, t)) = arc.ends {
+                    for p in [&self.vertices[s].dir, &self.vertices[t].dir] {
+                        if ahead(p, &closest) {
+                            closest = p.clone();
+                        }
+                    }
+                }
                 continue;
             }
             for p in [x.clone(), K::neg3(&x)] {
@@ -1206,13 +1220,16 @@ impl<K: Kernel3> S2Arrangement<K> {
                         on_arc::<K>(nc, &self.vertices[s].dir, &self.vertices[t].dir, &p)
                     }
                 };
-                // strictly between m and the current closest point, on the way towards `side`
-                if on
-                    && K::det3(&g, &m, &p) == Sign::Positive
-                    && K::det3(&g, &p, &closest) == Sign::Positive
-                {
+                if on && ahead(&p, &closest) {
                     closest = p;
                 }
+            }
+        }
+        // an isolated boundary point on the way is a cell of its own: stop before it too
+        for &(_, v) in &self.isolated {
+            let p = &self.vertices[v].dir;
+            if K::dot3(&g, p).is_zero() && ahead(p, &closest) {
+                closest = p.clone();
             }
         }
         K::add3(&m, &closest)

@@ -172,3 +172,31 @@ fn antipodal_tight_directions_are_consistent() {
     let cells = free_cells(&ndbg, &[1]);
     assert_eq!(cells, vec![FreeCell3::At(ints([0, 0, -1]))]);
 }
+
+/// Origin: `rotated_box_assemblies_match_the_oracle`, `BoxGridParams { k: 3, parts: 3,
+/// boxes: 7, empty_percent: 0 }`, seed 10084341353808168228, rotated by the quaternion
+/// (−2, 2, 0, −2): a pair of parts blocked on both sides of a great circle (two opposite open
+/// hemispheres: the circle itself is a crack, free) whose circle runs through the midpoint of
+/// an edge and through that edge's normal. `face_interior` walked from the midpoint along that
+/// very circle and stopped on the crack arc, a point outside the face it was to describe.
+#[test]
+fn face_interior_does_not_stop_on_a_crack_it_walks_along() {
+    use apart::exact::Exact;
+    use apart::geom3::{Assembly3, BoxGridParams, random_box_assembly, transform_parts};
+    use num_rational::BigRational;
+    let p = BoxGridParams {
+        k: 3,
+        parts: 3,
+        boxes: 7,
+        empty_percent: 0,
+    };
+    let zero = BigRational::from_integer(0.into());
+    let parts = transform_parts(
+        &random_box_assembly(&p, 10084341353808168228),
+        [-2, 2, 0, -2],
+        &[zero.clone(), zero.clone(), zero],
+    );
+    let asm = Assembly3::new(None, parts).unwrap();
+    let ndbg = apart::plan::TranslationNdbg3::<Exact>::new(&asm).unwrap();
+    assert_eq!(ndbg.arrangement.sanity_check(), Ok(()));
+}
