@@ -4,5 +4,6 @@ pub mod blocking;
 pub mod cli;
 pub mod exact;
 pub mod geom2;
+pub mod hardness;
 pub mod io;
 pub mod plan;

@@ -2,3 +2,4 @@
 
 mod cli;
 mod fixtures2d;
+mod hardness;

@@ -17,3 +17,20 @@ pub use andor_build::{AndOrLimits, LimitExceeded, and_or_graph};
 pub use disassemble::{Step, Stuck, disassemble};
 pub use partition::{AllSplits, CellSplit, partition_all, partition_one};
 pub use translate2::{FreeDirections, S1Cell, S1FreeSet, TranslationNdbg2};
+mod motion2;
+mod motion2_check;
+mod motion2_graph;
+mod motion2_index;
+mod motion2_num;
+mod motion2_prune;
+mod motion2_trap;
+
+pub use motion2::{
+    CObstacle2, FreeCell, FreeSpace2, FreeSpaceStats, NotFree, RatPoint2, c_obstacles,
+    translation_obstacles,
+};
+pub use motion2_check::{
+    MotionViolation, check_rotation_clearance, check_translation_path, dist2_to_convex,
+    interiors_disjoint, rotate90,
+};
+pub use motion2_num::I128_MAX_BITS;

@@ -1,0 +1,1 @@
+//! CNF tools: DIMACS round trips, the solver and counter against brute force.
