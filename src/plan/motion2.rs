@@ -11,9 +11,9 @@
 //! ([`crate::hardness::gadget`]) are made of.
 //!
 //! [`FreeSpace2`] builds `F` as an exact cell complex:
-//! 1. the free part of every obstacle edge ([`super::motion2_prune`]);
-//! 2. the planar graph of those pieces, merged per supporting line, every edge knowing on
-//!    which sides an obstacle lies ([`super::motion2_graph`]);
+//! 1. the free part of every supporting line of obstacle edges, every free interval
+//!    knowing on which sides an obstacle lies ([`super::motion2_prune`]);
+//! 2. the planar graph of those intervals ([`super::motion2_graph`]);
 //! 3. its vertical decomposition ([`super::motion2_trap`]): trapezoids, free or not by the
 //!    flags of their bottom and top edges;
 //! 4. cells = graph vertices (all free), graph edges (all free), free trapezoids;
@@ -22,23 +22,24 @@
 //!    closure of one convex cell, so every segment is free).
 //!
 //! Arithmetic is exact: `i128` when the obstacle coordinates have at most
-//! [`super::motion2_num::I128_MAX_BITS`] bits (the bound on every predicate is derived in
-//! `motion2_num`), `BigInt` otherwise. Paths can be checked independently by
+//! [`super::motion2_num::I128_MAX_BITS`] bits (no predicate can overflow up to 23 bits;
+//! beyond, predicates detect overflow and recompute on big integers — see `motion2_num`),
+//! `BigInt` otherwise. Paths can be checked independently by
 //! [`super::check_translation_path`], which never looks at the arrangement.
 //!
 //! This is the first piece of the interference diagram of Section 4: [`c_obstacles`] gives
 //! the labelled C-obstacles `X/Y` of any pairs of parts, and the free space of any
 //! subassembly is the complement of the obstacles of its pairs with the rest.
 //!
-//! Complexity: for `N` obstacles with `v` vertices in all, pruning costs O(v log N + Σ k)
-//! for `k` candidates per edge; the graph and the decomposition are
-//! O((P + V) log P) for `P` kept pieces — the free boundary, not the full arrangement of
-//! all obstacle edges.
+//! Complexity: for `N` obstacles with `v` vertices in all, pruning costs O(v log v + Σ k)
+//! for `k` candidates per cluster of collinear edges; the graph and the decomposition are
+//! O(P log P) for `P` free points — the free boundary, not the full arrangement of all
+//! obstacle edges.
 
 use super::motion2_graph::{Graph, build_graph};
 use super::motion2_index::Bvh;
 use super::motion2_num::{HPoint, I128_MAX_BITS, PInt};
-use super::motion2_prune::{Obstacle, prune};
+use super::motion2_prune::{Obstacle, prune_lines};
 use super::motion2_trap::{Bound, CellRef, Decomposition, Portal, decompose};
 use crate::blocking::PartSet;
 use crate::exact::{ExactBig, Sign, bits};
@@ -137,8 +138,8 @@ pub struct FreeSpaceStats {
     pub obstacle_bits: u64,
     /// Whether the computation ran on `i128` (else `BigInt`).
     pub machine_integers: bool,
-    /// Free pieces of obstacle edges, before merging.
-    pub kept_pieces: usize,
+    /// Obstacle edges (before merging collinear ones).
+    pub obstacle_edges: usize,
     /// Vertices of the free-boundary graph.
     pub vertices: usize,
     /// Edges of the free-boundary graph.
@@ -213,8 +214,7 @@ impl<T: PInt> Arr<T> {
     fn build(obstacles: Vec<Vec<[T; 2]>>, stats: &mut FreeSpaceStats) -> Arr<T> {
         let obs: Vec<Obstacle<T>> = obstacles.into_iter().map(Obstacle::new).collect();
         let bvh = Bvh::new(obs.iter().map(|o| o.bbox).collect());
-        let pieces = prune(&obs, &bvh);
-        let graph = build_graph(pieces);
+        let graph = build_graph(prune_lines(&obs, &bvh));
         let dec = decompose(&graph);
         let (nv, ne, nt) = (graph.vertices.len(), graph.edges.len(), dec.traps.len());
         let node = |c: CellRef| -> u32 {
@@ -296,7 +296,7 @@ impl<T: PInt> Arr<T> {
             }
             comp[x as usize] = label[r as usize];
         }
-        stats.kept_pieces = graph.pieces;
+        stats.obstacle_edges = graph.pieces;
         stats.vertices = nv;
         stats.edges = ne;
         stats.trapezoids = nt;
@@ -568,12 +568,11 @@ impl FreeSpace2 {
 
     /// The free cell containing a translation, or `NotFree`.
     ///
-    /// Runs on `i128` when the planner does and the query is small (`|x|, |y| < 2^60`,
-    /// denominator below `2^40`: with obstacle coordinates below `2^23`, every predicate on
-    /// the query stays below `2^115`), on big integers otherwise. Complexity: O(V + E + T).
+    /// Runs on `i128` when the planner does and the query fits it (predicates are checked
+    /// and fall back to big integers), on big integers otherwise. Complexity: O(V + E + T).
     pub fn locate(&self, p: &RatPoint2) -> Result<FreeCell, NotFree> {
         let q = hpoint(p);
-        let small = q.x.bits() < 60 && q.y.bits() < 60 && q.w.bits() < 40;
+        let small = q.x.bits() < 126 && q.y.bits() < 126 && q.w.bits() < 126;
         let r = match &self.core {
             Core::Small(a) if small => a.locate(&q.convert::<i128>()),
             Core::Small(a) => a.locate(&q),

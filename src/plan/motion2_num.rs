@@ -5,7 +5,9 @@
 //! point the planner creates is a point of an obstacle edge at a rational parameter
 //! `t = num/den` whose numerator and denominator are cross or dot products of edge
 //! vectors (`|num| ≤ den < 2^(2b+3)`), stored reduced as `(X, Y, W)` with `W > 0`,
-//! `|X|, |Y| < 2^(3b+5)`, `W < 2^(2b+3)`. The predicates and their largest intermediate:
+//! `|X|, |Y| < 2^(3b+5)`, `W < 2^(2b+3)`. Constructions (cross and dot products of edge
+//! vectors, `u·den + num·d`) stay below `2^(3b+5)`. The predicates and their largest
+//! intermediate:
 //!
 //! | predicate | largest value |
 //! |---|---|
@@ -14,10 +16,15 @@
 //! | side of a point w.r.t. a supporting line (`d.x·Y − d.y·X − c·W`) | `2^(4b+8)` |
 //! | order of two directions (cross product) | `2^(2b+3)` |
 //!
-//! so with `b ≤` [`I128_MAX_BITS`] `= 23` everything fits `i128` (`5·23 + 9 = 124 < 127`):
-//! the planner then runs on `i128` without overflow checks (the bound is checked once,
-//! when the obstacles are built; debug builds trap overflow anyway). Beyond, it runs on
-//! `BigInt`. The same generic code serves both ([`PInt`]).
+//! Hence two regimes on `i128`, the widening chain of the design notes:
+//! - `b ≤ 23`: every predicate is below `2^124` — no overflow is possible;
+//! - `b ≤` [`I128_MAX_BITS`] `= 40`: every stored number and every construction fits
+//!   (`3·40 + 5 = 125`); the three predicates above are evaluated with overflow detection
+//!   (`checked_mul`/`checked_sub`) and recomputed on `BigInt` when `i128` overflows
+//!   ([`PInt::cmp_prod`], [`PInt::sign_prod3`]) — exact either way.
+//!
+//! Beyond 40 bits the planner stores and computes on `BigInt`. The same generic code
+//! serves both types ([`PInt`]); debug builds trap any unchecked overflow.
 
 use crate::exact::Sign;
 use num_bigint::BigInt;
@@ -27,8 +34,8 @@ use std::cmp::Ordering;
 use std::fmt::Debug;
 use std::hash::Hash;
 
-/// Largest bit size of obstacle coordinates for which the planner computes in `i128`.
-pub const I128_MAX_BITS: u64 = 23;
+/// Largest bit size of obstacle coordinates for which the planner stores `i128`.
+pub const I128_MAX_BITS: u64 = 40;
 
 /// The integer types the planner computes in: `i128` (bounded inputs) and `BigInt`.
 pub trait PInt:
@@ -44,6 +51,10 @@ pub trait PInt:
     fn to_i128(&self) -> Option<i128>;
     /// An `i128` value.
     fn from_i128(v: i128) -> Self;
+    /// `a·b` compared with `c·d`, exactly.
+    fn cmp_prod(a: &Self, b: &Self, c: &Self, d: &Self) -> Ordering;
+    /// The sign of `a·b − c·d − e·f`, exactly.
+    fn sign_prod3(a: &Self, b: &Self, c: &Self, d: &Self, e: &Self, f: &Self) -> Sign;
     /// The same value in another planner integer type (which must hold it).
     fn convert<Q: PInt>(&self) -> Q {
         match self.to_i128() {
@@ -69,6 +80,28 @@ impl PInt for i128 {
     fn from_i128(v: i128) -> i128 {
         v
     }
+    #[inline]
+    fn cmp_prod(a: &i128, b: &i128, c: &i128, d: &i128) -> Ordering {
+        match (a.checked_mul(*b), c.checked_mul(*d)) {
+            (Some(l), Some(r)) => l.cmp(&r),
+            _ => (BigInt::from(*a) * b).cmp(&(BigInt::from(*c) * d)),
+        }
+    }
+    #[inline]
+    fn sign_prod3(a: &i128, b: &i128, c: &i128, d: &i128, e: &i128, f: &i128) -> Sign {
+        let v = a
+            .checked_mul(*b)
+            .zip(c.checked_mul(*d))
+            .zip(e.checked_mul(*f))
+            .and_then(|((x, y), z)| x.checked_sub(y)?.checked_sub(z));
+        match v {
+            Some(v) => Sign::of_i128(v),
+            None => {
+                let big = |x: &i128| BigInt::from(*x);
+                sign_of(&(big(a) * b - big(c) * d - big(e) * f))
+            }
+        }
+    }
 }
 
 impl PInt for BigInt {
@@ -90,6 +123,12 @@ impl PInt for BigInt {
     }
     fn from_i128(v: i128) -> BigInt {
         BigInt::from(v)
+    }
+    fn cmp_prod(a: &BigInt, b: &BigInt, c: &BigInt, d: &BigInt) -> Ordering {
+        (a * b).cmp(&(c * d))
+    }
+    fn sign_prod3(a: &BigInt, b: &BigInt, c: &BigInt, d: &BigInt, e: &BigInt, f: &BigInt) -> Sign {
+        sign_of(&(a * b - c * d - e * f))
     }
 }
 
@@ -181,12 +220,12 @@ impl<T: PInt> HPoint<T> {
     /// Lexicographic order (x, then y).
     pub fn cmp_lex(&self, o: &HPoint<T>) -> Ordering {
         self.cmp_x(o)
-            .then_with(|| mul(&self.y, &o.w).cmp(&mul(&o.y, &self.w)))
+            .then_with(|| T::cmp_prod(&self.y, &o.w, &o.y, &self.w))
     }
 
     /// Order of the x-coordinates.
     pub fn cmp_x(&self, o: &HPoint<T>) -> Ordering {
-        mul(&self.x, &o.w).cmp(&mul(&o.x, &self.w))
+        T::cmp_prod(&self.x, &o.w, &o.x, &self.w)
     }
 
     /// The same point in big integers.
@@ -237,7 +276,7 @@ impl<T: PInt> Line<T> {
 
     /// Side of a point: positive on the left of `d` (above, or west for vertical lines).
     pub fn side(&self, p: &HPoint<T>) -> Sign {
-        sign_of(&(mul(&self.d[0], &p.y) - mul(&self.d[1], &p.x) - mul(&self.c, &p.w)))
+        T::sign_prod3(&self.d[0], &p.y, &self.d[1], &p.x, &self.c, &p.w)
     }
 
     /// The line in big integers.
@@ -254,8 +293,9 @@ impl<T: PInt> Line<T> {
     }
 }
 
-/// A rational parameter `num/den` with `den > 0`.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// A rational parameter `num/den` with `den > 0`, not reduced: compare with [`Ord`] (two
+/// representations of one value are `Equal`), never with `==` on the fields.
+#[derive(Clone, Debug)]
 pub struct Param<T> {
     /// Numerator.
     pub num: T,
@@ -284,6 +324,14 @@ impl<T: PInt> Param<T> {
     }
 }
 
+impl<T: PInt> PartialEq for Param<T> {
+    fn eq(&self, o: &Param<T>) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+
+impl<T: PInt> Eq for Param<T> {}
+
 impl<T: PInt> PartialOrd for Param<T> {
     fn partial_cmp(&self, o: &Param<T>) -> Option<Ordering> {
         Some(self.cmp(o))
@@ -292,7 +340,7 @@ impl<T: PInt> PartialOrd for Param<T> {
 
 impl<T: PInt> Ord for Param<T> {
     fn cmp(&self, o: &Param<T>) -> Ordering {
-        mul(&self.num, &o.den).cmp(&mul(&o.num, &self.den))
+        T::cmp_prod(&self.num, &o.den, &o.num, &self.den)
     }
 }
 
@@ -322,5 +370,26 @@ mod tests {
         assert!(v.is_vertical());
         assert_eq!(v.side(&HPoint::int(&[2.into(), 0.into()])), Sign::Positive);
         assert!(Param::<i128>::new(1, -3) < Param::int(0));
+    }
+
+    #[test]
+    fn overflowing_predicates_fall_back_to_big_integers() {
+        let big = 1i128 << 100;
+        // (2^100 + 1)·2^100 vs 2^100·(2^100 + 1) − tie; then one more
+        assert_eq!(
+            i128::cmp_prod(&(big + 1), &big, &big, &(big + 1)),
+            Ordering::Equal
+        );
+        assert_eq!(
+            i128::cmp_prod(&(big + 2), &big, &big, &(big + 1)),
+            Ordering::Greater
+        );
+        assert_eq!(
+            i128::sign_prod3(&big, &big, &big, &(big - 1), &1, &big),
+            Sign::Zero
+        );
+        let p: HPoint<i128> = HPoint::new(big + 1, 0, big);
+        let q: HPoint<i128> = HPoint::new(1, 0, 1);
+        assert_eq!(p.cmp_x(&q), Ordering::Greater);
     }
 }

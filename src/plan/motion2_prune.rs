@@ -16,11 +16,14 @@
 //! an edge of another). So that every such point becomes a vertex, each edge also records
 //! *marks*: the interval endpoints and the vertices of the obstacles it meets.
 //!
-//! Complexity: one candidate query per edge (a bounding-volume hierarchy over the
-//! obstacles' boxes) and O(|O'|) per candidate, plus a sort of the intervals per edge.
+//! Complexity: one candidate query per cluster of collinear overlapping edges (a
+//! bounding-volume hierarchy over the obstacles' boxes) and O(|O'|) per candidate, plus a
+//! sort of the breakpoints per cluster.
 
 use super::motion2_index::{Bvh, IBox};
 use super::motion2_num::{HPoint, Line, PInt, Param, cross, dot, sub2};
+use std::cmp::Ordering;
+use std::collections::HashMap;
 
 /// A convex counter-clockwise C-obstacle (its interior is the obstacle) and its box.
 #[derive(Clone, Debug)]
@@ -40,17 +43,20 @@ impl<T: PInt> Obstacle<T> {
     }
 }
 
-/// The free pieces of one obstacle edge.
+/// The free part of one supporting line: points and the open intervals between
+/// consecutive ones that are free, with the obstacle sides along them.
 #[derive(Clone, Debug)]
-pub(crate) struct EdgePieces<T> {
+pub(crate) struct LineFree<T> {
     /// The supporting line.
     pub line: Line<T>,
-    /// Whether the obstacle lies on the left of the line's canonical direction.
-    pub obstacle_left: bool,
-    /// Closed pieces `(p, q)`, `p ≤ q` lexicographically (equal for a single point).
-    pub pieces: Vec<(HPoint<T>, HPoint<T>)>,
-    /// Points of the edge where it meets another obstacle's boundary.
-    pub marks: Vec<HPoint<T>>,
+    /// Free points of the line where something happens (endpoints, marks), in order.
+    pub points: Vec<HPoint<T>>,
+    /// Free open intervals `(i, i + 1)` between consecutive points, with
+    /// `(left_blocked, right_blocked)`: an obstacle edge on the line covers it with the
+    /// obstacle on that side of the canonical direction.
+    pub edges: Vec<(usize, bool, bool)>,
+    /// Free obstacle-edge pieces before merging (for statistics).
+    pub pieces: usize,
 }
 
 /// The open interval of parameters of `u + t(v − u)` inside `int(o)`, or `None`.
@@ -83,102 +89,189 @@ fn inside_interval<T: PInt>(u: &[T; 2], v: &[T; 2], o: &[[T; 2]]) -> Option<(Par
     (lo < hi).then_some((lo, hi))
 }
 
-/// Prunes every edge of every obstacle against the others.
-pub(crate) fn prune<T: PInt>(obstacles: &[Obstacle<T>], bvh: &Bvh) -> Vec<EdgePieces<T>> {
-    let zero = Param::<T>::int(0);
-    let one = Param::<T>::int(1);
-    let mut out = Vec::new();
-    let mut cands = Vec::new();
-    for (oi, o) in obstacles.iter().enumerate() {
+/// An obstacle edge on a line: canonical endpoints `u < v` and the obstacle's side.
+struct LineEdge<T> {
+    u: [T; 2],
+    v: [T; 2],
+    left: bool,
+}
+
+/// Breakpoint events along a cluster, at parameter `t`.
+enum Event {
+    /// An obstacle edge starts (`left`, `right` flags).
+    EdgeStart(bool, bool),
+    EdgeEnd(bool, bool),
+    CoverStart,
+    CoverEnd,
+    Mark,
+}
+
+/// The free part of every supporting line of the obstacles' edges.
+///
+/// Edges are grouped by supporting line and, on a line, into clusters of overlapping or
+/// touching edges (the shifted copies of one wall edge that every moving piece
+/// contributes fall on few lines). Per cluster `A B`, the candidate obstacles are queried
+/// once; obstacles with an edge on the line never cover it (their interior lies on one
+/// side). A sweep over the sorted breakpoints (edge endpoints, interval endpoints,
+/// candidate vertices on the line) keeps the number of edges and of open intervals
+/// covering the current position.
+pub(crate) fn prune_lines<T: PInt>(obstacles: &[Obstacle<T>], bvh: &Bvh) -> Vec<LineFree<T>> {
+    let mut by_line: HashMap<Line<T>, Vec<LineEdge<T>>> = HashMap::new();
+    let mut order: Vec<Line<T>> = Vec::new();
+    for o in obstacles {
         let k = o.verts.len();
         for i in 0..k {
-            let u = &o.verts[i];
-            let v = &o.verts[(i + 1) % k];
-            let d = sub2(v, u);
+            let (a, b) = (&o.verts[i], &o.verts[(i + 1) % k]);
+            let (line, reversed) = Line::through(a, b);
+            let (u, v) = if reversed { (b, a) } else { (a, b) };
+            let entry = by_line.entry(line.clone()).or_insert_with(|| {
+                order.push(line.clone());
+                Vec::new()
+            });
+            entry.push(LineEdge {
+                u: u.clone(),
+                v: v.clone(),
+                left: !reversed,
+            });
+        }
+    }
+    let zero = Param::<T>::int(0);
+    let one = Param::<T>::int(1);
+    let mut out = Vec::with_capacity(order.len());
+    let mut cands = Vec::new();
+    for line in order {
+        let mut edges = by_line.remove(&line).expect("grouped");
+        let key = |p: &[T; 2]| dot(&line.d, p);
+        edges.sort_by(|a, b| key(&a.u).cmp(&key(&b.u)));
+        let mut lf = LineFree {
+            line: line.clone(),
+            points: Vec::new(),
+            edges: Vec::new(),
+            pieces: 0,
+        };
+        let mut s = 0;
+        while s < edges.len() {
+            // a cluster: edges s..e overlapping or touching
+            let mut e = s + 1;
+            let mut end = edges[s].v.clone();
+            while e < edges.len() && key(&edges[e].u) <= key(&end) {
+                if key(&edges[e].v) > key(&end) {
+                    end = edges[e].v.clone();
+                }
+                e += 1;
+            }
+            let a = edges[s].u.clone();
+            let b = end;
+            let d = sub2(&b, &a);
             let dd = dot(&d, &d);
-            let ebox: IBox = {
-                let (ux, uy, vx, vy) = (
-                    u[0].to_i64_sat(),
-                    u[1].to_i64_sat(),
-                    v[0].to_i64_sat(),
-                    v[1].to_i64_sat(),
+            let at = |p: &[T; 2]| Param::new(dot(&sub2(p, &a), &d), dd.clone());
+            let mut ev: Vec<(Param<T>, Event)> = Vec::new();
+            for le in &edges[s..e] {
+                let (l, r) = (le.left, !le.left);
+                ev.push((at(&le.u), Event::EdgeStart(l, r)));
+                ev.push((at(&le.v), Event::EdgeEnd(l, r)));
+            }
+            let bbox = {
+                let (ax, ay, bx, by) = (
+                    a[0].to_i64_sat(),
+                    a[1].to_i64_sat(),
+                    b[0].to_i64_sat(),
+                    b[1].to_i64_sat(),
                 );
-                [ux.min(vx), uy.min(vy), ux.max(vx), uy.max(vy)]
+                [ax.min(bx), ay.min(by), ax.max(bx), ay.max(by)]
             };
             cands.clear();
-            bvh.query(&ebox, &mut |j| {
-                if j != oi {
-                    cands.push(j)
-                }
-            });
-            let mut intervals: Vec<(Param<T>, Param<T>)> = Vec::new();
-            let mut marks: Vec<Param<T>> = Vec::new();
+            bvh.query(&bbox, &mut |j| cands.push(j));
+            let mut covered_from_start = 0u32;
             for &j in &cands {
                 let w = &obstacles[j].verts;
-                if let Some((lo, hi)) = inside_interval(u, v, w) {
+                if let Some((lo, hi)) = inside_interval(&a, &b, w) {
                     if hi <= zero || lo >= one {
                         continue;
                     }
-                    if lo >= zero {
-                        marks.push(lo.clone());
+                    if lo < zero {
+                        covered_from_start += 1;
+                    } else {
+                        ev.push((lo, Event::CoverStart));
                     }
                     if hi <= one {
-                        marks.push(hi.clone());
+                        ev.push((hi, Event::CoverEnd));
                     }
-                    intervals.push((lo, hi));
                 }
                 for p in w {
-                    let r = sub2(p, u);
+                    let r = sub2(p, &a);
                     if cross(&d, &r).is_zero() {
-                        let s = dot(&r, &d);
-                        if !s.is_negative() && s <= dd {
-                            marks.push(Param::new(s, dd.clone()));
+                        let t = dot(&r, &d);
+                        if !t.is_negative() && t <= dd {
+                            ev.push((Param::new(t, dd.clone()), Event::Mark));
                         }
                     }
                 }
             }
-            // [0, 1] minus the union of the open intervals
-            intervals.sort_by(|a, b| a.0.cmp(&b.0));
-            let mut kept: Vec<(Param<T>, Param<T>)> = Vec::new();
-            let mut pos = zero.clone();
-            let mut done = false;
-            for (lo, hi) in intervals {
-                if hi <= pos {
-                    continue;
+            ev.sort_by(|x, y| x.0.cmp(&y.0));
+            lf.pieces += e - s;
+            // sweep: per breakpoint, point status then interval status
+            let mut edges_on = [0u32; 3];
+            let mut cover = covered_from_start;
+            let mut prev_free_point: Option<usize> = None;
+            let mut k = 0;
+            while k < ev.len() {
+                let mut m = k;
+                let mut ends = [0u32; 3];
+                let mut cover_ends = 0u32;
+                let mut cover_starts = 0u32;
+                while m < ev.len() && ev[m].0.cmp(&ev[k].0) == Ordering::Equal {
+                    match ev[m].1 {
+                        Event::EdgeStart(l, r) => {
+                            edges_on[0] += 1;
+                            edges_on[1] += u32::from(l);
+                            edges_on[2] += u32::from(r);
+                        }
+                        Event::EdgeEnd(l, r) => {
+                            ends[0] += 1;
+                            ends[1] += u32::from(l);
+                            ends[2] += u32::from(r);
+                        }
+                        Event::CoverStart => cover_starts += 1,
+                        Event::CoverEnd => cover_ends += 1,
+                        Event::Mark => {}
+                    }
+                    m += 1;
                 }
-                if lo >= pos {
-                    let end = if lo > one { one.clone() } else { lo };
-                    kept.push((pos.clone(), end));
+                // intervals ending here do not contain the point; intervals starting here neither
+                cover -= cover_ends;
+                let point_free = edges_on[0] > 0 && cover == 0;
+                let here = if point_free {
+                    lf.points
+                        .push(HPoint::on_segment(&a, &b, &ev[k].0.num, &ev[k].0.den));
+                    Some(lf.points.len() - 1)
+                } else {
+                    None
+                };
+                if let (Some(p), Some(h)) = (prev_free_point, here) {
+                    debug_assert_eq!(h, p + 1);
+                    let flags = lf.edges.pop().expect("pending interval");
+                    lf.edges.push((p, flags.1, flags.2));
                 }
-                pos = hi;
-                if pos > one {
-                    done = true;
-                    break;
+                for x in 0..3 {
+                    edges_on[x] -= ends[x];
                 }
+                cover += cover_starts;
+                // the open interval after this breakpoint
+                if point_free && edges_on[0] > 0 && cover == 0 {
+                    prev_free_point = here;
+                    lf.edges
+                        .push((usize::MAX, edges_on[1] > 0, edges_on[2] > 0));
+                } else {
+                    prev_free_point = None;
+                }
+                k = m;
             }
-            if !done {
-                kept.push((pos, one.clone()));
-            }
-            let (line, reversed) = Line::through(u, v);
-            let at = |t: &Param<T>| HPoint::on_segment(u, v, &t.num, &t.den);
-            let pieces = kept
-                .iter()
-                .map(|(a, b)| {
-                    let (p, q) = (at(a), at(b));
-                    if reversed { (q, p) } else { (p, q) }
-                })
-                .collect();
-            marks.retain(|m| *m >= zero && *m <= one);
-            marks.sort();
-            marks.dedup();
-            let marks = marks.iter().map(at).collect();
-            out.push(EdgePieces {
-                line,
-                obstacle_left: !reversed,
-                pieces,
-                marks,
-            });
+            debug_assert!(prev_free_point.is_none());
+            s = e;
         }
+        lf.edges.retain(|e| e.0 != usize::MAX);
+        out.push(lf);
     }
     out
 }
@@ -191,38 +284,43 @@ mod tests {
         Obstacle::new(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
     }
 
+    fn free_of(obs: &[Obstacle<i128>]) -> Vec<LineFree<i128>> {
+        let bvh = Bvh::new(obs.iter().map(|o| o.bbox).collect());
+        prune_lines(obs, &bvh)
+    }
+
+    fn line<'a>(lf: &'a [LineFree<i128>], d: [i128; 2], c: i128) -> &'a LineFree<i128> {
+        lf.iter().find(|l| l.line == Line { d, c }).expect("line")
+    }
+
     #[test]
     fn overlapping_and_touching_rectangles() {
         // A = [0,4]x[0,2]; B = [2,6]x[1,3] overlaps it; C = [4,5]x[-1,0] touches A's corner
-        let obs = vec![rect(0, 0, 4, 2), rect(2, 1, 6, 3), rect(4, -1, 5, 0)];
-        let bvh = Bvh::new(obs.iter().map(|o| o.bbox).collect());
-        let e = prune(&obs, &bvh);
-        assert_eq!(e.len(), 12);
-        // A's top edge (4,2)->(0,2): covered by int(B) for x in (2,4), kept [0,2]
-        let top = &e[2];
-        assert!(!top.obstacle_left); // runs right to left: A is below, i.e. right of +x
+        let lf = free_of(&[rect(0, 0, 4, 2), rect(2, 1, 6, 3), rect(4, -1, 5, 0)]);
+        // y = 2 (d = (1,0), c = 2): A's top edge is free on [0, 2] (B covers (2, 4)), A below it
+        let top = line(&lf, [1, 0], 2);
+        assert_eq!(top.points, vec![HPoint::int(&[0, 2]), HPoint::int(&[2, 2])]);
+        assert_eq!(top.edges, vec![(0, false, true)]);
+        // x = 4 (d = (0,1), c = −4): A's right edge free on [0, 1], C's left edge on [−1, 0]
+        let right = line(&lf, [0, 1], -4);
         assert_eq!(
-            top.pieces,
-            vec![(HPoint::int(&[0, 2]), HPoint::int(&[2, 2]))]
+            right.points,
+            vec![
+                HPoint::int(&[4, -1]),
+                HPoint::int(&[4, 0]),
+                HPoint::int(&[4, 1])
+            ]
         );
-        // A's right edge (4,0)->(4,2): covered for y in (1, 2]: kept [0,1]; C's corner (4,0) marks it
-        let right = &e[1];
-        assert_eq!(
-            right.pieces,
-            vec![(HPoint::int(&[4, 0]), HPoint::int(&[4, 1]))]
-        );
-        assert!(right.marks.contains(&HPoint::int(&[4, 0])));
+        // west of x = 4 going up is "left": A lies west of its right edge, C east of its left edge
+        assert_eq!(right.edges, vec![(0, false, true), (1, true, false)]);
     }
 
     #[test]
     fn two_obstacles_meeting_on_an_edge_leave_a_point() {
-        // the bottom edge of A = [0,4]x[0,2] is covered from below by B = [0,2]x[-1,1] on (0,2)... and by C = [2,4]x[-1,1]
-        let obs = vec![rect(0, 0, 4, 2), rect(-1, -1, 2, 1), rect(2, -1, 5, 1)];
-        let bvh = Bvh::new(obs.iter().map(|o| o.bbox).collect());
-        let e = prune(&obs, &bvh);
-        assert_eq!(
-            e[0].pieces,
-            vec![(HPoint::int(&[2, 0]), HPoint::int(&[2, 0]))]
-        );
+        // A's bottom edge is covered by B on (0, 2) and by C on (2, 4): the point (2, 0) is free
+        let lf = free_of(&[rect(0, 0, 4, 2), rect(-1, -1, 2, 1), rect(2, -1, 5, 1)]);
+        let bottom = line(&lf, [1, 0], 0);
+        assert_eq!(bottom.points, vec![HPoint::int(&[2, 0])]);
+        assert!(bottom.edges.is_empty());
     }
 }
