@@ -5,6 +5,7 @@
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
 pub mod common;
+mod gadget;
 mod partition;
 mod render;
 mod sequence;
@@ -93,6 +94,8 @@ enum Command {
     Sequence(sequence::SequenceArgs),
     /// An SVG picture: the assembly, and the circle of directions with its cells and free arcs.
     Render(render::RenderArgs),
+    /// The 3-SAT → planar partitioning reduction: generate, verify, measure.
+    Gadget(gadget::GadgetArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -116,6 +119,7 @@ where
         Command::Partition(a) => partition::run(&a),
         Command::Sequence(a) => sequence::run(&a),
         Command::Render(a) => render::run(&a),
+        Command::Gadget(a) => gadget::run(&a),
     }
 }
 

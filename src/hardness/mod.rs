@@ -9,4 +9,5 @@
 //! May depend on `exact`, `geom2`, `plan`, `blocking`; nothing here prints.
 
 pub mod cnf;
+pub mod gadget;
 pub mod sidon;

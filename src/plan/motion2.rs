@@ -156,7 +156,7 @@ pub struct FreeSpaceStats {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct NotFree {
     /// The point.
-    pub point: RatPoint2,
+    pub point: Box<RatPoint2>,
 }
 
 impl std::fmt::Display for NotFree {
@@ -348,10 +348,9 @@ impl<T: PInt> Arr<T> {
             T::from_big(&q.x.to_big()),
             T::from_big(&q.y.to_big()),
             T::from_big(&q.w.to_big()),
-        ) {
-            if let Some(&v) = g.index.get(&HPoint::new(x, y, w)) {
-                return Ok(FreeCell::Vertex(v as usize));
-            }
+        ) && let Some(&v) = g.index.get(&HPoint::new(x, y, w))
+        {
+            return Ok(FreeCell::Vertex(v as usize));
         }
         let vq = |v: u32| g.vertices[v as usize].convert::<Q>();
         let side = |e: u32| {
@@ -578,7 +577,9 @@ impl FreeSpace2 {
             Core::Small(a) => a.locate(&q),
             Core::Big(a) => a.locate(&q),
         };
-        r.map_err(|_| NotFree { point: p.clone() })
+        r.map_err(|_| NotFree {
+            point: Box::new(p.clone()),
+        })
     }
 
     /// Number of connected components of the free space.

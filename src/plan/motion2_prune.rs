@@ -142,7 +142,7 @@ pub(crate) fn prune_lines<T: PInt>(obstacles: &[Obstacle<T>], bvh: &Bvh) -> Vec<
     for line in order {
         let mut edges = by_line.remove(&line).expect("grouped");
         let key = |p: &[T; 2]| dot(&line.d, p);
-        edges.sort_by(|a, b| key(&a.u).cmp(&key(&b.u)));
+        edges.sort_by_key(|a| key(&a.u));
         let mut lf = LineFree {
             line: line.clone(),
             points: Vec::new(),
@@ -289,7 +289,7 @@ mod tests {
         prune_lines(obs, &bvh)
     }
 
-    fn line<'a>(lf: &'a [LineFree<i128>], d: [i128; 2], c: i128) -> &'a LineFree<i128> {
+    fn line(lf: &[LineFree<i128>], d: [i128; 2], c: i128) -> &LineFree<i128> {
         lf.iter().find(|l| l.line == Line { d, c }).expect("line")
     }
 

@@ -131,12 +131,10 @@ impl<'a> Search<'a> {
                         self.stats.conflicts += 1;
                         return Status::Conflict;
                     }
-                    1 => {
-                        if self.lit_value(last) == 0 {
-                            self.set(last);
-                            self.stats.propagations += 1;
-                            changed = true;
-                        }
+                    1 if self.lit_value(last) == 0 => {
+                        self.set(last);
+                        self.stats.propagations += 1;
+                        changed = true;
                     }
                     _ => {}
                 }

@@ -40,7 +40,7 @@ pub fn is_prime(p: u64) -> bool {
     }
     let mut d = 2u64;
     while d * d <= p {
-        if p % d == 0 {
+        if p.is_multiple_of(d) {
             return false;
         }
         d += 1;
@@ -70,7 +70,7 @@ pub fn next_prime(n: u64) -> u64 {
 /// use apart::hardness::sidon::{erdos_turan, sidon_violation};
 /// let s = erdos_turan(5);
 /// assert_eq!(s.prime, Some(5));
-/// assert_eq!(s.terms, vec![0, 11, 24, 39, 41]);
+/// assert_eq!(s.terms, vec![0, 11, 24, 34, 41]);
 /// assert_eq!(sidon_violation(&s.terms), None);
 /// ```
 pub fn erdos_turan(n: usize) -> Sidon {
