@@ -312,10 +312,22 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
         exhaustive_up_to: args.exhaustive_up_to,
         ..Default::default()
     };
-    let progress = Progress::new(args.quiet, "verifying");
+    let mut bars: Vec<(&'static str, Progress)> = Vec::new();
     let start = Instant::now();
-    let v = verify(&g, &opts, &mut |_, d, t| progress.update(d, t));
-    progress.finish();
+    let v = verify(&g, &opts, &mut |stage, d, t| {
+        if bars.last().map(|b| b.0) != Some(stage) {
+            if let Some((_, b)) = bars.last() {
+                b.finish();
+            }
+            bars.push((stage, Progress::new(args.quiet, stage)));
+        }
+        if let Some((_, b)) = bars.last() {
+            b.update(d, t);
+        }
+    });
+    if let Some((_, b)) = bars.last() {
+        b.finish();
+    }
     let secs = start.elapsed().as_secs_f64();
     let checked = v.assignments.len();
     let passing = v.assignments_passing();
@@ -327,7 +339,7 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
         "certificate_verified": v.certificate_verified(),
         "assignments_checked": checked,
         "assignments_passing": passing,
-        "satisfying_assignments": int_json(&BigInt::from(v.satisfying_assignments.clone())),
+        "satisfying_assignments": v.satisfying_assignments.as_ref().map(|c| int_json(&BigInt::from(c.clone()))),
         "ok": v.all_ok(),
         "exhaustive": v.exhaustive,
         "sidon": v.sidon,
@@ -410,11 +422,11 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
             let _ = writeln!(
                 t,
                 "{} (d) {checked} assignments: {passing} pass the AND/OR mechanism, {} satisfy the formula; each blocked at its first false clause",
-                mark(
-                    consistent
-                        && BigInt::from(v.satisfying_assignments.clone()) == BigInt::from(passing)
-                ),
+                mark(consistent && v.satisfying_assignments == Some(passing.into())),
                 v.satisfying_assignments
+                    .as_ref()
+                    .map(|c| c.to_string())
+                    .unwrap_or("? (count budget exceeded)".into())
             );
         } else {
             let _ = writeln!(
@@ -547,22 +559,40 @@ fn run_sizes(args: &SizesArgs) -> Result<Outcome, Error> {
     }
     let f = &fits[0];
     let e: Vec<Option<f64>> = f.iter().map(|s| loglog_slope(s)).collect();
+    // the upper half of the range: closer to the asymptotic exponent (offsets like the +2
+    // of 2n + 2 parts pull the whole-range slope below it)
+    let half = (args.n_max / 2).max(2) as f64;
+    let upper = |s: &Vec<(f64, f64)>| -> Option<f64> {
+        loglog_slope(
+            &s.iter()
+                .copied()
+                .filter(|p| p.0 >= half)
+                .collect::<Vec<_>>(),
+        )
+    };
+    let eu: Vec<Option<f64>> = f.iter().map(upper).collect();
     // growth rate of the largest coordinate with 2^i: slope of log2(y) against n
     let base2 = slope(&f[5].iter().map(|(x, y)| (*x, y.log2())).collect::<Vec<_>>());
     let fmt = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or("-".into());
     let _ = writeln!(
         text,
-        "fitted exponents in n (m ∝ n), Erdős–Turán: parts {}, vertices {}, largest coordinate {} (construction: 1, 1, 3)",
+        "fitted exponents in n (m ∝ n), Erdős–Turán, n ≥ 2 | n ≥ {half}: parts {} | {}, vertices {} | {}, largest coordinate {} | {} (construction: 1, 1, 3)",
         fmt(e[0]),
+        fmt(eu[0]),
         fmt(e[1]),
-        fmt(e[2])
+        fmt(eu[1]),
+        fmt(e[2]),
+        fmt(eu[2])
     );
     let _ = writeln!(
         text,
-        "powers of two: parts {}, vertices {}, largest coordinate: log-log slope {} (still growing), log2 per variable {} (exponential: 2^n)",
+        "powers of two: parts {} | {}, vertices {} | {}, largest coordinate: log-log slope {} | {} (growing: not polynomial), log2 per variable {} (exponential: 2^n)",
         fmt(e[3]),
+        fmt(eu[3]),
         fmt(e[4]),
+        fmt(eu[4]),
         fmt(e[5]),
+        fmt(eu[5]),
         fmt(base2)
     );
     // sweep over m at fixed n
@@ -605,6 +635,9 @@ fn run_sizes(args: &SizesArgs) -> Result<Outcome, Error> {
             "versus_n": rows,
             "exponents_n": {"erdos_turan": {"parts": e[0], "vertices": e[1], "max_coordinate": e[2]},
                             "powers_of_two": {"parts": e[3], "vertices": e[4], "max_coordinate": e[5], "log2_max_coordinate_per_variable": base2}},
+            "exponents_n_upper_half": {"from_n": half,
+                            "erdos_turan": {"parts": eu[0], "vertices": eu[1], "max_coordinate": eu[2]},
+                            "powers_of_two": {"parts": eu[3], "vertices": eu[4], "max_coordinate": eu[5]}},
             "versus_m": mrows,
             "exponents_m": {"parts": em[0], "vertices": em[1], "max_coordinate": em[2]},
         });
@@ -717,7 +750,7 @@ fn run_experiment(args: &ExperimentArgs) -> Result<Outcome, Error> {
             .collect::<Vec<_>>(),
     );
     if let Some(path) = &args.svg {
-        write_output(path, &plot(&per_n, &inst, &args.ratio))?;
+        write_output(path, &plot(&per_n, &inst, &args.ratio, args.all))?;
     }
     let all_agree = inst.iter().all(|i| i.agrees != Some(false));
     if args.json {
@@ -786,7 +819,7 @@ fn run_experiment(args: &ExperimentArgs) -> Result<Outcome, Error> {
 }
 
 /// The experiment's plot: median seconds per n, log scale.
-fn plot(per_n: &[(usize, f64, f64, bool)], inst: &[Instance], ratio: &str) -> String {
+fn plot(per_n: &[(usize, f64, f64, bool)], inst: &[Instance], ratio: &str, all: bool) -> String {
     let (w, h) = (720.0, 460.0);
     let (l, r, t, b) = (80.0, 30.0, 50.0, 60.0);
     let ys: Vec<f64> = inst
@@ -814,8 +847,13 @@ fn plot(per_n: &[(usize, f64, f64, bool)], inst: &[Instance], ratio: &str) -> St
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let _ = writeln!(
         s,
-        r#"<text x="{}" y="24" font-size="15" text-anchor="middle">Deciding partitionability of the 3-SAT gadgets (m = round({} n))</text>"#,
+        r#"<text x="{}" y="24" font-size="15" text-anchor="middle">{} of the 3-SAT gadgets (m = round({} n))</text>"#,
         w / 2.0,
+        if all {
+            "Partitionability by trying all subsets"
+        } else {
+            "Deciding partitionability"
+        },
         escape(ratio)
     );
     for e in lo as i64..=hi as i64 {

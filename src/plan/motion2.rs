@@ -39,6 +39,9 @@
 use super::motion2_graph::{Graph, build_graph};
 use super::motion2_index::Bvh;
 use super::motion2_num::{HPoint, I128_MAX_BITS, PInt};
+
+/// A progress callback: `(stage, done, total)`.
+pub(crate) type Progress<'a> = &'a mut dyn FnMut(&'static str, usize, usize);
 use super::motion2_prune::{Obstacle, prune_lines};
 use super::motion2_trap::{Bound, CellRef, Decomposition, Portal, decompose};
 use crate::blocking::PartSet;
@@ -211,11 +214,15 @@ fn unite(parent: &mut [u32], a: u32, b: u32) {
 }
 
 impl<T: PInt> Arr<T> {
-    fn build(obstacles: Vec<Vec<[T; 2]>>, stats: &mut FreeSpaceStats) -> Arr<T> {
+    fn build(
+        obstacles: Vec<Vec<[T; 2]>>,
+        stats: &mut FreeSpaceStats,
+        progress: Progress,
+    ) -> Arr<T> {
         let obs: Vec<Obstacle<T>> = obstacles.into_iter().map(Obstacle::new).collect();
         let bvh = Bvh::new(obs.iter().map(|o| o.bbox).collect());
-        let graph = build_graph(prune_lines(&obs, &bvh));
-        let dec = decompose(&graph);
+        let graph = build_graph(prune_lines(&obs, &bvh, progress));
+        let dec = decompose(&graph, progress);
         let (nv, ne, nt) = (graph.vertices.len(), graph.edges.len(), dec.traps.len());
         let node = |c: CellRef| -> u32 {
             match c {
@@ -515,6 +522,15 @@ impl FreeSpace2 {
     /// assert_eq!(fs.stats.components, 1);
     /// ```
     pub fn new(obstacles: Vec<Vec<[BigInt; 2]>>) -> FreeSpace2 {
+        FreeSpace2::with_progress(obstacles, &mut |_, _, _| {})
+    }
+
+    /// [`FreeSpace2::new`], reporting `(stage, done, total)` as it goes (stages
+    /// `"free space: lines"` and `"free space: sweep"`).
+    pub fn with_progress(
+        obstacles: Vec<Vec<[BigInt; 2]>>,
+        progress: &mut dyn FnMut(&'static str, usize, usize),
+    ) -> FreeSpace2 {
         let b = obstacles
             .iter()
             .flatten()
@@ -542,9 +558,9 @@ impl FreeSpace2 {
                         .collect()
                 })
                 .collect();
-            Core::Small(Arr::build(small, &mut stats))
+            Core::Small(Arr::build(small, &mut stats, progress))
         } else {
-            Core::Big(Arr::build(obstacles, &mut stats))
+            Core::Big(Arr::build(obstacles, &mut stats, progress))
         };
         FreeSpace2 { core, stats }
     }

@@ -115,7 +115,11 @@ enum Event {
 /// side). A sweep over the sorted breakpoints (edge endpoints, interval endpoints,
 /// candidate vertices on the line) keeps the number of edges and of open intervals
 /// covering the current position.
-pub(crate) fn prune_lines<T: PInt>(obstacles: &[Obstacle<T>], bvh: &Bvh) -> Vec<LineFree<T>> {
+pub(crate) fn prune_lines<T: PInt>(
+    obstacles: &[Obstacle<T>],
+    bvh: &Bvh,
+    progress: &mut dyn FnMut(&'static str, usize, usize),
+) -> Vec<LineFree<T>> {
     let mut by_line: HashMap<Line<T>, Vec<LineEdge<T>>> = HashMap::new();
     let mut order: Vec<Line<T>> = Vec::new();
     for o in obstacles {
@@ -139,7 +143,11 @@ pub(crate) fn prune_lines<T: PInt>(obstacles: &[Obstacle<T>], bvh: &Bvh) -> Vec<
     let one = Param::<T>::int(1);
     let mut out = Vec::with_capacity(order.len());
     let mut cands = Vec::new();
-    for line in order {
+    let total = order.len();
+    for (li, line) in order.into_iter().enumerate() {
+        if li % 4096 == 0 {
+            progress("free space: lines", li, total);
+        }
         let mut edges = by_line.remove(&line).expect("grouped");
         let key = |p: &[T; 2]| dot(&line.d, p);
         edges.sort_by_key(|a| key(&a.u));
@@ -273,6 +281,7 @@ pub(crate) fn prune_lines<T: PInt>(obstacles: &[Obstacle<T>], bvh: &Bvh) -> Vec<
         lf.edges.retain(|e| e.0 != usize::MAX);
         out.push(lf);
     }
+    progress("free space: lines", total, total);
     out
 }
 
@@ -286,7 +295,7 @@ mod tests {
 
     fn free_of(obs: &[Obstacle<i128>]) -> Vec<LineFree<i128>> {
         let bvh = Bvh::new(obs.iter().map(|o| o.bbox).collect());
-        prune_lines(obs, &bvh)
+        prune_lines(obs, &bvh, &mut |_, _, _| {})
     }
 
     fn line(lf: &[LineFree<i128>], d: [i128; 2], c: i128) -> &LineFree<i128> {

@@ -74,7 +74,10 @@ pub(crate) struct Decomposition {
     pub adjacent: Vec<(CellRef, CellRef, Portal)>,
 }
 
-pub(crate) fn decompose<T: PInt>(g: &Graph<T>) -> Decomposition {
+pub(crate) fn decompose<T: PInt>(
+    g: &Graph<T>,
+    progress: &mut dyn FnMut(&'static str, usize, usize),
+) -> Decomposition {
     let nv = g.vertices.len();
     let mut order: Vec<u32> = (0..nv as u32).collect();
     order.sort_by(|&a, &b| g.vertices[a as usize].cmp_lex(&g.vertices[b as usize]));
@@ -114,7 +117,12 @@ pub(crate) fn decompose<T: PInt>(g: &Graph<T>) -> Decomposition {
     let mut status: Vec<u32> = Vec::new();
     let mut gaps: Vec<u32> = vec![0];
     let mut i = 0usize;
+    let mut groups = 0usize;
     while i < nv {
+        groups += 1;
+        if groups % 4096 == 0 {
+            progress("free space: sweep", i, nv);
+        }
         let mut j = i + 1;
         while j < nv
             && g.vertices[order[j] as usize].cmp_x(&g.vertices[order[i] as usize])
@@ -249,5 +257,6 @@ pub(crate) fn decompose<T: PInt>(g: &Graph<T>) -> Decomposition {
         i = j;
     }
     assert!(status.is_empty(), "every edge ends");
+    progress("free space: sweep", nv, nv);
     Decomposition { traps, adjacent }
 }

@@ -31,7 +31,7 @@ fn check_formula(f: &Cnf) -> Result<(), TestCaseError> {
     prop_assert!(v.exhaustive);
     prop_assert_eq!(v.assignments.len(), 1 << f.num_vars);
     let models = count_models(f);
-    prop_assert_eq!(&v.satisfying_assignments, &models);
+    prop_assert_eq!(v.satisfying_assignments.as_ref(), Some(&models));
     prop_assert_eq!(BigUint::from(v.assignments_passing()), models.clone());
     for a in &v.assignments {
         prop_assert_eq!(a.satisfies, evaluate(f, &a.assignment));

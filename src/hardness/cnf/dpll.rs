@@ -61,6 +61,8 @@ pub fn brute_force_count(cnf: &Cnf) -> Option<u64> {
 
 struct Search<'a> {
     cnf: &'a Cnf,
+    /// Remaining branching decisions before giving up (counting only).
+    budget: u64,
     /// 0 unassigned, 1 true, -1 false; index = variable.
     value: Vec<i8>,
     trail: Vec<usize>,
@@ -80,6 +82,7 @@ impl<'a> Search<'a> {
             value: vec![0; cnf.num_vars + 1],
             trail: Vec::new(),
             stats: SolveStats::default(),
+            budget: u64::MAX,
         }
     }
 
@@ -206,25 +209,37 @@ impl<'a> Search<'a> {
         false
     }
 
-    fn count(&mut self) -> BigUint {
+    fn count(&mut self) -> Option<BigUint> {
         let mark = self.trail.len();
         let result = match self.propagate() {
-            Status::Conflict => BigUint::zero(),
+            Status::Conflict => Some(BigUint::zero()),
             Status::AllSatisfied => {
                 let free = self.value[1..].iter().filter(|&&v| v == 0).count();
-                BigUint::one() << free
+                Some(BigUint::one() << free)
             }
             Status::Open => {
                 let l = self.choose();
                 let mut total = BigUint::zero();
+                let mut ok = true;
                 for lit in [l, -l] {
+                    if self.budget == 0 {
+                        ok = false;
+                        break;
+                    }
+                    self.budget -= 1;
                     let m = self.trail.len();
                     self.stats.decisions += 1;
                     self.set(lit);
-                    total += self.count();
+                    match self.count() {
+                        Some(c) => total += c,
+                        None => ok = false,
+                    }
                     self.undo_to(m);
+                    if !ok {
+                        break;
+                    }
                 }
-                total
+                ok.then_some(total)
             }
         };
         self.undo_to(mark);
@@ -264,7 +279,22 @@ pub fn solve_with_stats(cnf: &Cnf) -> (Option<Vec<bool>>, SolveStats) {
 /// assert_eq!(count_models(&f), 6u32.into()); // x3 is free
 /// ```
 pub fn count_models(cnf: &Cnf) -> BigUint {
-    Search::new(cnf).count()
+    Search::new(cnf).count().expect("no budget")
+}
+
+/// [`count_models`] giving up (`None`) after `max_decisions` branching decisions: the
+/// count is exponential in the worst case, the budget keeps callers bounded.
+///
+/// ```
+/// use apart::hardness::cnf::{count_models_bounded, random_ksat};
+/// let f = random_ksat(40, 60, 3, 1);
+/// assert!(count_models_bounded(&f, 10).is_none());
+/// assert_eq!(count_models_bounded(&random_ksat(4, 2, 3, 1), 100).map(|c| c > 0u32.into()), Some(true));
+/// ```
+pub fn count_models_bounded(cnf: &Cnf, max_decisions: u64) -> Option<BigUint> {
+    let mut s = Search::new(cnf);
+    s.budget = max_decisions;
+    s.count()
 }
 
 #[cfg(test)]

@@ -9,7 +9,10 @@ mod dpll;
 mod random;
 
 pub use dimacs::{DimacsError, DimacsErrorKind, parse_dimacs};
-pub use dpll::{SolveStats, brute_force_count, count_models, evaluate, solve, solve_with_stats};
+pub use dpll::{
+    SolveStats, brute_force_count, count_models, count_models_bounded, evaluate, solve,
+    solve_with_stats,
+};
 pub use random::{SplitMix64, random_ksat};
 
 /// A formula in conjunctive normal form over variables `1..=num_vars`.

@@ -30,11 +30,11 @@ use super::layout::{Gadget, Role};
 use crate::blocking::PartSet;
 use crate::exact::Exact;
 use crate::geom2::Assembly2;
-use crate::hardness::cnf::{count_models, evaluate, solve};
+use crate::hardness::cnf::{count_models_bounded, evaluate, solve};
 use crate::hardness::sidon::sidon_violation;
 use crate::plan::{
     FreeSpace2, FreeSpaceStats, RatPoint2, TranslationNdbg2, check_rotation_clearance,
-    check_translation_path, partition_one, rotate90,
+    check_translation_path, partition_one, rotate90, translation_obstacles,
 };
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
@@ -48,6 +48,8 @@ pub struct VerifyOptions {
     pub single_translation: bool,
     /// Check the removal certificate of a satisfying assignment.
     pub certificate: bool,
+    /// Branching decisions allowed to the model counter.
+    pub count_budget: u64,
 }
 
 impl Default for VerifyOptions {
@@ -56,6 +58,7 @@ impl Default for VerifyOptions {
             exhaustive_up_to: 5,
             single_translation: true,
             certificate: true,
+            count_budget: 1 << 24,
         }
     }
 }
@@ -124,8 +127,9 @@ pub struct Verification {
     pub single_translation_split: Option<bool>,
     /// The formula is satisfiable (DPLL).
     pub satisfiable: bool,
-    /// Number of satisfying assignments (exact).
-    pub satisfying_assignments: BigUint,
+    /// Number of satisfying assignments, counted by the DPLL counter (`None` when its
+    /// budget of [`VerifyOptions::count_budget`] decisions ran out).
+    pub satisfying_assignments: Option<BigUint>,
     /// (c), for the solver's model.
     pub certificate: Option<RemovalCertificate>,
     /// (d): the assignments checked.
@@ -147,8 +151,10 @@ impl Verification {
 
     /// Whether every check made passed.
     pub fn all_ok(&self) -> bool {
+        let enumerated = self.assignments.iter().filter(|a| a.satisfies).count();
         let counted = !self.exhaustive
-            || BigUint::from(self.assignments_passing()) == self.satisfying_assignments;
+            || (self.satisfying_assignments == Some(BigUint::from(enumerated))
+                && self.assignments_passing() == enumerated);
         self.valid
             && self.sidon
             && self.lemma
@@ -256,9 +262,19 @@ fn assignment_verdict(g: &Gadget, fs: &FreeSpace2, assignment: &[bool]) -> Assig
 
 /// Plans and certifies the removal of the subassembly an assignment selects.
 pub fn removal_certificate(g: &Gadget, asm: &Assembly2, assignment: &[bool]) -> RemovalCertificate {
+    removal_certificate_with_progress(g, asm, assignment, &mut |_, _, _| {})
+}
+
+/// [`removal_certificate`], reporting the free-space stages.
+pub fn removal_certificate_with_progress(
+    g: &Gadget,
+    asm: &Assembly2,
+    assignment: &[bool],
+    progress: &mut dyn FnMut(&'static str, usize, usize),
+) -> RemovalCertificate {
     let sel = g.selection(assignment);
     let (mv, fx) = split_pieces(asm, &sel);
-    let fs = FreeSpace2::translating(&mv, &fx);
+    let fs = FreeSpace2::with_progress(translation_obstacles(&mv, &fx), progress);
     let mut cert = RemovalCertificate {
         assignment: assignment.to_vec(),
         to_cavity: Vec::new(),
@@ -293,7 +309,7 @@ pub fn removal_certificate(g: &Gadget, asm: &Assembly2, assignment: &[bool]) -> 
         Err(e) => fail(&mut cert, format!("rotation: {e}")),
     }
     let turned = rotate90(&placed, &c);
-    let fs2 = FreeSpace2::translating(&turned, &fx);
+    let fs2 = FreeSpace2::with_progress(translation_obstacles(&turned, &fx), progress);
     cert.free_space[1] = fs2.stats;
     match fs2.path(&point([0, 0]), &point(g.exit_translation)) {
         Ok(Some(p)) => {
@@ -337,16 +353,17 @@ fn positions_match(g: &Gadget, asm: &Assembly2) -> bool {
     })
 }
 
-/// Runs the verification; `progress(stage, done, total)` reports long stages.
+/// Runs the verification; `progress(stage, done, total)` reports long stages
+/// (`"single translation"`, `"certificate"`, `"assignments"`, and the free-space stages).
 pub fn verify(
     g: &Gadget,
     opts: &VerifyOptions,
-    progress: &mut dyn FnMut(&str, usize, usize),
+    progress: &mut dyn FnMut(&'static str, usize, usize),
 ) -> Verification {
     let n = g.cnf.num_vars;
     let sidon = sidon_violation(&g.sequence.terms).is_none();
     let lemma_v = lemma_violation(&g.x, n + 1);
-    let satisfying_assignments = count_models(&g.cnf);
+    let satisfying_assignments = count_models_bounded(&g.cnf, opts.count_budget);
     let model = solve(&g.cnf);
     let mut v = Verification {
         valid: false,
@@ -381,7 +398,7 @@ pub fn verify(
     }
     if let (true, Some(a)) = (opts.certificate, &model) {
         progress("certificate", 0, 1);
-        v.certificate = Some(removal_certificate(g, &asm, a));
+        v.certificate = Some(removal_certificate_with_progress(g, &asm, a, progress));
         progress("certificate", 1, 1);
     }
     if n <= opts.exhaustive_up_to {
