@@ -38,7 +38,11 @@ fn free_space(c: &mut Criterion) {
         let a = solve(&f).unwrap_or_else(|| vec![true; n]);
         let (mv, fx) = split_pieces(&asm, &gd.selection(&a));
         g.bench_with_input(BenchmarkId::new("exact", n), &(mv, fx), |b, (mv, fx)| {
-            b.iter(|| FreeSpace2::translating(black_box(mv), black_box(fx)).stats)
+            b.iter(|| {
+                FreeSpace2::translating(black_box(mv), black_box(fx))
+                    .unwrap()
+                    .stats
+            })
         });
     }
     g.finish();

@@ -26,8 +26,8 @@ mod motion2_prune;
 mod motion2_trap;
 
 pub use motion2::{
-    CObstacle2, FreeCell, FreeSpace2, FreeSpaceStats, NotFree, RatPoint2, c_obstacles,
-    translation_obstacles,
+    CObstacle2, FreeCell, FreeSpace2, FreeSpaceError, FreeSpaceStats, NotFree, RatPoint2,
+    c_obstacles, is_convex_ccw_polygon, translation_obstacles,
 };
 pub use motion2_check::{
     MotionViolation, check_rotation_clearance, check_translation_path, dist2_to_convex,

@@ -155,6 +155,62 @@ pub struct FreeSpaceStats {
     pub components: usize,
 }
 
+/// An input polygon the planner cannot take.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FreeSpaceError {
+    /// Obstacle `index` (or, for [`FreeSpace2::translating`], the moving or fixed piece) is
+    /// not a convex counter-clockwise polygon with at least three distinct consecutive
+    /// vertices and positive area.
+    NotConvex {
+        /// `"obstacle"`, `"moving piece"` or `"fixed piece"`.
+        what: &'static str,
+        /// Its index.
+        index: usize,
+    },
+}
+
+impl std::fmt::Display for FreeSpaceError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FreeSpaceError::NotConvex { what, index } => write!(
+                f,
+                "{what} {index} is not a convex counter-clockwise polygon with positive area"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for FreeSpaceError {}
+
+/// Whether a ring is convex, counter-clockwise (straight vertices allowed), without
+/// repeated consecutive vertices, with positive area. Exact; O(n).
+pub fn is_convex_ccw_polygon(p: &[[BigInt; 2]]) -> bool {
+    let n = p.len();
+    if n < 3 {
+        return false;
+    }
+    let mut area = BigInt::from(0);
+    for i in 0..n {
+        let (a, b, c) = (&p[i], &p[(i + 1) % n], &p[(i + 2) % n]);
+        if a == b {
+            return false;
+        }
+        let turn = (&b[0] - &a[0]) * (&c[1] - &b[1]) - (&b[1] - &a[1]) * (&c[0] - &b[0]);
+        if turn.is_negative() {
+            return false;
+        }
+        area += &a[0] * &b[1] - &a[1] * &b[0];
+    }
+    area.is_positive()
+}
+
+fn check_all(polys: &[Vec<[BigInt; 2]>], what: &'static str) -> Result<(), FreeSpaceError> {
+    match polys.iter().position(|p| !is_convex_ccw_polygon(p)) {
+        Some(index) => Err(FreeSpaceError::NotConvex { what, index }),
+        None => Ok(()),
+    }
+}
+
 /// A query point is not in the free space (it lies inside an obstacle).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct NotFree {
@@ -505,7 +561,8 @@ macro_rules! on_core {
 
 impl FreeSpace2 {
     /// The free space among convex counter-clockwise obstacles (their interiors are
-    /// forbidden), in grid units.
+    /// forbidden), in grid units; an error names a polygon that is not convex
+    /// counter-clockwise.
     ///
     /// ```
     /// use apart::plan::FreeSpace2;
@@ -515,13 +572,15 @@ impl FreeSpace2 {
     ///     vec![[x0.into(), y0.into()], [x1.into(), y0.into()], [x1.into(), y1.into()], [x0.into(), y1.into()]]
     /// };
     /// // two squares touching along x = 2: the shared edge is free (a zero-width corridor)
-    /// let fs = FreeSpace2::new(vec![r(0, 0, 2, 2), r(2, 0, 4, 2)]);
+    /// let fs = FreeSpace2::new(vec![r(0, 0, 2, 2), r(2, 0, 4, 2)]).unwrap();
     /// let q = |x: i64, y: i64| [BigRational::from_integer(x.into()), BigRational::from_integer(y.into())];
     /// assert!(fs.locate(&q(2, 1)).is_ok());
     /// assert!(fs.locate(&q(1, 1)).is_err());
     /// assert_eq!(fs.stats.components, 1);
+    /// let cw: Vec<[BigInt; 2]> = r(0, 0, 1, 1).into_iter().rev().collect();
+    /// assert!(FreeSpace2::new(vec![cw]).is_err());
     /// ```
-    pub fn new(obstacles: Vec<Vec<[BigInt; 2]>>) -> FreeSpace2 {
+    pub fn new(obstacles: Vec<Vec<[BigInt; 2]>>) -> Result<FreeSpace2, FreeSpaceError> {
         FreeSpace2::with_progress(obstacles, &mut |_, _, _| {})
     }
 
@@ -530,7 +589,8 @@ impl FreeSpace2 {
     pub fn with_progress(
         obstacles: Vec<Vec<[BigInt; 2]>>,
         progress: &mut dyn FnMut(&'static str, usize, usize),
-    ) -> FreeSpace2 {
+    ) -> Result<FreeSpace2, FreeSpaceError> {
+        check_all(&obstacles, "obstacle")?;
         let b = obstacles
             .iter()
             .flatten()
@@ -562,12 +622,17 @@ impl FreeSpace2 {
         } else {
             Core::Big(Arr::build(obstacles, &mut stats, progress))
         };
-        FreeSpace2 { core, stats }
+        Ok(FreeSpace2 { core, stats })
     }
 
     /// The free space of convex `moving` pieces translating among convex `fixed` pieces
     /// (translation 0 = the given placement).
-    pub fn translating(moving: &[Vec<[BigInt; 2]>], fixed: &[Vec<[BigInt; 2]>]) -> FreeSpace2 {
+    pub fn translating(
+        moving: &[Vec<[BigInt; 2]>],
+        fixed: &[Vec<[BigInt; 2]>],
+    ) -> Result<FreeSpace2, FreeSpaceError> {
+        check_all(moving, "moving piece")?;
+        check_all(fixed, "fixed piece")?;
         FreeSpace2::new(translation_obstacles(moving, fixed))
     }
 
@@ -579,6 +644,7 @@ impl FreeSpace2 {
                 .map(|o| o.polygon)
                 .collect(),
         )
+        .expect("the pieces of a valid assembly are convex counter-clockwise")
     }
 
     /// The free cell containing a translation, or `NotFree`.

@@ -77,7 +77,7 @@ fn check_scene(moving: &[[i64; 4]], fixed: &[[i64; 4]]) -> Result<(), TestCaseEr
         .collect();
     let fx: Vec<Vec<[BigInt; 2]>> = fixed.iter().map(|r| rect(r[0], r[1], r[2], r[3])).collect();
     let obstacles = translation_obstacles(&mv, &fx);
-    let fs = FreeSpace2::translating(&mv, &fx);
+    let fs = FreeSpace2::translating(&mv, &fx).unwrap();
     let (mut lo, mut hi) = (0i64, 0i64);
     for o in &obstacles {
         for p in o {
@@ -157,7 +157,8 @@ fn tight_corridor_and_isolated_point() {
             .iter()
             .map(|r| rect(r[0], r[1], r[2], r[3]))
             .collect::<Vec<_>>(),
-    );
+    )
+    .unwrap();
     let origin = half(0, 0);
     let cell = fs.locate(&origin).unwrap();
     assert_eq!(
@@ -246,9 +247,9 @@ proptest! {
     ) {
         let (mv, fx) = (big(&moving), big(&fixed));
         let obstacles = translation_obstacles(&mv, &fx);
-        let fs = FreeSpace2::translating(&mv, &fx);
+        let fs = FreeSpace2::translating(&mv, &fx).unwrap();
         let (mr, fr) = (big(&rot(&moving)), big(&rot(&fixed)));
-        let fs_rot = FreeSpace2::translating(&mr, &fr);
+        let fs_rot = FreeSpace2::translating(&mr, &fr).unwrap();
         let third = |k: i64| BigRational::new(k.into(), 3.into());
         let mut map: HashMap<usize, usize> = HashMap::new();
         let mut back: HashMap<usize, usize> = HashMap::new();
@@ -279,5 +280,39 @@ proptest! {
                 prop_assert!(r.is_ok(), "{:?}: {:?}", r, path);
             }
         }
+    }
+}
+
+#[test]
+fn bad_polygons_are_errors() {
+    use apart::plan::FreeSpaceError;
+    let sq = rect(0, 0, 1, 1);
+    let cw: Vec<[BigInt; 2]> = sq.iter().rev().cloned().collect();
+    let dup = vec![sq[0].clone(), sq[0].clone(), sq[1].clone(), sq[2].clone()];
+    let flat = vec![
+        sq[0].clone(),
+        sq[1].clone(),
+        [BigInt::from(2), BigInt::from(0)],
+    ];
+    let notch = rect(0, 0, 4, 4)
+        .into_iter()
+        .chain([[BigInt::from(2), BigInt::from(1)]])
+        .collect::<Vec<_>>();
+    for (k, bad) in [cw, dup, flat, notch].into_iter().enumerate() {
+        assert_eq!(
+            FreeSpace2::new(vec![sq.clone(), bad.clone()]).err(),
+            Some(FreeSpaceError::NotConvex {
+                what: "obstacle",
+                index: 1
+            }),
+            "case {k}"
+        );
+        assert_eq!(
+            FreeSpace2::translating(&[sq.clone()], &[sq.clone(), bad]).err(),
+            Some(FreeSpaceError::NotConvex {
+                what: "fixed piece",
+                index: 1
+            })
+        );
     }
 }

@@ -48,7 +48,7 @@ fn above_box(g: &Gadget, pieces: &[Vec<[BigInt; 2]>]) -> [BigInt; 2] {
 pub fn removable(g: &Gadget, asm: &Assembly2, subset: &[usize]) -> Option<Removal> {
     let (mv, fx) = split_pieces(asm, subset);
     let origin = point([BigInt::from(0), BigInt::from(0)]);
-    let fs = FreeSpace2::translating(&mv, &fx);
+    let fs = FreeSpace2::translating(&mv, &fx).expect("pieces of a valid assembly are convex");
     if fs
         .connected(&origin, &point(above_box(g, &mv)))
         .unwrap_or(false)
@@ -72,7 +72,7 @@ pub fn removable(g: &Gadget, asm: &Assembly2, subset: &[usize]) -> Option<Remova
     ];
     check_rotation_clearance(&placed, &fx, &c).ok()?;
     let turned = rotate90(&placed, &c);
-    let fs2 = FreeSpace2::translating(&turned, &fx);
+    let fs2 = FreeSpace2::translating(&turned, &fx).expect("pieces of a valid assembly are convex");
     fs2.connected(&origin, &point(above_box(g, &turned)))
         .unwrap_or(false)
         .then_some(Removal::TurnInCavity)

@@ -2,7 +2,7 @@
 //! and the Appendix).
 //!
 //! [`Gadget`]: the assembly of a formula (the layout is documented in [`layout`]);
-//! [`verify`]: its exact verification — a valid assembly, the Appendix's Lemma on the
+//! [`verify()`]: its exact verification — a valid assembly, the Appendix's Lemma on the
 //! generated positions, a removal path for a satisfying assignment (translations checked
 //! by swept regions, the 90° turn by a clearance disk), and for every assignment of a
 //! small formula, passage through the AND/OR mechanism iff the assignment satisfies the

@@ -234,7 +234,7 @@ fn translate(pieces: &[Vec<[BigInt; 2]>], t: [i64; 2]) -> Vec<Vec<[BigInt; 2]>> 
 pub fn check_assignment(g: &Gadget, asm: &Assembly2, assignment: &[bool]) -> AssignmentCheck {
     let sel = g.selection(assignment);
     let (mv, fx) = split_pieces(asm, &sel);
-    let fs = FreeSpace2::translating(&mv, &fx);
+    let fs = FreeSpace2::translating(&mv, &fx).expect("pieces of a valid assembly are convex");
     assignment_verdict(g, &fs, assignment)
 }
 
@@ -274,7 +274,8 @@ pub fn removal_certificate_with_progress(
 ) -> RemovalCertificate {
     let sel = g.selection(assignment);
     let (mv, fx) = split_pieces(asm, &sel);
-    let fs = FreeSpace2::with_progress(translation_obstacles(&mv, &fx), progress);
+    let fs = FreeSpace2::with_progress(translation_obstacles(&mv, &fx), progress)
+        .expect("pieces of a valid assembly are convex");
     let mut cert = RemovalCertificate {
         assignment: assignment.to_vec(),
         to_cavity: Vec::new(),
@@ -309,7 +310,8 @@ pub fn removal_certificate_with_progress(
         Err(e) => fail(&mut cert, format!("rotation: {e}")),
     }
     let turned = rotate90(&placed, &c);
-    let fs2 = FreeSpace2::with_progress(translation_obstacles(&turned, &fx), progress);
+    let fs2 = FreeSpace2::with_progress(translation_obstacles(&turned, &fx), progress)
+        .expect("pieces of a valid assembly are convex");
     cert.free_space[1] = fs2.stats;
     match fs2.path(&point([0, 0]), &point(g.exit_translation)) {
         Ok(Some(p)) => {
