@@ -90,8 +90,8 @@ pub struct VerifyArgs {
     /// The Sidon sequence of the positions.
     #[arg(long, value_enum, default_value_t = SequenceChoice::ErdosTuran)]
     pub sequence: SequenceChoice,
-    /// Check all 2^n assignments when n is at most this.
-    #[arg(long, default_value_t = 5)]
+    /// Check all 2^n assignments when n is at most this (0 to 30).
+    #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(0..=30))]
     pub exhaustive_up_to: usize,
     /// Print JSON.
     #[arg(long)]
@@ -664,9 +664,9 @@ struct Instance {
 }
 
 fn run_experiment(args: &ExperimentArgs) -> Result<Outcome, Error> {
-    if args.n_min == 0 || args.n_min > args.n_max {
+    if args.n_min == 0 || args.n_min > args.n_max || args.n_max > 20 {
         return Err(Error::new(format!(
-            "--n-min {} --n-max {}: need 1 ≤ n-min ≤ n-max",
+            "--n-min {} --n-max {}: need 1 ≤ n-min ≤ n-max ≤ 20 (2^41 subsets)",
             args.n_min, args.n_max
         )));
     }

@@ -145,7 +145,7 @@ pub(crate) fn prune_lines<T: PInt>(
     let mut cands = Vec::new();
     let total = order.len();
     for (li, line) in order.into_iter().enumerate() {
-        if li % 4096 == 0 {
+        if li.is_multiple_of(4096) {
             progress("free space: lines", li, total);
         }
         let mut edges = by_line.remove(&line).expect("grouped");

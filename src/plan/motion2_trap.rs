@@ -120,7 +120,7 @@ pub(crate) fn decompose<T: PInt>(
     let mut groups = 0usize;
     while i < nv {
         groups += 1;
-        if groups % 4096 == 0 {
+        if groups.is_multiple_of(4096) {
             progress("free space: sweep", i, nv);
         }
         let mut j = i + 1;

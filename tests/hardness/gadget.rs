@@ -210,6 +210,12 @@ fn sizes_are_polynomial_with_erdos_turan() {
         Gadget::with_sequence(&random_ksat(62, 0, 3, 1), SidonKind::PowersOfTwo),
         Err(GadgetError::SequenceTooLong(64))
     ));
+    // 2^i positions leave 64-bit coordinates long before the sequence does
+    assert!(matches!(
+        Gadget::with_sequence(&random_ksat(61, 10, 3, 1), SidonKind::PowersOfTwo),
+        Err(GadgetError::TooLarge { .. })
+    ));
+    assert!(Gadget::with_sequence(&random_ksat(40, 10, 3, 1), SidonKind::PowersOfTwo).is_ok());
 }
 
 #[test]

@@ -308,7 +308,7 @@ fn bad_polygons_are_errors() {
             "case {k}"
         );
         assert_eq!(
-            FreeSpace2::translating(&[sq.clone()], &[sq.clone(), bad]).err(),
+            FreeSpace2::translating(std::slice::from_ref(&sq), &[sq.clone(), bad]).err(),
             Some(FreeSpaceError::NotConvex {
                 what: "fixed piece",
                 index: 1

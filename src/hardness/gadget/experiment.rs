@@ -93,7 +93,8 @@ pub struct BruteForce {
 
 /// Tries the subsets of movable parts in increasing bit order (bit `k` = part `k + 1`),
 /// stopping at the first removable one unless `all`; `keep_going(tried, total)` can
-/// interrupt (return `false`).
+/// interrupt (return `false`). Beyond 31 variables (`2^63` subsets) nothing is tried and
+/// the outcome is undecided.
 pub fn brute_force_partition(
     g: &Gadget,
     asm: &Assembly2,
@@ -101,7 +102,15 @@ pub fn brute_force_partition(
     keep_going: &mut dyn FnMut(u64, u64) -> bool,
 ) -> BruteForce {
     let movable = asm.parts.len() - 1;
-    let total = (1u64 << movable) - 1;
+    if movable > 63 {
+        return BruteForce {
+            partitionable: None,
+            tried: 0,
+            total: u64::MAX,
+            removable: Vec::new(),
+        };
+    }
+    let total = ((1u128 << movable) - 1) as u64;
     let mut out = BruteForce {
         partitionable: None,
         tried: 0,

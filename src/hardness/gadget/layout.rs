@@ -63,6 +63,11 @@ pub enum GadgetError {
         /// The longest clause this formula's gadget admits.
         max: usize,
     },
+    /// The coordinates would exceed `2^62` (only with the powers-of-two positions).
+    TooLarge {
+        /// Bits of the bound on the largest coordinate.
+        bits: u32,
+    },
     /// The generated polygons do not form a valid assembly (a bug: it names the parts).
     Invalid(Box<AssemblyError>),
 }
@@ -79,6 +84,10 @@ impl fmt::Display for GadgetError {
                 f,
                 "clause {} has {len} literals; this formula's gadget admits at most {max}",
                 clause + 1
+            ),
+            GadgetError::TooLarge { bits } => write!(
+                f,
+                "the gadget's coordinates would need {bits} bits (more than 62)"
             ),
             GadgetError::Invalid(e) => write!(f, "the generated assembly is invalid: {e}"),
         }
@@ -201,6 +210,14 @@ impl Gadget {
             return Err(GadgetError::NoVariables);
         }
         let seq = sidon(kind, n + 2).ok_or(GadgetError::SequenceTooLong(n + 2))?;
+        // every coordinate is below (3·Σ|c| + 3m + 8)·(x_{n+1} + 16): check it fits with room
+        let literals: u128 = cnf.clauses.iter().map(|c| c.len() as u128 + 1).sum();
+        let bound = (3 * literals + 8) * (8 * seq.terms[n + 1] as u128 + 16);
+        if bound >= 1 << 62 {
+            return Err(GadgetError::TooLarge {
+                bits: 128 - bound.leading_zeros(),
+            });
+        }
         let x: Vec<i64> = seq.terms.iter().map(|&a| 8 * a as i64).collect();
         let len = x[n] + TILE_W;
         for (j, c) in cnf.clauses.iter().enumerate() {

@@ -42,7 +42,8 @@ use num_rational::BigRational;
 /// Options of [`verify`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VerifyOptions {
-    /// Check all `2^n` assignments when `n` is at most this.
+    /// Check all `2^n` assignments when `n` is at most this (and at most
+    /// [`MAX_EXHAUSTIVE`]).
     pub exhaustive_up_to: usize,
     /// Run the single-translation planner on the gadget.
     pub single_translation: bool,
@@ -62,6 +63,9 @@ impl Default for VerifyOptions {
         }
     }
 }
+
+/// The most variables [`verify`] enumerates the assignments of (`2^30` free spaces).
+pub const MAX_EXHAUSTIVE: usize = 30;
 
 /// The verdict of the planner on one assignment.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -403,7 +407,7 @@ pub fn verify(
         v.certificate = Some(removal_certificate_with_progress(g, &asm, a, progress));
         progress("certificate", 1, 1);
     }
-    if n <= opts.exhaustive_up_to {
+    if n <= opts.exhaustive_up_to.min(MAX_EXHAUSTIVE) {
         v.exhaustive = true;
         let total = 1usize << n;
         for mask in 0..total {
