@@ -76,6 +76,28 @@ pub struct CObstacle2 {
 /// The C-obstacles of the parts of `moving` among the other parts of an assembly (both in
 /// their assembled placement). With `moving` a single part and the rest restricted, these
 /// are the pairwise C-spaces the interference diagram superimposes.
+///
+/// Complexity: O(Σ (|A| + |B|)) over the pairs of convex pieces.
+///
+/// ```
+/// use apart::blocking::PartSet;
+/// use apart::io::read_assembly2;
+/// use apart::plan::{FreeSpace2, c_obstacles};
+/// use num_rational::BigRational;
+/// // a peg in a slot: the peg only slides out upwards
+/// let asm = read_assembly2(r#"{"parts": [
+///   {"name": "holder", "polygon": [[0,0],[6,0],[6,4],[4,4],[4,1],[2,1],[2,4],[0,4]]},
+///   {"name": "peg", "polygon": [[2,1],[4,1],[4,5],[2,5]]}]}"#).unwrap();
+/// let peg = PartSet::from_indices(2, [1]);
+/// let obs = c_obstacles(&asm, &peg);
+/// assert!(obs.iter().all(|o| o.moving_part == 1 && o.fixed_part == 0));
+/// let fs = FreeSpace2::of_subassembly(&asm, &peg);
+/// let q = |x: i64, y: i64| [BigRational::from_integer(x.into()), BigRational::from_integer(y.into())];
+/// assert!(fs.connected(&q(0, 0), &q(0, 10)).unwrap()); // up and out
+/// assert!(fs.locate(&q(1, 0)).is_err()); // sideways is blocked
+/// let path = fs.path(&q(0, 0), &q(9, 10)).unwrap().unwrap();
+/// assert!(path.len() >= 3); // up first, then across
+/// ```
 pub fn c_obstacles(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2> {
     let mut out = Vec::new();
     for i in moving.iter() {
@@ -700,7 +722,8 @@ impl FreeSpace2 {
         Ok(pts.map(simplify))
     }
 
-    /// The cell of the free space a node index stands for (for diagnostics).
+    /// Number of cells of the decomposition: graph vertices, graph edges and trapezoids,
+    /// free or not.
     pub fn cells(&self) -> usize {
         on_core!(self, a => a.comp.len())
     }
