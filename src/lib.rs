@@ -6,6 +6,7 @@ pub mod cone;
 pub mod exact;
 pub mod geom2;
 pub mod geom3;
+pub mod hardness;
 pub mod io;
 pub mod plan;
 pub mod relational;

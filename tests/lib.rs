@@ -3,6 +3,7 @@
 mod cli;
 mod fixtures2d;
 mod fixtures3d;
+mod hardness;
 mod hyperplane;
 mod props2d;
 mod props3d;

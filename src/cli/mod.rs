@@ -9,6 +9,7 @@ pub mod arrangement;
 pub mod common;
 mod compare;
 pub mod cone;
+mod gadget;
 mod generate;
 mod partition;
 mod render;
@@ -117,6 +118,8 @@ enum Command {
     /// The central hyperplane arrangement of a set of rows: lineality space, rays, faces and
     /// their sign vectors, f-vector.
     Arrangement(arrangement::ArrangementArgs),
+    /// The 3-SAT → planar partitioning reduction: generate, verify, measure.
+    Gadget(gadget::GadgetArgs),
 }
 
 /// Runs the command line on `args` (including the program name).
@@ -147,6 +150,7 @@ where
         Command::Generate(a) => generate::run(&a),
         Command::Scaling(a) => scaling::run(&a),
         Command::Arrangement(args) => arrangement::run(&args),
+        Command::Gadget(a) => gadget::run(&a),
     }
 }
 
