@@ -297,8 +297,8 @@ where
                 error,
             };
             let norm = normalize_ring::<K>(pts).map_err(err)?;
-            let conv =
-                convex_pieces::<K>(&norm).map_err(|_| err(PolygonError::EdgesCross(0, 0)))?;
+            let conv = convex_pieces::<K>(&norm)
+                .map_err(|e| err(PolygonError::NotTriangulable(e.remaining)))?;
             pp.extend(conv);
             pr.push(norm);
         }

@@ -27,6 +27,9 @@ pub enum PolygonError {
     EdgesCross(usize, usize),
     /// Two consecutive edges overlap (the boundary doubles back at a vertex).
     Spike(usize),
+    /// No ear could be clipped with this many vertices left: the ring is not simple after all
+    /// (cannot happen for a ring that passed the simplicity test; reported, never a panic).
+    NotTriangulable(usize),
 }
 
 impl fmt::Display for PolygonError {
@@ -40,6 +43,12 @@ impl fmt::Display for PolygonError {
             }
             PolygonError::Spike(i) => {
                 write!(f, "is not simple: the boundary doubles back at vertex {i}")
+            }
+            PolygonError::NotTriangulable(n) => {
+                write!(
+                    f,
+                    "could not be triangulated ({n} vertices left without an ear): it is not a simple polygon"
+                )
             }
         }
     }
