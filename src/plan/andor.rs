@@ -572,7 +572,7 @@ mod tests {
             if items.len() < 2 {
                 continue;
             }
-            let first = items[0];
+            // the moving side never holds the first part: each split once
             let rest: Vec<usize> = items[1..].to_vec();
             for mask in 1u64..(1 << rest.len()) {
                 let moving = PartSet::from_indices(
