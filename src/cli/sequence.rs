@@ -75,7 +75,7 @@ fn answer<N: Describe>(
     let result = disassemble(ndbg, &root);
     let (steps, stuck) = match &result {
         Ok(s) => (s.as_slice(), None),
-        Err(_) => (&[][..], result.as_ref().err()),
+        Err(e) => (e.steps.as_slice(), Some(e)),
     };
     let step_motion = |s: &crate::plan::CellSplit<N::Cell>| {
         let free = ndbg.free_set(&s.moving, &s.rest);

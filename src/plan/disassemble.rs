@@ -28,11 +28,11 @@ pub struct Step<C> {
 
 /// No split of this subassembly exists: the assembly has no disassembly tree.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Stuck {
+pub struct Stuck<C> {
     /// The subassembly that cannot be partitioned.
     pub subassembly: PartSet,
-    /// The steps found before getting stuck.
-    pub steps_done: usize,
+    /// The steps found before getting stuck (each valid; they split off what can be split).
+    pub steps: Vec<Step<C>>,
 }
 
 /// A full disassembly of `root`: steps in disassembly order (each splits a subassembly that
@@ -40,7 +40,10 @@ pub struct Stuck {
 ///
 /// Complexity: one NDBG visit per strong component of several parts met along the way,
 /// plus O(parts) steps.
-pub fn disassemble<N: Ndbg>(ndbg: &N, root: &PartSet) -> Result<Vec<Step<N::Cell>>, Stuck> {
+pub fn disassemble<N: Ndbg>(
+    ndbg: &N,
+    root: &PartSet,
+) -> Result<Vec<Step<N::Cell>>, Stuck<N::Cell>> {
     let universe = ndbg.part_count();
     let mut steps = Vec::new();
     let mut stack = vec![root.clone()];
@@ -66,7 +69,7 @@ pub fn disassemble<N: Ndbg>(ndbg: &N, root: &PartSet) -> Result<Vec<Step<N::Cell
         let Some((cell, comps)) = chain else {
             return Err(Stuck {
                 subassembly: sub,
-                steps_done: steps.len(),
+                steps,
             });
         };
         let mut remaining = sub;
