@@ -3,6 +3,7 @@ pub mod arrangement;
 pub mod blocking;
 pub mod cli;
 pub mod cone;
+pub mod contact;
 pub mod exact;
 pub mod geom2;
 pub mod geom3;

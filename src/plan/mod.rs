@@ -9,6 +9,10 @@
 mod andor;
 mod andor_build;
 mod disassemble;
+mod infinitesimal;
+mod infinitesimal_cone;
+mod infinitesimal_rays;
+mod infinitesimal_search;
 mod partition;
 mod translate2;
 mod translate3;
@@ -16,6 +20,12 @@ mod translate3;
 pub use andor::{AndOrGraph, AssemblyTree, Hyperarc, dot_escape};
 pub use andor_build::{AndOrLimits, LimitExceeded, and_or_graph};
 pub use disassemble::{Step, Stuck, disassemble};
+pub use infinitesimal::{
+    CutCone, FreeSplit, Infinitesimal, InfinitesimalError, LocallyFree, MotionKind, SearchOptions,
+    TwistCell,
+};
+pub use infinitesimal_cone::EngineStats;
+pub use infinitesimal_rays::{InfinitesimalNdbg, RayCell, RaysError};
 pub use partition::{AllSplits, CellSplit, partition_all, partition_one};
 pub use translate2::{FreeDirections, S1Cell, S1FreeSet, TranslationNdbg2};
 pub use translate3::{FreeCell3, S2Cell, S2FreeSet, TranslationNdbg3};

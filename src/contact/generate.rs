@@ -1,0 +1,420 @@
+//! Generated contact models and assemblies: random models (degenerate on purpose) for the
+//! property tests, benches and the `O(c⁵)` measurement, and polyhedral assemblies of boxes
+//! (a cube grid, an engine-like assembly) whose contacts come from the geometry.
+//!
+//! Random models draw small integer coordinates and mostly axis-aligned normals, so points,
+//! normals and whole rows repeat; face-face contacts are parallelograms of four coplanar
+//! points (their rows span only a 3-space of R⁶: rank-deficient on purpose); `any_of`
+//! contacts put two or three normals at one point (vertex against vertex); a few cylinders and
+//! threads add equality rows. A spanning chain of contacts keeps the contact graph connected.
+
+use super::model::{Contact, ContactModel, Vector};
+use crate::geom2::SplitMix64;
+use crate::geom3::{PartInput3, PieceInput};
+use num_rational::BigRational;
+
+fn q(x: i64) -> BigRational {
+    BigRational::from_integer(x.into())
+}
+
+fn qv(v: &[i64]) -> Vector {
+    v.iter().map(|&x| q(x)).collect()
+}
+
+fn cross(a: [i64; 3], b: [i64; 3]) -> [i64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn small(rng: &mut SplitMix64, lo: i64, hi: i64) -> i64 {
+    lo + rng.below((hi - lo + 1) as u64) as i64
+}
+
+fn normal(rng: &mut SplitMix64, dim: usize) -> Vec<i64> {
+    loop {
+        let v: Vec<i64> = if rng.chance(3, 5) {
+            let mut v = vec![0; dim];
+            v[rng.index(dim)] = if rng.chance(1, 2) { 1 } else { -1 };
+            v
+        } else {
+            (0..dim).map(|_| small(rng, -1, 1)).collect()
+        };
+        if v.iter().any(|&x| x != 0) {
+            return v;
+        }
+    }
+}
+
+fn point(rng: &mut SplitMix64, dim: usize) -> Vec<i64> {
+    (0..dim).map(|_| small(rng, -2, 2)).collect()
+}
+
+/// A random contact model: `parts` parts, `contacts` contacts (at least `parts − 1`, a chain
+/// keeps the contact graph connected), reproducible from `seed`.
+///
+/// ```
+/// use apart::contact::generate::random_contact_model;
+/// let m = random_contact_model(3, 5, 8, 7);
+/// assert_eq!((m.parts.len(), m.contacts.len()), (5, 8));
+/// assert_eq!(m, random_contact_model(3, 5, 8, 7));
+/// ```
+pub fn random_contact_model(dim: usize, parts: usize, contacts: usize, seed: u64) -> ContactModel {
+    let mut rng = SplitMix64::new(seed);
+    let names: Vec<String> = (0..parts).map(|i| format!("P{i}")).collect();
+    let mut out = Vec::with_capacity(contacts);
+    for k in 0..contacts {
+        let (a, b) = if k + 1 < parts {
+            (k + 1, rng.index(k + 1))
+        } else {
+            let a = rng.index(parts);
+            let mut b = rng.index(parts - 1);
+            if b >= a {
+                b += 1;
+            }
+            (a, b)
+        };
+        let pair = if rng.chance(1, 2) { [a, b] } else { [b, a] };
+        let roll = rng.below(20);
+        let c = if roll < 7 {
+            Contact::Point {
+                parts: pair,
+                point: qv(&point(&mut rng, dim)),
+                normal: qv(&normal(&mut rng, dim)),
+            }
+        } else if roll < 14 {
+            let n = normal(&mut rng, dim);
+            let b0 = point(&mut rng, dim);
+            let pts: Vec<Vec<i64>> = if dim == 2 {
+                let u = [-n[1], n[0]];
+                let s = small(&mut rng, 1, 2);
+                vec![b0.clone(), vec![b0[0] + s * u[0], b0[1] + s * u[1]]]
+            } else {
+                let n3 = [n[0], n[1], n[2]];
+                let e = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+                    .into_iter()
+                    .map(|e| cross(n3, e))
+                    .find(|c| c.iter().any(|&x| x != 0))
+                    .expect("some axis is not parallel to n");
+                let f = cross(n3, e);
+                let (s, t) = (small(&mut rng, 1, 2), small(&mut rng, 1, 2));
+                let at = |i: i64, j: i64| -> Vec<i64> {
+                    (0..3)
+                        .map(|m| b0[m] + i * s * e[m] + j * t * f[m])
+                        .collect()
+                };
+                vec![at(0, 0), at(1, 0), at(1, 1), at(0, 1)]
+            };
+            Contact::Polygon {
+                parts: pair,
+                points: pts.iter().map(|p| qv(p)).collect(),
+                normal: qv(&n),
+            }
+        } else if roll < 18 {
+            let p = point(&mut rng, dim);
+            let alts = 2 + usize::from(dim == 3 && rng.chance(1, 3));
+            Contact::AnyOf(
+                (0..alts)
+                    .map(|_| {
+                        let parts = if rng.chance(1, 2) {
+                            pair
+                        } else {
+                            [pair[1], pair[0]]
+                        };
+                        Contact::Point {
+                            parts,
+                            point: qv(&p),
+                            normal: qv(&normal(&mut rng, dim)),
+                        }
+                    })
+                    .collect(),
+            )
+        } else if dim == 2 || roll == 18 {
+            Contact::Cylinder {
+                parts: pair,
+                point: qv(&point(&mut rng, dim)),
+                axis: (dim == 3).then(|| qv(&normal(&mut rng, 3))),
+            }
+        } else {
+            Contact::Thread {
+                parts: pair,
+                point: qv(&point(&mut rng, 3)),
+                axis: qv(&normal(&mut rng, 3)),
+                pitch: BigRational::new(small(&mut rng, -3, 3).into(), 4.into()),
+            }
+        };
+        out.push(c);
+    }
+    ContactModel::new(Some(format!("random-{dim}d-{seed}")), dim, names, out)
+        .expect("generated contacts are valid")
+}
+
+/// `c` point-plane contacts between `parts` parts with random points and normals (entries in
+/// `−8 … 8`): rows in general position, for the `O(c⁵)` measurement; with `faces`, contacts
+/// are grouped four at a time into face-face contacts (four coplanar points, degenerate).
+pub fn random_point_contacts(parts: usize, c: usize, faces: bool, seed: u64) -> ContactModel {
+    let mut rng = SplitMix64::new(seed);
+    let names: Vec<String> = (0..parts).map(|i| format!("P{i}")).collect();
+    let mut out = Vec::new();
+    let mut made = 0;
+    let mut k = 0;
+    while made < c {
+        let (a, b) = if k + 1 < parts {
+            (k + 1, rng.index(k + 1))
+        } else {
+            let a = rng.index(parts);
+            let mut b = rng.index(parts - 1);
+            if b >= a {
+                b += 1;
+            }
+            (a, b)
+        };
+        k += 1;
+        let n = loop {
+            let v: Vec<i64> = (0..3).map(|_| small(&mut rng, -8, 8)).collect();
+            if v.iter().any(|&x| x != 0) {
+                break v;
+            }
+        };
+        if faces && c - made >= 4 {
+            let n3 = [n[0], n[1], n[2]];
+            let e = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+                .into_iter()
+                .map(|e| cross(n3, e))
+                .find(|x| x.iter().any(|&y| y != 0))
+                .expect("some axis");
+            let f = cross(n3, e);
+            let b0: Vec<i64> = (0..3).map(|_| small(&mut rng, -8, 8)).collect();
+            let at = |i: i64, j: i64| -> Vector {
+                qv(&(0..3)
+                    .map(|m| b0[m] + i * e[m] + j * f[m])
+                    .collect::<Vec<_>>())
+            };
+            out.push(Contact::Polygon {
+                parts: [a, b],
+                points: vec![at(0, 0), at(1, 0), at(1, 1), at(0, 1)],
+                normal: qv(&n),
+            });
+            made += 4;
+        } else {
+            let p: Vec<i64> = (0..3).map(|_| small(&mut rng, -8, 8)).collect();
+            out.push(Contact::Point {
+                parts: [a, b],
+                point: qv(&p),
+                normal: qv(&n),
+            });
+            made += 1;
+        }
+    }
+    ContactModel::new(Some(format!("points-{c}-{seed}")), 3, names, out)
+        .expect("generated contacts are valid")
+}
+
+/// An axis-aligned box `[lo, hi]` as a convex piece.
+pub fn box_piece(name: &str, lo: [i64; 3], hi: [i64; 3]) -> PieceInput {
+    let mut vertices = Vec::with_capacity(8);
+    for x in [lo[0], hi[0]] {
+        for y in [lo[1], hi[1]] {
+            for z in [lo[2], hi[2]] {
+                vertices.push([q(x), q(y), q(z)]);
+            }
+        }
+    }
+    PieceInput {
+        name: name.to_string(),
+        vertices,
+        faces: Vec::new(),
+    }
+}
+
+/// A box `[lo, hi]` with vertical rectangular holes (`[x0, y0, x1, y1]`, through its whole
+/// height), cut into boxes: the grid of all hole and box coordinates, cells outside the
+/// holes merged along `y` in each `x` strip.
+pub fn box_with_holes(
+    name: &str,
+    lo: [i64; 3],
+    hi: [i64; 3],
+    holes: &[[i64; 4]],
+) -> Vec<PieceInput> {
+    let mut xs = vec![lo[0], hi[0]];
+    let mut ys = vec![lo[1], hi[1]];
+    for h in holes {
+        xs.extend([h[0], h[2]]);
+        ys.extend([h[1], h[3]]);
+    }
+    xs.sort_unstable();
+    xs.dedup();
+    ys.sort_unstable();
+    ys.dedup();
+    let in_hole = |x: i64, y: i64| {
+        holes
+            .iter()
+            .any(|h| h[0] <= x && x < h[2] && h[1] <= y && y < h[3])
+    };
+    let mut out = Vec::new();
+    for w in xs.windows(2) {
+        let (x0, x1) = (w[0], w[1]);
+        let mut start: Option<i64> = None;
+        for v in ys.windows(2) {
+            let (y0, y1) = (v[0], v[1]);
+            if in_hole(x0, y0) {
+                if let Some(s) = start.take() {
+                    out.push(box_piece(
+                        &format!("{name}{}", out.len()),
+                        [x0, s, lo[2]],
+                        [x1, y0, hi[2]],
+                    ));
+                }
+            } else if start.is_none() {
+                start = Some(y0);
+            }
+            if y1 == hi[1]
+                && let Some(s) = start.take()
+            {
+                out.push(box_piece(
+                    &format!("{name}{}", out.len()),
+                    [x0, s, lo[2]],
+                    [x1, y1, hi[2]],
+                ));
+            }
+        }
+    }
+    out
+}
+
+fn part(name: &str, pieces: Vec<PieceInput>) -> PartInput3 {
+    PartInput3 {
+        name: name.to_string(),
+        pieces,
+    }
+}
+
+/// A grid of `nx × ny × nz` unit cubes (face-face contacts with four coplanar points each,
+/// plus the edge and corner contacts of diagonal neighbours).
+pub fn cube_grid(nx: i64, ny: i64, nz: i64) -> Vec<PartInput3> {
+    let mut parts = Vec::new();
+    for z in 0..nz {
+        for y in 0..ny {
+            for x in 0..nx {
+                let name = format!("c{x}{y}{z}");
+                parts.push(part(
+                    &name,
+                    vec![box_piece(&name, [x, y, z], [x + 1, y + 1, z + 1])],
+                ));
+            }
+        }
+    }
+    parts
+}
+
+/// An engine-like assembly of 40 parts made of boxes, with face-face contacts only (every
+/// contact region is a rectangle: four coplanar points).
+///
+/// From the bottom: an oil pan held by four bolts (shanks through holes in the pan into the
+/// crankcase floor, heads below the pan); the crankcase, a box with a tunnel along `x`
+/// holding the crankshaft, with a pulley on each end of the shaft; the cylinder block with
+/// four bores and their pistons (resting on the crankcase, sliding in the bores); the head
+/// gasket and the cylinder head; six head bolts through head and gasket into blind holes in
+/// the block (heads on top of the head); four spark plugs in holes of the head, three under
+/// the valve cover; the valve cover with two bolts; intake and exhaust manifolds, a timing
+/// cover and a thermostat housing on the head; a starter, an oil filter, an engine mount, an
+/// alternator, two brackets and a dipstick on the sides. Coordinates are small integers.
+pub fn engine() -> Vec<PartInput3> {
+    let mut parts = Vec::new();
+    let pan_bolts = [(1, 1), (14, 1), (1, 6), (14, 6)];
+    let head_bolts = [(0, 1), (7, 1), (15, 1), (0, 6), (7, 6), (15, 6)];
+    let cover_bolts = [(4, 4), (11, 4)];
+    let plugs = [(1, 3), (6, 3), (9, 3), (14, 3)];
+    let hole = |(x, y): (i64, i64)| [x, y, x + 1, y + 1];
+    let one = |name: &str, lo: [i64; 3], hi: [i64; 3]| part(name, vec![box_piece(name, lo, hi)]);
+    // crankcase: z 0..4, a tunnel (y 3..5, z 1..3) along x, pan bolt holes in its floor
+    let floor_holes: Vec<[i64; 4]> = pan_bolts.iter().map(|&b| hole(b)).collect();
+    let mut crankcase = box_with_holes("floor", [0, 0, 0], [16, 8, 1], &floor_holes);
+    crankcase.push(box_piece("wall-", [0, 0, 1], [16, 3, 3]));
+    crankcase.push(box_piece("wall+", [0, 5, 1], [16, 8, 3]));
+    crankcase.push(box_piece("roof", [0, 0, 3], [16, 8, 4]));
+    parts.push(part("crankcase", crankcase));
+    parts.push(one("crankshaft", [-1, 3, 1], [17, 5, 3]));
+    parts.push(one("pulley_front", [-2, 2, 0], [-1, 6, 3]));
+    parts.push(one("pulley_rear", [17, 2, 0], [18, 6, 3]));
+    parts.push(part(
+        "oil_pan",
+        box_with_holes("pan", [0, 0, -1], [16, 8, 0], &floor_holes),
+    ));
+    for (k, &(x, y)) in pan_bolts.iter().enumerate() {
+        parts.push(part(
+            &format!("pan_bolt{k}"),
+            vec![
+                box_piece("shank", [x, y, -1], [x + 1, y + 1, 1]),
+                box_piece("head", [x - 1, y - 1, -2], [x + 2, y + 2, -1]),
+            ],
+        ));
+    }
+    // cylinder block: z 4..10, four bores; blind head bolt holes in its upper half z 7..10
+    let bores: Vec<[i64; 4]> = (0..4).map(|k| [1 + 4 * k, 3, 3 + 4 * k, 5]).collect();
+    let bolt_holes: Vec<[i64; 4]> = head_bolts.iter().map(|&b| hole(b)).collect();
+    let mut upper_holes = bores.clone();
+    upper_holes.extend(bolt_holes.iter().copied());
+    let mut block = box_with_holes("lower", [0, 0, 4], [16, 8, 7], &bores);
+    block.extend(box_with_holes(
+        "upper",
+        [0, 0, 7],
+        [16, 8, 10],
+        &upper_holes,
+    ));
+    parts.push(part("block", block));
+    for (k, b) in bores.iter().enumerate() {
+        parts.push(one(&format!("piston{k}"), [b[0], b[1], 4], [b[2], b[3], 7]));
+    }
+    parts.push(part(
+        "gasket",
+        box_with_holes("gasket", [0, 0, 10], [16, 8, 11], &bolt_holes),
+    ));
+    let mut head_holes = bolt_holes.clone();
+    head_holes.extend(plugs.iter().map(|&b| hole(b)));
+    head_holes.extend(cover_bolts.iter().map(|&b| hole(b)));
+    parts.push(part(
+        "head",
+        box_with_holes("head", [0, 0, 11], [16, 8, 14], &head_holes),
+    ));
+    for (k, &(x, y)) in head_bolts.iter().enumerate() {
+        parts.push(part(
+            &format!("head_bolt{k}"),
+            vec![
+                box_piece("shank", [x, y, 7], [x + 1, y + 1, 14]),
+                box_piece("head", [x - 1, y, 14], [x + 2, y + 1, 15]),
+            ],
+        ));
+    }
+    for (k, &(x, y)) in plugs.iter().enumerate() {
+        parts.push(one(&format!("plug{k}"), [x, y, 12], [x + 1, y + 1, 14]));
+    }
+    let cover_holes: Vec<[i64; 4]> = cover_bolts.iter().map(|&b| hole(b)).collect();
+    parts.push(part(
+        "valve_cover",
+        box_with_holes("cover", [3, 3, 14], [13, 6, 15], &cover_holes),
+    ));
+    for (k, &(x, y)) in cover_bolts.iter().enumerate() {
+        parts.push(part(
+            &format!("cover_bolt{k}"),
+            vec![
+                box_piece("shank", [x, y, 12], [x + 1, y + 1, 15]),
+                box_piece("head", [x - 1, y, 15], [x + 2, y + 1, 16]),
+            ],
+        ));
+    }
+    parts.push(one("intake", [2, 8, 12], [14, 10, 14]));
+    parts.push(one("exhaust", [2, -2, 12], [14, 0, 14]));
+    parts.push(one("timing_cover", [-1, 0, 12], [0, 8, 14]));
+    parts.push(one("thermostat", [14, 3, 14], [16, 6, 15]));
+    parts.push(one("starter", [3, 8, 1], [7, 10, 3]));
+    parts.push(one("oil_filter", [9, 8, 1], [11, 10, 3]));
+    parts.push(one("mount", [5, -1, 1], [8, 0, 3]));
+    parts.push(one("alternator", [9, -2, 5], [13, 0, 8]));
+    parts.push(one("bracket_front", [-1, 0, 5], [0, 8, 9]));
+    parts.push(one("bracket_rear", [16, 0, 5], [17, 8, 9]));
+    parts.push(one("dipstick", [12, 8, 3], [13, 9, 9]));
+    parts
+}

@@ -1,0 +1,39 @@
+//! Contacts between parts and the point-plane rows they impose on infinitesimal motions.
+//!
+//! Wilson et al. 1995, Section 6: a twist `dX = (v, ω)` (R⁶ in space, `(v_x, v_y, ω)` ∈ R³
+//! in the plane) moves a point `p` of part `A` with velocity `v + ω × p`; if `p` touches a
+//! face of part `B` with outward normal `n`, the motion keeps `A` out of `B` to first order iff
+//! `n · (v + ω × p) ≥ 0`, i.e. `r · dX ≥ 0` for the row `r = [n, p × n]` (`dX` is `A`'s motion
+//! relative to `B`). A face-face contact is the conjunction of the rows at the vertices of
+//! the contact polygon (Figure 13); a contact that is not convex (a vertex against a vertex)
+//! is a disjunction, [`Contact::AnyOf`].
+//!
+//! - [`model`]: the [`ContactModel`] (parts and contacts, exact, validated) and its compiled
+//!   form [`ContactRows`] (rows, one [`PairConstraint`] per contact, suggested motions);
+//! - [`json`]: the JSON format `{"dimension": 2|3, "parts": [..], "contacts": [..]}`;
+//! - [`planar`] and [`polyhedral`]: the exact contacts of planar and polyhedral assemblies
+//!   (between convex pieces), emitted as a contact model;
+//! - [`simplify`]: exact merging of coplanar contacts and removal of implied alternatives;
+//! - [`cone`]: the blocked cone of two touching convex pieces and its facet normals, the
+//!   geometric core of both;
+//! - [`generate`]: random contact models (degenerate on purpose) and an engine-like
+//!   polyhedral assembly, for tests, benches and the proofs.
+//!
+//! May depend on `exact`, `geom2` and `geom3`; nothing here prints.
+
+pub mod cone;
+pub mod generate;
+pub mod json;
+pub mod model;
+pub mod planar;
+pub mod polyhedral;
+pub mod simplify;
+
+pub use json::{contact_model_from_json, contact_model_to_json, is_contact_model_json};
+pub use model::{
+    Contact, ContactError, ContactModel, ContactRows, PairConstraint, Suggestion, point_plane_row,
+    twist_names,
+};
+pub use planar::planar_contacts;
+pub use polyhedral::{PolyhedralContactError, polyhedral_contacts};
+pub use simplify::simplify;

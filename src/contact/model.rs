@@ -1,0 +1,771 @@
+//! Contact models: parts, contacts, and the point-plane rows they compile to.
+//!
+//! A [`ContactModel`] lists the parts of an assembly and its contacts, exactly. Each contact
+//! is between two parts `A`, `B` and constrains the twist `dX` of `A` relative to `B`:
+//!
+//! | contact | allowed motions |
+//! |---|---|
+//! | [`Contact::Point`] `p`, `n` | `r · dX ≥ 0` for `r = [n, p × n]` (a point of `A` on a face of `B` with outward normal `n`) |
+//! | [`Contact::Polygon`] `p_1 … p_k`, `n` | every row `[n, p_i × n]` `≥ 0` (face-face, edge-face or edge-edge contact region; Figure 13) |
+//! | [`Contact::AnyOf`] | some alternative holds (a contact that is not convex: vertex against vertex) |
+//! | [`Contact::Cylinder`] | only the rotation about the axis and the translation along it (a pin in the plane: the rotation about the point) |
+//! | [`Contact::Thread`] | only the screw motion about the axis with the given pitch |
+//!
+//! In the plane the twist is `(v_x, v_y, ω)` and `r = [n_x, n_y, p_x n_y − p_y n_x]`
+//! (Wilson et al. 1995, Section 6). Cylinders and threads are the paper's non-planar
+//! contacts; besides their rows (the annihilator of the allowed motions, as equalities) they
+//! *suggest* their motion ([`Suggestion`]): the planner tries it first as a witness.
+//!
+//! [`ContactModel::rows`] compiles the model to [`ContactRows`]: exact rows in the twist space
+//! (R³ or R⁶) and one [`PairConstraint`] per contact, oriented from the lower part index to
+//! the higher. Complexity: `O(total points · d)` rational operations.
+
+use crate::exact::{Exact, RowSet, Sign, linalg};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::Zero;
+use std::fmt;
+
+/// An exact vector of R² or R³.
+pub type Vector = Vec<BigRational>;
+
+/// One contact of a contact model (part indices into [`ContactModel::parts`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Contact {
+    /// A point of `parts[0]` on a face of `parts[1]` whose outward normal is `normal`.
+    Point {
+        /// `[A, B]`.
+        parts: [usize; 2],
+        /// The contact point.
+        point: Vector,
+        /// The outward normal of `B`'s face (any positive length).
+        normal: Vector,
+    },
+    /// A contact region of `parts[0]` against a face of `parts[1]`: the rows at every point
+    /// (the vertices of the region; points inside add only redundant rows).
+    Polygon {
+        /// `[A, B]`.
+        parts: [usize; 2],
+        /// The vertices of the region, in the plane through the first one perpendicular to
+        /// `normal`.
+        points: Vec<Vector>,
+        /// The outward normal of `B`'s face.
+        normal: Vector,
+    },
+    /// A non-convex contact: allowed when some alternative (a point or polygon contact
+    /// between the same two parts, in either order) is.
+    AnyOf(Vec<Contact>),
+    /// A full cylindrical contact (a shaft in a bearing): the twist of `parts[0]` relative to
+    /// `parts[1]` is a rotation about the axis plus a translation along it. In the plane, a pin
+    /// joint at `point` (no axis): a rotation about the point.
+    Cylinder {
+        /// `[A, B]`.
+        parts: [usize; 2],
+        /// A point of the axis.
+        point: Vector,
+        /// The axis direction (space only).
+        axis: Option<Vector>,
+    },
+    /// A threaded contact: only the screw motion `ω = t·a`, `v = t·(c × a + h·a)` (space only).
+    Thread {
+        /// `[A, B]`.
+        parts: [usize; 2],
+        /// A point `c` of the axis.
+        point: Vector,
+        /// The axis direction `a`.
+        axis: Vector,
+        /// The pitch `h`: advance along the axis per radian (lead per turn / 2π), signed
+        /// (positive: right-handed about `a`).
+        pitch: BigRational,
+    },
+}
+
+impl Contact {
+    /// The two parts (for [`Contact::AnyOf`], those of its first alternative).
+    pub fn parts(&self) -> Option<[usize; 2]> {
+        match self {
+            Contact::Point { parts, .. }
+            | Contact::Polygon { parts, .. }
+            | Contact::Cylinder { parts, .. }
+            | Contact::Thread { parts, .. } => Some(*parts),
+            Contact::AnyOf(alts) => alts.first().and_then(Contact::parts),
+        }
+    }
+
+    /// The alternatives of a contact, nested `any_of` flattened (a convex contact is its own
+    /// single alternative).
+    pub fn alternatives(&self) -> Vec<&Contact> {
+        match self {
+            Contact::AnyOf(alts) => alts.iter().flat_map(|a| a.alternatives()).collect(),
+            other => vec![other],
+        }
+    }
+}
+
+/// Why a contact model is invalid: the contact (when there is one) and the problem.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ContactError {
+    /// Index of the contact in the model's list, if the problem is in a contact.
+    pub contact: Option<usize>,
+    /// The two parts of the contact, when known.
+    pub parts: Option<[String; 2]>,
+    /// The problem.
+    pub message: String,
+}
+
+impl ContactError {
+    /// An error about the model as a whole.
+    pub fn model(message: impl Into<String>) -> ContactError {
+        ContactError {
+            contact: None,
+            parts: None,
+            message: message.into(),
+        }
+    }
+
+    /// An error about contact `k`.
+    pub fn at(k: usize, message: impl Into<String>) -> ContactError {
+        ContactError {
+            contact: Some(k),
+            parts: None,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for ContactError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.contact, &self.parts) {
+            (Some(k), Some([a, b])) => {
+                write!(f, "contact {k} (\"{a}\", \"{b}\"): {}", self.message)
+            }
+            (Some(k), None) => write!(f, "contact {k}: {}", self.message),
+            (None, _) => f.write_str(&self.message),
+        }
+    }
+}
+
+impl std::error::Error for ContactError {}
+
+/// A validated contact model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactModel {
+    /// The model's name, if any.
+    pub name: Option<String>,
+    /// 2 (planar, twists in R³) or 3 (spatial, twists in R⁶).
+    pub dimension: usize,
+    /// Part names, distinct and nonempty.
+    pub parts: Vec<String>,
+    /// The contacts.
+    pub contacts: Vec<Contact>,
+}
+
+/// A constraint between two parts from one contact: the twist `dX` of `parts[0]` relative
+/// to `parts[1]` (`parts[0] < parts[1]`) is allowed iff for some alternative every row
+/// `r` (an index into [`ContactRows::rows`]) has `r · dX ≥ 0`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PairConstraint {
+    /// The two parts, lower index first.
+    pub parts: [usize; 2],
+    /// The alternatives (one for a convex contact), each a nonempty list of row indices.
+    pub alternatives: Vec<Vec<usize>>,
+    /// The contact it comes from.
+    pub contact: usize,
+}
+
+/// A motion suggested by a non-planar contact (Wilson et al. 1995, Section 6: "a cylindrical
+/// contact suggests pure rotation about its axis, and a threaded contact … a screwing
+/// motion"): the twist of `parts[0]` relative to `parts[1]`, either sense.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Suggestion {
+    /// The contact.
+    pub contact: usize,
+    /// The two parts.
+    pub parts: [usize; 2],
+    /// The twist, a primitive integer vector.
+    pub twist: Vec<BigInt>,
+    /// `"rotation"` or `"screw"`.
+    pub motion: &'static str,
+}
+
+/// A contact model compiled to rows of the twist space.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactRows {
+    /// 2 or 3.
+    pub dimension: usize,
+    /// Part names.
+    pub parts: Vec<String>,
+    /// Every row, exact; the twist space has dimension 3 (plane) or 6 (space).
+    pub rows: RowSet,
+    /// The contact each row comes from.
+    pub row_contact: Vec<usize>,
+    /// One constraint per contact, in the model's order.
+    pub constraints: Vec<PairConstraint>,
+    /// Motions suggested by cylindrical and threaded contacts.
+    pub suggestions: Vec<Suggestion>,
+}
+
+/// What an exact twist does to the contacts across a split ([`ContactRows::check_twist`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TwistCheck {
+    /// Every constraint across the split holds.
+    pub allowed: bool,
+    /// Some contact across breaks: a row of an alternative that holds is strictly positive.
+    pub separating: bool,
+    /// Number of constraints across the split.
+    pub across: usize,
+}
+
+/// The names of the twist coordinates: `vx vy w` in the plane, `vx vy vz wx wy wz` in space.
+pub fn twist_names(dimension: usize) -> &'static [&'static str] {
+    if dimension == 2 {
+        &["vx", "vy", "w"]
+    } else {
+        &["vx", "vy", "vz", "wx", "wy", "wz"]
+    }
+}
+
+fn cross(a: &[BigRational], b: &[BigRational]) -> Vector {
+    vec![
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+/// The row of a point-plane contact: `[n, p × n]` in space, `[n_x, n_y, p_x n_y − p_y n_x]`
+/// in the plane, so that `row · dX = n · (v + ω × p)`.
+///
+/// ```
+/// use apart::contact::point_plane_row;
+/// use num_rational::BigRational;
+/// let q = |x: i64| BigRational::from_integer(x.into());
+/// // the point (1, 0, 0) on a face with normal +z: a rotation about -y lifts it
+/// let r = point_plane_row(&[q(1), q(0), q(0)], &[q(0), q(0), q(1)]);
+/// assert_eq!(r, vec![q(0), q(0), q(1), q(0), q(-1), q(0)]);
+/// ```
+pub fn point_plane_row(point: &[BigRational], normal: &[BigRational]) -> Vec<BigRational> {
+    if point.len() == 2 {
+        vec![
+            normal[0].clone(),
+            normal[1].clone(),
+            &point[0] * &normal[1] - &point[1] * &normal[0],
+        ]
+    } else {
+        let mut r = normal.to_vec();
+        r.extend(cross(point, normal));
+        r
+    }
+}
+
+fn dot(a: &[BigRational], b: &[BigRational]) -> BigRational {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn fmt_vec(v: &[BigRational]) -> String {
+    let s: Vec<String> = v.iter().map(crate::exact::format_rational).collect();
+    format!("({})", s.join(", "))
+}
+
+impl ContactModel {
+    /// Validates a contact model.
+    ///
+    /// Checks: dimension 2 or 3; at least two parts, names nonempty and distinct; every
+    /// contact between two distinct existing parts, vectors of the model's dimension, normals
+    /// and axes nonzero, polygon points in the plane through the first point perpendicular to
+    /// the normal, `any_of` nonempty with point or polygon alternatives all between the same
+    /// two parts, threads only in space.
+    ///
+    /// ```
+    /// use apart::contact::{Contact, ContactModel};
+    /// use num_rational::BigRational;
+    /// let q = |x: i64| BigRational::from_integer(x.into());
+    /// let c = Contact::Point { parts: [0, 1], point: vec![q(0), q(0)], normal: vec![q(0), q(0)] };
+    /// let e = ContactModel::new(None, 2, vec!["A".into(), "B".into()], vec![c]).unwrap_err();
+    /// assert_eq!(e.to_string(), "contact 0 (\"A\", \"B\"): the normal is zero");
+    /// ```
+    pub fn new(
+        name: Option<String>,
+        dimension: usize,
+        parts: Vec<String>,
+        contacts: Vec<Contact>,
+    ) -> Result<ContactModel, ContactError> {
+        if dimension != 2 && dimension != 3 {
+            return Err(ContactError::model(format!(
+                "\"dimension\" must be 2 or 3, found {dimension}"
+            )));
+        }
+        if parts.len() < 2 {
+            return Err(ContactError::model(format!(
+                "a contact model needs at least 2 parts, this one has {}",
+                parts.len()
+            )));
+        }
+        let mut seen = std::collections::HashSet::new();
+        for (i, p) in parts.iter().enumerate() {
+            if p.is_empty() {
+                return Err(ContactError::model(format!("part {i} has an empty name")));
+            }
+            if !seen.insert(p.as_str()) {
+                return Err(ContactError::model(format!("two parts are named \"{p}\"")));
+            }
+        }
+        let model = ContactModel {
+            name,
+            dimension,
+            parts,
+            contacts,
+        };
+        for (k, c) in model.contacts.iter().enumerate() {
+            model.validate(k, c)?;
+        }
+        Ok(model)
+    }
+
+    fn part_name(&self, i: usize) -> String {
+        self.parts
+            .get(i)
+            .map_or_else(|| format!("#{i}"), |s| s.clone())
+    }
+
+    fn pair_text(&self, parts: [usize; 2]) -> String {
+        format!(
+            "(\"{}\", \"{}\")",
+            self.part_name(parts[0]),
+            self.part_name(parts[1])
+        )
+    }
+
+    fn validate(&self, k: usize, c: &Contact) -> Result<(), ContactError> {
+        let d = self.dimension;
+        let n = self.parts.len();
+        let check_parts = |parts: [usize; 2]| -> Result<(), ContactError> {
+            if parts[0] >= n || parts[1] >= n {
+                return Err(ContactError::at(k, "names a part that does not exist"));
+            }
+            if parts[0] == parts[1] {
+                return Err(ContactError::at(
+                    k,
+                    format!("both parts are \"{}\"", self.parts[parts[0]]),
+                ));
+            }
+            Ok(())
+        };
+        let err = |parts: [usize; 2], m: String| ContactError {
+            contact: Some(k),
+            parts: Some([self.part_name(parts[0]), self.part_name(parts[1])]),
+            message: m,
+        };
+        let check_len = |parts: [usize; 2], what: &str, v: &[BigRational]| {
+            if v.len() == d {
+                Ok(())
+            } else {
+                Err(err(
+                    parts,
+                    format!(
+                        "{what} has {} coordinates, the model has dimension {d}",
+                        v.len()
+                    ),
+                ))
+            }
+        };
+        match c {
+            Contact::Point {
+                parts,
+                point,
+                normal,
+            } => {
+                check_parts(*parts)?;
+                check_len(*parts, "the point", point)?;
+                check_len(*parts, "the normal", normal)?;
+                if normal.iter().all(Zero::is_zero) {
+                    return Err(err(*parts, "the normal is zero".into()));
+                }
+                Ok(())
+            }
+            Contact::Polygon {
+                parts,
+                points,
+                normal,
+            } => {
+                check_parts(*parts)?;
+                check_len(*parts, "the normal", normal)?;
+                if normal.iter().all(Zero::is_zero) {
+                    return Err(err(*parts, "the normal is zero".into()));
+                }
+                if points.is_empty() {
+                    return Err(err(*parts, "the polygon has no vertex".into()));
+                }
+                for (i, p) in points.iter().enumerate() {
+                    check_len(*parts, &format!("polygon vertex {i}"), p)?;
+                }
+                let h = dot(normal, &points[0]);
+                for (i, p) in points.iter().enumerate().skip(1) {
+                    if dot(normal, p) != h {
+                        return Err(err(
+                            *parts,
+                            format!(
+                                "polygon vertex {i} {} is not in the plane through vertex 0 perpendicular to the normal {}",
+                                fmt_vec(p),
+                                fmt_vec(normal)
+                            ),
+                        ));
+                    }
+                }
+                Ok(())
+            }
+            Contact::AnyOf(_) => {
+                let alts = c.alternatives();
+                if alts.is_empty() {
+                    return Err(ContactError::at(k, "any_of has no alternative"));
+                }
+                let first = alts[0]
+                    .parts()
+                    .ok_or_else(|| ContactError::at(k, "any_of has no alternative"))?;
+                for (i, a) in alts.iter().enumerate() {
+                    match a {
+                        Contact::Point { .. } | Contact::Polygon { .. } => {}
+                        _ => {
+                            return Err(ContactError::at(
+                                k,
+                                format!(
+                                    "any_of alternative {i} must be a point or polygon contact"
+                                ),
+                            ));
+                        }
+                    }
+                    self.validate(k, a)?;
+                    let p = a.parts().expect("point or polygon");
+                    let same = (p[0] == first[0] && p[1] == first[1])
+                        || (p[0] == first[1] && p[1] == first[0]);
+                    if !same {
+                        return Err(ContactError::at(
+                            k,
+                            format!(
+                                "any_of alternative {i} is between {}, alternative 0 between {}: alternatives must be between the same two parts",
+                                self.pair_text(p),
+                                self.pair_text(first)
+                            ),
+                        ));
+                    }
+                }
+                Ok(())
+            }
+            Contact::Cylinder { parts, point, axis } => {
+                check_parts(*parts)?;
+                check_len(*parts, "the point", point)?;
+                match (d, axis) {
+                    (2, None) => Ok(()),
+                    (2, Some(_)) => Err(err(
+                        *parts,
+                        "a planar cylinder (pin) has no axis: it is perpendicular to the plane"
+                            .into(),
+                    )),
+                    (_, None) => Err(err(*parts, "the cylinder needs an axis".into())),
+                    (_, Some(a)) => {
+                        check_len(*parts, "the axis", a)?;
+                        if a.iter().all(Zero::is_zero) {
+                            return Err(err(*parts, "the axis is zero".into()));
+                        }
+                        Ok(())
+                    }
+                }
+            }
+            Contact::Thread {
+                parts, point, axis, ..
+            } => {
+                check_parts(*parts)?;
+                if d != 3 {
+                    return Err(err(*parts, "threads exist only in space".into()));
+                }
+                check_len(*parts, "the point", point)?;
+                check_len(*parts, "the axis", axis)?;
+                if axis.iter().all(Zero::is_zero) {
+                    return Err(err(*parts, "the axis is zero".into()));
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// The dimension of the twist space: 3 in the plane, 6 in space.
+    pub fn twist_dimension(&self) -> usize {
+        if self.dimension == 2 { 3 } else { 6 }
+    }
+
+    /// The index of a part by name.
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.parts.iter().position(|p| p == name)
+    }
+
+    /// Number of point-plane rows the model compiles to (cylinders and threads count their
+    /// equality rows twice, once per sign).
+    pub fn row_count(&self) -> usize {
+        self.rows().rows.len()
+    }
+
+    /// Compiles the model to rows of the twist space (see the module documentation).
+    ///
+    /// ```
+    /// use apart::contact::{Contact, ContactModel};
+    /// use num_rational::BigRational;
+    /// let q = |x: i64| BigRational::from_integer(x.into());
+    /// // a block (part 1) on a table (part 0): its bottom square on the table's top face;
+    /// // written as the table's points on the block's face (normal -z), the rows are
+    /// // negated to orient the constraint from part 0 to part 1
+    /// let sq = vec![vec![q(0), q(0), q(0)], vec![q(1), q(0), q(0)], vec![q(1), q(1), q(0)], vec![q(0), q(1), q(0)]];
+    /// let c = Contact::Polygon { parts: [0, 1], points: sq, normal: vec![q(0), q(0), q(-1)] };
+    /// let m = ContactModel::new(None, 3, vec!["table".into(), "block".into()], vec![c]).unwrap();
+    /// let rows = m.rows();
+    /// assert_eq!(rows.rows.len(), 4);
+    /// assert_eq!(rows.constraints[0].parts, [0, 1]);
+    /// assert_eq!(rows.rows.rational(0), &[q(0), q(0), q(-1), q(0), q(0), q(0)]);
+    /// ```
+    pub fn rows(&self) -> ContactRows {
+        let td = self.twist_dimension();
+        let mut rows: Vec<Vec<BigRational>> = Vec::new();
+        let mut row_contact = Vec::new();
+        let mut constraints = Vec::with_capacity(self.contacts.len());
+        let mut suggestions = Vec::new();
+        for (k, c) in self.contacts.iter().enumerate() {
+            let cp = c.parts().expect("validated");
+            let pair = [cp[0].min(cp[1]), cp[0].max(cp[1])];
+            let mut push = |r: Vec<BigRational>, rows: &mut Vec<Vec<BigRational>>| {
+                rows.push(r);
+                row_contact.push(k);
+                rows.len() - 1
+            };
+            let mut alternatives = Vec::new();
+            match c {
+                Contact::Cylinder { .. } | Contact::Thread { .. } => {
+                    let (motion, name) = self.allowed_motion(c);
+                    let basis = linalg::null_space::<Exact>(
+                        &RowSet::new(td, motion.clone()).expect("twist vectors"),
+                    )
+                    .expect("the exact kernel represents every row");
+                    let mut alt = Vec::new();
+                    for r in basis {
+                        let neg: Vec<BigRational> = r.iter().map(|x| -x).collect();
+                        alt.push(push(r, &mut rows));
+                        alt.push(push(neg, &mut rows));
+                    }
+                    alternatives.push(alt);
+                    let sense = if cp[0] < cp[1] { 1 } else { -1 };
+                    let t = &motion[motion.len() - 1];
+                    suggestions.push(Suggestion {
+                        contact: k,
+                        parts: pair,
+                        twist: primitive_ints(
+                            &t.iter()
+                                .map(|x| x * BigRational::from_integer(sense.into()))
+                                .collect::<Vec<_>>(),
+                        ),
+                        motion: name,
+                    });
+                }
+                _ => {
+                    for alt in c.alternatives() {
+                        let (parts, points, normal) = match alt {
+                            Contact::Point {
+                                parts,
+                                point,
+                                normal,
+                            } => (*parts, std::slice::from_ref(point), normal),
+                            Contact::Polygon {
+                                parts,
+                                points,
+                                normal,
+                            } => (*parts, points.as_slice(), normal),
+                            _ => unreachable!("validated: alternatives are points or polygons"),
+                        };
+                        let flip = parts[0] > parts[1];
+                        let ids = points
+                            .iter()
+                            .map(|p| {
+                                let mut r = point_plane_row(p, normal);
+                                if flip {
+                                    r.iter_mut().for_each(|x| *x = -&*x);
+                                }
+                                push(r, &mut rows)
+                            })
+                            .collect();
+                        alternatives.push(ids);
+                    }
+                }
+            }
+            constraints.push(PairConstraint {
+                parts: pair,
+                alternatives,
+                contact: k,
+            });
+        }
+        ContactRows {
+            dimension: self.dimension,
+            parts: self.parts.clone(),
+            rows: RowSet::new(td, rows).expect("rows of the twist dimension"),
+            row_contact,
+            constraints,
+            suggestions,
+        }
+    }
+
+    /// A basis of the motions a cylinder or thread allows (the last vector is the suggested
+    /// one), as twists of `parts[0]` relative to `parts[1]`.
+    fn allowed_motion(&self, c: &Contact) -> (Vec<Vec<BigRational>>, &'static str) {
+        let zero = BigRational::zero;
+        match c {
+            Contact::Cylinder {
+                point, axis: None, ..
+            } => {
+                // rotation about c in the plane: velocity ω·(−(p_y − c_y), p_x − c_x)
+                let t = vec![
+                    point[1].clone(),
+                    -&point[0],
+                    BigRational::from_integer(1.into()),
+                ];
+                (vec![t], "rotation")
+            }
+            Contact::Cylinder {
+                point,
+                axis: Some(a),
+                ..
+            } => {
+                let mut slide = a.clone();
+                slide.extend([zero(), zero(), zero()]);
+                let mut turn = cross(point, a);
+                turn.extend(a.iter().cloned());
+                (vec![slide, turn], "rotation")
+            }
+            Contact::Thread {
+                point, axis, pitch, ..
+            } => {
+                let mut screw: Vector = cross(point, axis)
+                    .iter()
+                    .zip(axis)
+                    .map(|(x, a)| x + pitch * a)
+                    .collect();
+                screw.extend(axis.iter().cloned());
+                (vec![screw], "screw")
+            }
+            _ => unreachable!("only cylinders and threads"),
+        }
+    }
+}
+
+/// The primitive integer vector with the direction of a rational vector (a positive
+/// multiple; zero stays zero).
+///
+/// ```
+/// use apart::contact::model::primitive_ints;
+/// use num_rational::BigRational;
+/// let v = [BigRational::new(1.into(), 2.into()), BigRational::new((-3).into(), 4.into())];
+/// assert_eq!(primitive_ints(&v), vec![2.into(), (-3).into()]);
+/// ```
+pub fn primitive_ints(v: &[BigRational]) -> Vec<BigInt> {
+    let den = v.iter().fold(BigInt::from(1), |d, x| {
+        num_integer::Integer::lcm(&d, x.denom())
+    });
+    let ints: Vec<BigInt> = v.iter().map(|x| x.numer() * (&den / x.denom())).collect();
+    primitive_bigints(&ints)
+}
+
+/// An integer vector divided by the gcd of its entries (zero stays zero).
+pub fn primitive_bigints(v: &[BigInt]) -> Vec<BigInt> {
+    let g = v
+        .iter()
+        .fold(BigInt::zero(), |g, x| num_integer::Integer::gcd(&g, x));
+    if g.is_zero() {
+        return v.to_vec();
+    }
+    v.iter().map(|x| x / &g).collect()
+}
+
+impl ContactRows {
+    /// Number of parts.
+    pub fn part_count(&self) -> usize {
+        self.parts.len()
+    }
+
+    /// The dimension of the twist space (3 or 6).
+    pub fn twist_dimension(&self) -> usize {
+        self.rows.dimension()
+    }
+
+    /// The sign of row `i` at a twist (exact).
+    pub fn row_sign(&self, i: usize, twist: &[BigInt]) -> Sign {
+        let s: BigInt = self
+            .rows
+            .integer(i)
+            .iter()
+            .zip(twist)
+            .map(|(a, b)| a * b)
+            .sum();
+        Sign::of(&s)
+    }
+
+    /// What an exact twist of the parts with `moving[i] = true` (relative to the others) does
+    /// to every constraint across the split: whether all hold, and whether some contact
+    /// breaks (a strictly positive row in an alternative that holds). Constraints within one
+    /// side are ignored. Complexity: `O(rows · d)` big-integer operations.
+    pub fn check_twist(&self, moving: &[bool], twist: &[BigInt]) -> TwistCheck {
+        let mut out = TwistCheck {
+            allowed: true,
+            separating: false,
+            across: 0,
+        };
+        for c in &self.constraints {
+            let (a, b) = (moving[c.parts[0]], moving[c.parts[1]]);
+            if a == b {
+                continue;
+            }
+            out.across += 1;
+            // the twist of parts[0] relative to parts[1] is +twist when parts[0] moves
+            let orient = if a { Sign::Positive } else { Sign::Negative };
+            let mut holds = false;
+            for alt in &c.alternatives {
+                let signs: Vec<Sign> = alt
+                    .iter()
+                    .map(|&r| self.row_sign(r, twist) * orient)
+                    .collect();
+                if signs.iter().all(|s| !s.is_negative()) {
+                    holds = true;
+                    if signs.iter().any(|s| s.is_positive()) {
+                        out.separating = true;
+                    }
+                }
+            }
+            if !holds {
+                out.allowed = false;
+            }
+        }
+        if !out.allowed {
+            out.separating = false;
+        }
+        out
+    }
+
+    /// The dimension of the space of twists of `moving` (relative to the others) along which
+    /// every row of every contact across the split stays zero: contact-keeping (sliding)
+    /// motions. Exact.
+    pub fn sliding_dimension(&self, moving: &[bool]) -> usize {
+        let ids: Vec<usize> = self
+            .constraints
+            .iter()
+            .filter(|c| moving[c.parts[0]] != moving[c.parts[1]])
+            .flat_map(|c| c.alternatives.iter().flatten().copied())
+            .collect();
+        let d = self.twist_dimension();
+        d - linalg::rank::<Exact>(&self.rows.select(&ids)).expect("exact")
+    }
+
+    /// Whether `twist` is a positive multiple of a suggested motion of a contact across the
+    /// split (either sense): that contact's index.
+    pub fn suggested_by(&self, moving: &[bool], twist: &[BigInt]) -> Option<usize> {
+        let p = primitive_bigints(twist);
+        let neg: Vec<BigInt> = p.iter().map(|x| -x).collect();
+        self.suggestions
+            .iter()
+            .find(|s| moving[s.parts[0]] != moving[s.parts[1]] && (s.twist == p || s.twist == neg))
+            .map(|s| s.contact)
+    }
+}

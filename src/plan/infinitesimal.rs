@@ -1,0 +1,545 @@
+//! Partitioning with infinitesimal rigid motions (Wilson et al. 1995, Section 6).
+//!
+//! A twist `dX = (v, ω)` moves a subassembly `S` relative to the rest of the assembly; the
+//! point-plane contact constraints between `S` and the rest ([`crate::contact`]) allow it or
+//! not. `S` is *locally free* when some nonzero twist satisfies every constraint across the
+//! cut: it can move a small distance (a necessary condition for removal along any path).
+//! Each locally free split comes with an exact witness twist and a kind: *separating* when a
+//! contact across breaks (a row of an alternative that holds is strictly positive; such a
+//! witness is chosen whenever one exists), *sliding* when every contact across is kept.
+//!
+//! [`Infinitesimal`] is the planner: [`Infinitesimal::locally_free`] lists every locally free
+//! split of a subassembly (up to a cap, then counts them) by the exact branch-and-prune search
+//! of [`crate::plan::infinitesimal_search`]-style (module docs of that file), and
+//! [`Infinitesimal::first_free`] stops at the first. It also implements
+//! [`Ndbg`]: its cells are witness twists whose blocking graphs show every locally free
+//! subassembly, so [`crate::plan::partition_all`], [`crate::plan::disassemble`] and
+//! [`crate::plan::and_or_graph`] run on infinitesimal motions unchanged. The arrangement
+//! method of the paper, one blocking graph per ray of the arrangement on S⁵, is
+//! [`crate::plan::InfinitesimalNdbg`]; the two are cross-checked in the tests.
+//!
+//! Every computation runs on a [`RowKernel`]: the exact kernels are the oracle, the float
+//! kernels see rounded rows ([`RowKernel::seen_rows`]); [`ContactRows::check_twist`]
+//! re-checks any answer exactly on the model's rows.
+
+use super::infinitesimal_cone::{Engine, EngineError, EngineStats, Group};
+use super::infinitesimal_search::{Mode, RawOutput, SearchTask, Spec, engine_bits};
+use crate::blocking::{Dbg, Ndbg, PartSet};
+use crate::contact::model::{primitive_bigints, primitive_ints};
+use crate::contact::{ContactModel, ContactRows};
+use crate::exact::row_kernel::{RowNum, RowTask};
+use crate::exact::{KernelError, RowKernel, RowSet, Sign};
+use num_bigint::{BigInt, BigUint};
+use num_rational::BigRational;
+use std::collections::HashSet;
+use std::fmt;
+use std::marker::PhantomData;
+use std::ops::ControlFlow;
+use std::sync::Mutex;
+
+/// Whether a witness breaks a contact or keeps them all.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum MotionKind {
+    /// Some contact across the split breaks (a strictly positive row).
+    Separating,
+    /// Every row across the split stays zero (a peg sliding in its hole, a shaft spinning).
+    Sliding,
+}
+
+impl MotionKind {
+    /// `"separating"` or `"sliding"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            MotionKind::Separating => "separating",
+            MotionKind::Sliding => "sliding",
+        }
+    }
+
+    fn of(separating: bool) -> MotionKind {
+        if separating {
+            MotionKind::Separating
+        } else {
+            MotionKind::Sliding
+        }
+    }
+}
+
+/// A locally free split with its witness.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FreeSplit {
+    /// The side that moves (never the subassembly's first part).
+    pub moving: PartSet,
+    /// The other side.
+    pub rest: PartSet,
+    /// The witness twist of `moving` relative to `rest`, a primitive integer vector (exact for
+    /// the exact kernels; the exact value of the kernel's answer otherwise).
+    pub twist: Vec<BigInt>,
+    /// Separating (chosen when possible) or sliding, as the kernel found it.
+    pub kind: MotionKind,
+}
+
+/// All locally free splits of a subassembly.
+#[derive(Clone, Debug)]
+pub struct LocallyFree {
+    /// The splits listed (at most the cap), in the order found.
+    pub splits: Vec<FreeSplit>,
+    /// Whether the cap stopped the listing.
+    pub truncated: bool,
+    /// The exact number of locally free splits, when the search finished within its budget.
+    pub count: Option<BigUint>,
+    /// The number counted: the exact count, or a lower bound when the budget ran out.
+    pub counted: BigUint,
+    /// Search nodes visited.
+    pub nodes: u64,
+    /// LPs, eliminations, certificates and evaluations.
+    pub stats: EngineStats,
+    /// The number type the kernel ran on.
+    pub number_type: &'static str,
+}
+
+/// Options of the search.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SearchOptions {
+    /// List at most this many splits.
+    pub cap: usize,
+    /// Count the splits beyond the cap.
+    pub count: bool,
+    /// Stop after this many search nodes (the count is then a lower bound).
+    pub node_budget: u64,
+    /// Check every LP answer with the independent certificate checker.
+    pub verify_certificates: bool,
+}
+
+impl Default for SearchOptions {
+    fn default() -> SearchOptions {
+        SearchOptions {
+            cap: 10_000,
+            count: true,
+            node_budget: 5_000_000,
+            verify_certificates: false,
+        }
+    }
+}
+
+/// Why the planner could not answer.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum InfinitesimalError {
+    /// The kernel cannot represent the rows.
+    Kernel(KernelError),
+    /// A float kernel's LP failed.
+    Numerical {
+        /// The kernel.
+        kernel: &'static str,
+        /// What happened.
+        message: String,
+    },
+    /// An LP answer did not verify (checked runs only).
+    Certificate(String),
+}
+
+impl fmt::Display for InfinitesimalError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InfinitesimalError::Kernel(e) => write!(f, "{e}"),
+            InfinitesimalError::Numerical { kernel, message } => {
+                write!(f, "kernel {kernel}: {message}")
+            }
+            InfinitesimalError::Certificate(m) => write!(f, "an LP certificate failed: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for InfinitesimalError {}
+
+impl From<KernelError> for InfinitesimalError {
+    fn from(e: KernelError) -> InfinitesimalError {
+        InfinitesimalError::Kernel(e)
+    }
+}
+
+fn engine_error<K: RowKernel>(e: EngineError) -> InfinitesimalError {
+    match e {
+        EngineError::Lp(l) => InfinitesimalError::Numerical {
+            kernel: K::NAME,
+            message: l.to_string(),
+        },
+        EngineError::Certificate(m) => InfinitesimalError::Certificate(m),
+    }
+}
+
+/// A covering twist and the arcs `(i, j)` (`i` blocked by `j`) of its blocking graph.
+pub type Cover = (Vec<BigInt>, Vec<(usize, usize)>);
+
+/// A witness cell of the NDBG: the index of a twist collected by a visit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct TwistCell(pub u32);
+
+/// The cut of a split as a free set: the witness (if the cut is not `{0}`) and what it does.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CutCone {
+    /// The best witness twist and its kind, `None` when only the zero twist is allowed.
+    pub witness: Option<(Vec<BigInt>, MotionKind)>,
+    /// Number of constraints across the split.
+    pub across: usize,
+    /// A float kernel's failure, if any (the witness is then `None`).
+    pub error: Option<String>,
+}
+
+/// The infinitesimal planner of a contact model on kernel `K`.
+pub struct Infinitesimal<K: RowKernel> {
+    rows: ContactRows,
+    task_rows: RowSet,
+    /// Options of the searches run by the [`Ndbg`] interface.
+    pub ndbg_options: SearchOptions,
+    covers: Mutex<Vec<Vec<BigInt>>>,
+    incomplete: Mutex<Option<String>>,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: RowKernel> fmt::Debug for Infinitesimal<K> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Infinitesimal")
+            .field("kernel", &K::NAME)
+            .field("parts", &self.rows.parts.len())
+            .field("rows", &self.rows.rows.len())
+            .finish()
+    }
+}
+
+/// The candidate twists tried before any LP: translations along the axes, the suggested
+/// motions, rotations about the axes (each in both senses).
+fn candidates(rows: &ContactRows) -> Vec<Vec<BigRational>> {
+    let d = rows.twist_dimension();
+    let t = if d == 3 { 2 } else { 3 };
+    let unit = |k: usize, s: i64| {
+        let mut v = vec![BigRational::from_integer(0.into()); d];
+        v[k] = BigRational::from_integer(s.into());
+        v
+    };
+    let mut c = Vec::new();
+    for k in 0..t {
+        c.push(unit(k, 1));
+        c.push(unit(k, -1));
+    }
+    for s in &rows.suggestions {
+        let v: Vec<BigRational> = s
+            .twist
+            .iter()
+            .map(|x| BigRational::from_integer(x.clone()))
+            .collect();
+        c.push(v.iter().map(|x| -x).collect());
+        c.push(v);
+    }
+    for k in t..d {
+        c.push(unit(k, 1));
+        c.push(unit(k, -1));
+    }
+    c
+}
+
+impl<K: RowKernel> Infinitesimal<K> {
+    /// The planner of compiled contact rows.
+    ///
+    /// Errors: the kernel cannot represent a row (float kernels, entries beyond `2^500`).
+    pub fn new(rows: ContactRows) -> Result<Infinitesimal<K>, InfinitesimalError> {
+        let mut all = rows.rows.rationals().to_vec();
+        all.extend(candidates(&rows));
+        let task_rows = RowSet::new(rows.twist_dimension(), all).expect("twist rows");
+        K::seen_rows(&task_rows)?;
+        Ok(Infinitesimal {
+            rows,
+            task_rows,
+            ndbg_options: SearchOptions::default(),
+            covers: Mutex::new(Vec::new()),
+            incomplete: Mutex::new(None),
+            _kernel: PhantomData,
+        })
+    }
+
+    /// The planner of a contact model.
+    ///
+    /// ```
+    /// use apart::blocking::PartSet;
+    /// use apart::contact::contact_model_from_json;
+    /// use apart::exact::Exact;
+    /// use apart::plan::{Infinitesimal, MotionKind, SearchOptions};
+    /// // a block on a table: it lifts off (separating) and slides (sliding)
+    /// let doc = serde_json::from_str(r#"{"dimension": 3, "parts": ["table", "block"], "contacts": [
+    ///   {"parts": ["block", "table"], "polygon": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "normal": [0,0,1]}]}"#).unwrap();
+    /// let p = Infinitesimal::<Exact>::from_model(&contact_model_from_json(&doc).unwrap()).unwrap();
+    /// let all = p.locally_free(&PartSet::full(2), &SearchOptions::default(), &mut |_, _| {}).unwrap();
+    /// assert_eq!(all.splits.len(), 1);
+    /// assert_eq!(all.splits[0].kind, MotionKind::Separating);
+    /// assert_eq!(all.splits[0].twist, vec![0.into(), 0.into(), 1.into(), 0.into(), 0.into(), 0.into()]);
+    /// ```
+    pub fn from_model(model: &ContactModel) -> Result<Infinitesimal<K>, InfinitesimalError> {
+        Infinitesimal::new(model.rows())
+    }
+
+    /// The compiled contact rows.
+    pub fn contact_rows(&self) -> &ContactRows {
+        &self.rows
+    }
+
+    fn search(
+        &self,
+        sub: &PartSet,
+        mode: Mode,
+        opts: &SearchOptions,
+        progress: &mut dyn FnMut(u64, usize),
+    ) -> Result<RawOutput, InfinitesimalError> {
+        let spec = Spec {
+            sub: sub.to_vec(),
+            parts: self.rows.part_count(),
+            constraints: &self.rows.constraints,
+            mode,
+            cap: opts.cap,
+            count: opts.count,
+            node_budget: opts.node_budget,
+            verify: opts.verify_certificates,
+        };
+        let task = SearchTask {
+            spec,
+            d: self.rows.twist_dimension(),
+            model_rows: self.rows.rows.len(),
+            progress,
+        };
+        K::run_rows(&self.task_rows, task)?.map_err(engine_error::<K>)
+    }
+
+    fn split_of(
+        &self,
+        sub: &PartSet,
+        moving: &[usize],
+        twist: &[BigRational],
+        sep: bool,
+    ) -> FreeSplit {
+        let moving = PartSet::from_indices(self.rows.part_count(), moving.iter().copied());
+        FreeSplit {
+            rest: sub.difference(&moving),
+            moving,
+            twist: primitive_ints(twist),
+            kind: MotionKind::of(sep),
+        }
+    }
+
+    /// Every locally free split of `sub` (listed up to `opts.cap`, then counted up to the
+    /// node budget), each with a witness twist, separating whenever possible.
+    ///
+    /// `progress` is called now and then with (nodes visited, splits found).
+    /// Complexity: see the search's module documentation.
+    pub fn locally_free(
+        &self,
+        sub: &PartSet,
+        opts: &SearchOptions,
+        progress: &mut dyn FnMut(u64, usize),
+    ) -> Result<LocallyFree, InfinitesimalError> {
+        let raw = self.search(sub, Mode::All, opts, progress)?;
+        let splits = raw
+            .splits
+            .iter()
+            .map(|s| self.split_of(sub, &s.moving, &s.twist, s.separating))
+            .collect();
+        let count = (raw.finished && (opts.count || !raw.truncated)).then(|| raw.counted.clone());
+        Ok(LocallyFree {
+            splits,
+            truncated: raw.truncated,
+            count,
+            counted: raw.counted,
+            nodes: raw.nodes,
+            stats: raw.stats,
+            number_type: raw.number_type,
+        })
+    }
+
+    /// The first locally free split the search meets, if any (`None` also when the node
+    /// budget ran out: check [`LocallyFree::count`] through [`Infinitesimal::locally_free`]
+    /// when that matters).
+    pub fn first_free(
+        &self,
+        sub: &PartSet,
+        opts: &SearchOptions,
+        progress: &mut dyn FnMut(u64, usize),
+    ) -> Result<(Option<FreeSplit>, bool, u64), InfinitesimalError> {
+        let raw = self.search(sub, Mode::First, opts, progress)?;
+        let finished = raw.finished || !raw.splits.is_empty();
+        let split = raw
+            .splits
+            .first()
+            .map(|s| self.split_of(sub, &s.moving, &s.twist, s.separating));
+        Ok((split, finished, raw.nodes))
+    }
+
+    /// Twists whose blocking graphs (restricted to `sub`) show every locally free
+    /// subassembly of `sub`, with those graphs' arcs `(i, j)` (`i` blocked by `j`); `false`
+    /// when the node budget ran out (the list is then incomplete).
+    pub fn covering_twists(&self, sub: &PartSet) -> Result<(Vec<Cover>, bool), InfinitesimalError> {
+        let raw = self.search(sub, Mode::Cover, &self.ndbg_options, &mut |_, _| {})?;
+        let mut seen = HashSet::new();
+        let mut out = Vec::new();
+        for (w, arcs) in raw.witnesses.iter().zip(raw.blocked) {
+            if seen.insert(arcs.clone()) {
+                out.push((primitive_ints(w), arcs));
+            }
+        }
+        Ok((out, raw.finished))
+    }
+
+    /// The best witness of one split (separating when possible), `None` when only the zero
+    /// twist moves `moving` relative to `rest` (contacts with other parts are ignored).
+    pub fn witness(
+        &self,
+        moving: &PartSet,
+        rest: &PartSet,
+    ) -> Result<Option<(Vec<BigInt>, MotionKind)>, InfinitesimalError> {
+        let groups = self.cut_groups(moving, rest);
+        let task = WitnessTask {
+            groups,
+            constraints: &self.rows.constraints,
+            d: self.rows.twist_dimension(),
+            model_rows: self.rows.rows.len(),
+        };
+        let found = K::run_rows(&self.task_rows, task)?.map_err(engine_error::<K>)?;
+        Ok(found.map(|(x, sep)| (primitive_ints(&x), MotionKind::of(sep))))
+    }
+
+    /// The constraints across a split, oriented for `moving`.
+    fn cut_groups(&self, moving: &PartSet, rest: &PartSet) -> Vec<Group> {
+        self.rows
+            .constraints
+            .iter()
+            .enumerate()
+            .filter_map(|(k, c)| {
+                let [a, b] = c.parts;
+                if moving.contains(a) && rest.contains(b) {
+                    Some((k as u32, Sign::Positive))
+                } else if moving.contains(b) && rest.contains(a) {
+                    Some((k as u32, Sign::Negative))
+                } else {
+                    None
+                }
+            })
+            .collect()
+    }
+
+    /// Why the last [`Ndbg`] visit was incomplete (node budget, float failure), if it was.
+    pub fn incomplete(&self) -> Option<String> {
+        self.incomplete.lock().map(|g| g.clone()).unwrap_or(None)
+    }
+}
+
+struct WitnessTask<'a> {
+    groups: Vec<Group>,
+    constraints: &'a [crate::contact::PairConstraint],
+    d: usize,
+    model_rows: usize,
+}
+
+impl RowTask for WitnessTask<'_> {
+    type Output = Result<Option<(Vec<BigRational>, bool)>, EngineError>;
+    fn required_bits(&self, rows: &[Vec<BigInt>]) -> u64 {
+        engine_bits(rows, self.model_rows, self.d)
+    }
+    fn run<N: RowNum>(self, mut rows: Vec<Vec<N>>, _scales: &[BigRational]) -> Self::Output {
+        let cands = rows.split_off(self.model_rows);
+        let mut e = Engine::new(self.d, rows, cands, self.constraints, false);
+        Ok(e.find(&self.groups, &[], true, true)?
+            .map(|f| (f.x.iter().map(RowNum::to_rational).collect(), f.separating)))
+    }
+}
+
+impl<K: RowKernel> Ndbg for Infinitesimal<K> {
+    type Cell = TwistCell;
+    type FreeSet = CutCone;
+    type Motion = Vec<BigInt>;
+
+    fn part_count(&self) -> usize {
+        self.rows.part_count()
+    }
+
+    /// The twists collected by the visits so far.
+    fn cell_count(&self) -> usize {
+        self.covers.lock().map(|c| c.len()).unwrap_or(0)
+    }
+
+    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(TwistCell, &Dbg) -> ControlFlow<()>) {
+        if sub.len() < 2 {
+            return;
+        }
+        let (twists, complete) = match self.covering_twists(sub) {
+            Ok(t) => t,
+            Err(e) => {
+                if let Ok(mut g) = self.incomplete.lock() {
+                    *g = Some(e.to_string());
+                }
+                return;
+            }
+        };
+        if !complete && let Ok(mut g) = self.incomplete.lock() {
+            *g = Some(format!(
+                "the search ran out of its node budget ({} nodes)",
+                self.ndbg_options.node_budget
+            ));
+        }
+        let parts = sub.to_vec();
+        let mut local = vec![usize::MAX; self.rows.part_count()];
+        for (k, &p) in parts.iter().enumerate() {
+            local[p] = k;
+        }
+        for (twist, arcs) in twists {
+            let id = {
+                let Ok(mut c) = self.covers.lock() else {
+                    return;
+                };
+                c.push(twist);
+                c.len() - 1
+            };
+            let mut dbg = Dbg::new(parts.clone());
+            for (i, j) in arcs {
+                dbg.add_arc(local[i], local[j]);
+            }
+            if visitor(TwistCell(id as u32), &dbg).is_break() {
+                return;
+            }
+        }
+    }
+
+    fn free_set(&self, moving: &PartSet, rest: &PartSet) -> CutCone {
+        let across = self.cut_groups(moving, rest).len();
+        match self.witness(moving, rest) {
+            Ok(w) => CutCone {
+                witness: w,
+                across,
+                error: None,
+            },
+            Err(e) => CutCone {
+                witness: None,
+                across,
+                error: Some(e.to_string()),
+            },
+        }
+    }
+
+    fn free_set_is_empty(&self, free: &CutCone) -> bool {
+        free.witness.is_none()
+    }
+
+    fn pick_motion(&self, free: &CutCone) -> Option<Vec<BigInt>> {
+        free.witness.as_ref().map(|w| w.0.clone())
+    }
+
+    fn cell_motion(&self, cell: TwistCell, reversed: bool) -> Vec<BigInt> {
+        let t = self
+            .covers
+            .lock()
+            .ok()
+            .and_then(|c| c.get(cell.0 as usize).cloned())
+            .unwrap_or_default();
+        let t = primitive_bigints(&t);
+        if reversed {
+            t.iter().map(|x| -x).collect()
+        } else {
+            t
+        }
+    }
+}
