@@ -11,6 +11,7 @@ mod compare;
 pub mod cone;
 mod generate;
 mod partition;
+pub mod partition_infinitesimal;
 mod render;
 mod render3;
 pub mod reproduce;

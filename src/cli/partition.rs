@@ -1,5 +1,6 @@
 //! `apart partition FILE [--all] [--kernel K] [--json]`: one split, or all splits, of an assembly
-//! (planar or polyhedral) by a single translation.
+//! (planar or polyhedral) by a single translation; with `--motion infinitesimal` (also on a
+//! contact model) the locally free splits, see [`super::partition_infinitesimal`].
 
 use super::common::{Describe, Model, Progress, kernel_label, load_model, names_of, names_text};
 use super::{Error, KernelChoice, Outcome};
@@ -29,6 +30,27 @@ pub struct PartitionArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// The motions: single translations to infinity, or infinitesimal rigid motions (twists;
+    /// the file may then also be a contact model).
+    #[arg(long, value_enum, default_value_t = Motion::Translation)]
+    pub motion: Motion,
+    /// With --motion infinitesimal: the exact search over the parts, or the paper's rays of
+    /// the arrangement on S⁵.
+    #[arg(long, value_enum, default_value_t)]
+    pub method: super::partition_infinitesimal::Method,
+    /// With --motion infinitesimal: stop the search after this many nodes (the count is then
+    /// a lower bound).
+    #[arg(long, default_value_t = 5_000_000)]
+    pub budget: u64,
+}
+
+/// The motion flag.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Motion {
+    /// Single translations to infinity.
+    Translation,
+    /// Infinitesimal rigid motions (translation and rotation).
+    Infinitesimal,
 }
 
 struct Answer {
@@ -137,6 +159,15 @@ fn solve3<K: Kernel3>(
 
 /// Runs `apart partition`.
 pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
+    if args.motion == Motion::Infinitesimal {
+        return super::partition_infinitesimal::run(args);
+    }
+    if super::partition_infinitesimal::is_contact_model_file(&args.file) {
+        return Err(Error::file(
+            &args.file,
+            "a contact model has no geometry for translations to infinity: use --motion infinitesimal",
+        ));
+    }
     let model = load_model(&args.file)?;
     let answer = match &model {
         Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
