@@ -4,5 +4,6 @@ mod cli;
 mod fixtures2d;
 mod fixtures3d;
 mod hyperplane;
+mod infinitesimal;
 mod props2d;
 mod relational;

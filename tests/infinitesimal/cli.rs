@@ -1,0 +1,1 @@
+//! `apart partition --motion infinitesimal`: the JSON contract, exit codes, one-line errors.

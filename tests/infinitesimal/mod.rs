@@ -1,0 +1,9 @@
+//! Tests of infinitesimal rigid-motion partitioning (issue 3, items 4–6; issue 4, item 4).
+//! Claims checked here are recorded in `proofs/infinitesimal_cells.md` and
+//! `proofs/infinitesimal_float_kernels.md`.
+
+mod cli;
+mod common;
+mod fixtures;
+mod geometry;
+mod props;
