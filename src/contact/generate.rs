@@ -5,8 +5,9 @@
 //! Random models draw small integer coordinates and mostly axis-aligned normals, so points,
 //! normals and whole rows repeat; face-face contacts are parallelograms of four coplanar
 //! points (their rows span only a 3-space of R⁶: rank-deficient on purpose); `any_of`
-//! contacts put two or three normals at one point (vertex against vertex); a few cylinders and
-//! threads add equality rows. A spanning chain of contacts keeps the contact graph connected.
+//! contacts put two or three normals at one point (vertex against vertex); slots (a region
+//! against faces on both sides), cylinders and threads add equality rows (sliding motions). A
+//! spanning chain of contacts keeps the contact graph connected.
 
 use super::model::{Contact, ContactModel, Vector};
 use crate::geom2::SplitMix64;
@@ -64,10 +65,13 @@ fn point(rng: &mut SplitMix64, dim: usize) -> Vec<i64> {
 pub fn random_contact_model(dim: usize, parts: usize, contacts: usize, seed: u64) -> ContactModel {
     let mut rng = SplitMix64::new(seed);
     let names: Vec<String> = (0..parts).map(|i| format!("P{i}")).collect();
-    let mut out = Vec::with_capacity(contacts);
-    for k in 0..contacts {
-        let (a, b) = if k + 1 < parts {
-            (k + 1, rng.index(k + 1))
+    let mut out: Vec<Contact> = Vec::with_capacity(contacts);
+    let mut chain = 0;
+    while out.len() < contacts {
+        let k = out.len();
+        let (a, b) = if chain + 1 < parts {
+            chain += 1;
+            (chain, rng.index(chain))
         } else {
             let a = rng.index(parts);
             let mut b = rng.index(parts - 1);
@@ -107,9 +111,18 @@ pub fn random_contact_model(dim: usize, parts: usize, contacts: usize, seed: u64
                 };
                 vec![at(0, 0), at(1, 0), at(1, 1), at(0, 1)]
             };
+            let points: Vec<Vector> = pts.iter().map(|p| qv(p)).collect();
+            if roll >= 12 && k + 1 < contacts {
+                // a slot: the same region against faces on both sides (sliding only)
+                out.push(Contact::Polygon {
+                    parts: pair,
+                    points: points.clone(),
+                    normal: qv(&n.iter().map(|x| -x).collect::<Vec<_>>()),
+                });
+            }
             Contact::Polygon {
                 parts: pair,
-                points: pts.iter().map(|p| qv(p)).collect(),
+                points,
                 normal: qv(&n),
             }
         } else if roll < 18 {

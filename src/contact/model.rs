@@ -708,14 +708,23 @@ impl ContactRows {
     /// breaks (a strictly positive row in an alternative that holds). Constraints within one
     /// side are ignored. Complexity: `O(rows · d)` big-integer operations.
     pub fn check_twist(&self, moving: &[bool], twist: &[BigInt]) -> TwistCheck {
+        let rest: Vec<bool> = moving.iter().map(|m| !m).collect();
+        self.check_split(moving, &rest, twist)
+    }
+
+    /// As [`ContactRows::check_twist`] for a split of a subassembly: the constraints between
+    /// a part with `moving[i]` and a part with `rest[j]` (other parts are ignored).
+    pub fn check_split(&self, moving: &[bool], rest: &[bool], twist: &[BigInt]) -> TwistCheck {
         let mut out = TwistCheck {
             allowed: true,
             separating: false,
             across: 0,
         };
         for c in &self.constraints {
-            let (a, b) = (moving[c.parts[0]], moving[c.parts[1]]);
-            if a == b {
+            let [p, q] = c.parts;
+            let (a, b) = (moving[p], moving[q]);
+            let across = (a && rest[q]) || (b && rest[p]);
+            if !across {
                 continue;
             }
             out.across += 1;

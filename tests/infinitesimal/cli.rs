@@ -1,1 +1,203 @@
-//! `apart partition --motion infinitesimal`: the JSON contract, exit codes, one-line errors.
+//! `apart partition --motion infinitesimal`: the JSON contract, exit codes, both methods,
+//! every input kind (contact model, planar JSON, polyhedral JSON, OBJ), and one-line errors
+//! naming the file and the contact (exit 2, never a panic).
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn apart(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_apart"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().expect("exited"),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn json(args: &[&str]) -> (i32, Value) {
+    let (code, out, err) = apart(args);
+    let v = serde_json::from_str(&out).unwrap_or_else(|e| panic!("not JSON ({e}): {out} {err}"));
+    (code, v)
+}
+
+fn temp_file(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("apart-infinitesimal-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn json_contract_on_a_contact_model() {
+    let (code, v) = json(&[
+        "partition",
+        "fixtures/contact/peg_in_hole.json",
+        "--motion",
+        "infinitesimal",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(v["partitionable"], true);
+    let s = &v["splits"][0];
+    assert_eq!(s["moving"], serde_json::json!(["peg"]));
+    assert_eq!(s["kind"], "sliding");
+    assert_eq!(s["twist"].as_array().unwrap().len(), 6);
+    assert_eq!(s["verified"], true);
+    assert_eq!(v["dimension"], 3);
+    assert_eq!(v["twist_coordinates"].as_array().unwrap().len(), 6);
+    // --all: every split, an exact count
+    let (code, v) = json(&[
+        "partition",
+        "fixtures/contact/bolt_in_plate.json",
+        "--motion",
+        "infinitesimal",
+        "--all",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(v["splits"].as_array().unwrap().len(), 3);
+    assert_eq!(v["count"], "3");
+    assert_eq!(v["complete"], true);
+    let bolt = v["splits"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["moving"] == serde_json::json!(["bolt"]))
+        .unwrap();
+    assert_eq!(bolt["kind"], "separating");
+    assert_eq!(bolt["suggested_by"], 2);
+}
+
+#[test]
+fn planar_assemblies_and_the_rays_method() {
+    let args = |m: &'static str| {
+        vec![
+            "partition",
+            "fixtures/contact/planar_key_in_lock.json",
+            "--motion",
+            "infinitesimal",
+            "--all",
+            "--json",
+            "--method",
+            m,
+        ]
+    };
+    let (code, a) = json(&args("search"));
+    assert_eq!(code, 0);
+    let (code, b) = json(&args("rays"));
+    assert_eq!(code, 0);
+    assert_eq!(a["splits"][0]["moving"], serde_json::json!(["pin"]));
+    assert_eq!(a["splits"][0]["twist"].as_array().unwrap().len(), 3);
+    assert_eq!(a["splits"], b["splits"]);
+    assert!(b["rays"].as_u64().unwrap() > 0);
+    // every planar assembly file works, e.g. the translation fixtures
+    let (code, v) = json(&[
+        "partition",
+        "fixtures/2d/peg_slot.json",
+        "--motion",
+        "infinitesimal",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{v}");
+    assert_eq!(v["source"], "planar assembly");
+}
+
+#[test]
+fn interlocked_exits_one() {
+    let (code, v) = json(&[
+        "partition",
+        "fixtures/contact/locally_interlocked.json",
+        "--motion",
+        "infinitesimal",
+        "--all",
+        "--json",
+    ]);
+    assert_eq!(code, 1);
+    assert_eq!(v["partitionable"], false);
+    assert_eq!(v["count"], "0");
+    let (code, out, _) = apart(&[
+        "partition",
+        "fixtures/contact/locally_interlocked.json",
+        "--motion",
+        "infinitesimal",
+    ]);
+    assert_eq!(code, 1);
+    assert!(out.contains("not partitionable"), "{out}");
+}
+
+#[test]
+fn polyhedral_files_and_obj() {
+    let (code, v) = json(&[
+        "partition",
+        "fixtures/contact/peg_in_hole_geometry.json",
+        "--motion",
+        "infinitesimal",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(v["source"], "polyhedral assembly");
+    assert_eq!(v["splits"][0]["kind"], "sliding");
+    let (code, v) = json(&[
+        "partition",
+        "fixtures/3d/sgal/stick_maze_4_separable.obj",
+        "--motion",
+        "infinitesimal",
+        "--json",
+    ]);
+    assert!(code == 0 || code == 1, "{v}");
+    assert!(v["rows"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn bad_input_is_one_line_exit_two() {
+    let cases = [
+        (
+            r#"{"dimension": 3, "parts": ["A", "B"], "contacts": [{"parts": ["A", "C"], "point": [0,0,0], "normal": [0,0,1]}]}"#,
+            "contact 0: unknown part \"C\"",
+        ),
+        (
+            r#"{"dimension": 3, "parts": ["A", "B"], "contacts": [{"parts": ["A", "B"], "polygon": [[0,0,0],[1,0,1]], "normal": [0,0,1]}]}"#,
+            "contact 0 (\"A\", \"B\"): polygon vertex 1",
+        ),
+        (
+            r#"{"dimension": 2, "parts": ["A", "B"], "contacts": [{"parts": ["A", "B"], "point": [0,"x"], "normal": [0,1]}]}"#,
+            "contact 0 (\"A\", \"B\"): \"point\"[1]",
+        ),
+        (
+            r#"{"dimension": 4, "parts": ["A", "B"], "contacts": []}"#,
+            "\"dimension\" must be 2 or 3",
+        ),
+        (
+            r#"{"dimension": 2, "parts": ["A", "B"], "contacts": [{"any_of": [{"parts": ["A", "B"], "point": [0,0], "normal": [0,1]}, {"parts": ["A", "A"], "point": [0,0], "normal": [1,0]}]}]}"#,
+            "contact 0: both parts are \"A\"",
+        ),
+        (
+            r#"{"dimension": 2, "parts": ["A", "B"], "contacts": [{"parts": ["A", "B"], "thread": {"point": [0,0], "axis": [0,1], "pitch": 1}}]}"#,
+            "threads exist only in space",
+        ),
+        ("{not json", "invalid JSON"),
+    ];
+    for (k, (text, want)) in cases.iter().enumerate() {
+        let p = temp_file(&format!("bad{k}.json"), text);
+        let (code, out, err) = apart(&[
+            "partition",
+            p.to_str().unwrap(),
+            "--motion",
+            "infinitesimal",
+        ]);
+        assert_eq!(code, 2, "{text}: {out}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(want), "{text}: {err}");
+        assert!(err.contains(p.to_str().unwrap()), "{err}");
+    }
+    // a contact model needs --motion infinitesimal
+    let (code, _, err) = apart(&["partition", "fixtures/contact/peg_in_hole.json"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--motion infinitesimal"), "{err}");
+}

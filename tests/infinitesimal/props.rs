@@ -1,1 +1,98 @@
-//! Property tests.
+//! Property tests on random small contact models with degenerate contacts (repeated points
+//! and normals, four coplanar points per face contact, vertex-vertex `any_of`, cylinders,
+//! threads): the locally free splits of the search equal those of a brute force over all
+//! subsets with the LP (an independent code path, every certificate verified), and those of
+//! both NDBGs (rays of the arrangement, witness twists); every kernel runs, exact is the
+//! oracle; witnesses re-check exactly; simplification and the JSON round trip keep answers.
+
+use super::common::{brute, search, splits_of};
+use apart::blocking::{Ndbg, PartSet};
+use apart::contact::generate::random_contact_model;
+use apart::contact::{ContactRows, contact_model_from_json, contact_model_to_json, simplify};
+use apart::exact::{Exact, ExactBig, NaiveF64, RobustF64};
+use apart::plan::{Infinitesimal, InfinitesimalNdbg, MotionKind, disassemble, partition_all};
+use num_bigint::BigUint;
+use proptest::prelude::*;
+use std::collections::BTreeSet;
+
+fn moving_sets<N: Ndbg>(ndbg: &N, n: usize) -> BTreeSet<Vec<usize>> {
+    partition_all(ndbg, &PartSet::full(n), 100_000)
+        .splits
+        .iter()
+        .map(|s| s.moving.to_vec())
+        .collect()
+}
+
+fn check_model(rows: &ContactRows) -> Result<(), TestCaseError> {
+    let n = rows.part_count();
+    let oracle = brute::<Exact>(rows);
+    let found = search::<Exact>(rows).map_err(TestCaseError::fail)?;
+    prop_assert_eq!(&splits_of(&found), &oracle);
+    prop_assert_eq!(found.count, Some(BigUint::from(oracle.len())));
+    for s in &found.splits {
+        let moving: Vec<bool> = (0..n).map(|i| s.moving.contains(i)).collect();
+        let c = rows.check_twist(&moving, &s.twist);
+        prop_assert!(c.allowed, "witness {:?}", s.twist);
+        prop_assert_eq!(c.separating, s.kind == MotionKind::Separating);
+    }
+    // the oracle on the other exact kernel
+    prop_assert_eq!(&brute::<ExactBig>(rows), &oracle);
+    // every kernel (small integer rows: the float kernels see them exactly)
+    for other in [
+        search::<ExactBig>(rows),
+        search::<RobustF64>(rows),
+        search::<NaiveF64>(rows),
+    ] {
+        let other = other.map_err(TestCaseError::fail)?;
+        prop_assert_eq!(&splits_of(&other), &oracle);
+    }
+    let keys: BTreeSet<Vec<usize>> = oracle.keys().cloned().collect();
+    // the paper's method: rays of the arrangement
+    let rays = InfinitesimalNdbg::<Exact>::new(rows.clone())
+        .map_err(|e| TestCaseError::fail(e.to_string()))?;
+    prop_assert_eq!(&moving_sets(&rays, n), &keys);
+    // the witness NDBG, and disassembly on it
+    let planner = Infinitesimal::<Exact>::new(rows.clone())
+        .map_err(|e| TestCaseError::fail(e.to_string()))?;
+    prop_assert_eq!(&moving_sets(&planner, n), &keys);
+    prop_assert!(planner.incomplete().is_none());
+    if let Ok(steps) = disassemble(&planner, &PartSet::full(n)) {
+        for st in steps {
+            let s = &st.split;
+            let moving: Vec<bool> = (0..n).map(|i| s.moving.contains(i)).collect();
+            let rest: Vec<bool> = (0..n).map(|i| s.rest.contains(i)).collect();
+            // each step's twist is allowed between its two sides (removed parts ignored)
+            let twist = planner.cell_motion(s.cell, s.reversed);
+            prop_assert!(rows.check_split(&moving, &rest, &twist).allowed);
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn planar_search_matches_brute_force(parts in 2usize..=6, extra in 0usize..=12, seed in any::<u64>()) {
+        let m = random_contact_model(2, parts, parts - 1 + extra, seed);
+        check_model(&m.rows())?;
+    }
+
+    #[test]
+    fn spatial_search_matches_brute_force(parts in 2usize..=5, extra in 0usize..=10, seed in any::<u64>()) {
+        let m = random_contact_model(3, parts, parts - 1 + extra, seed);
+        check_model(&m.rows())?;
+    }
+
+    #[test]
+    fn simplification_and_json_keep_the_answer(dim in 2usize..=3, parts in 2usize..=5, extra in 0usize..=10, seed in any::<u64>()) {
+        let m = random_contact_model(dim, parts, parts - 1 + extra, seed);
+        let back = contact_model_from_json(&contact_model_to_json(&m)).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(&back, &m);
+        let s = simplify(&m);
+        prop_assert!(s.rows().rows.len() <= m.rows().rows.len());
+        let a = brute::<Exact>(&m.rows());
+        let b = brute::<Exact>(&s.rows());
+        prop_assert_eq!(a, b);
+    }
+}
