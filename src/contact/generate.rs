@@ -431,3 +431,344 @@ pub fn engine() -> Vec<PartInput3> {
     parts.push(one("dipstick", [12, 8, 3], [13, 9, 9]));
     parts
 }
+
+fn rv(v: [i64; 3]) -> Vector {
+    qv(&v)
+}
+
+fn square(corners: [[i64; 3]; 4]) -> Vec<Vector> {
+    corners.iter().map(|&c| rv(c)).collect()
+}
+
+/// An engine as a contact model of 40 parts: twelve housings and covers made of boxes, whose
+/// face-face contacts are computed from their geometry (exact, simplified: rectangles of four
+/// coplanar points), and, written as contacts, the round parts: the crankshaft and the
+/// camshaft turning in their bearings (cylinders with thrust faces), four pistons in their
+/// bores (cylinders) pinned to the crank (cylinders about offset crank-pin axes: the
+/// mechanism is locked), sixteen threaded fasteners (a cylinder with each part they pass
+/// through, a thread in the part they screw into, the head resting on the last part), a
+/// flywheel on the crankshaft's end held by its bolt and located by a round key, four spark
+/// plugs screwed into the head under the valve cover, an oil filter screwed onto the
+/// crankcase, and a dipstick sliding in its tube.
+///
+/// Threads make the unions of fasteners blocked (two screws about different axes have no
+/// common twist), as in a real engine, so the locally free subassemblies are few: each
+/// fastener alone, each single-bolted accessory spinning about its bolt or leaving with it,
+/// the key, the dipstick and the oil filter.
+pub fn engine_model() -> ContactModel {
+    let boxes: [(&str, [i64; 3], [i64; 3]); 13] = [
+        ("crankcase", [0, 0, 0], [16, 8, 4]),
+        ("oil_pan", [0, 0, -1], [16, 8, 0]),
+        ("block", [0, 0, 4], [16, 8, 10]),
+        ("gasket", [0, 0, 10], [16, 8, 11]),
+        ("head", [0, 0, 11], [16, 8, 14]),
+        ("valve_cover", [2, 2, 14], [14, 6, 15]),
+        ("intake", [2, 8, 12], [14, 10, 14]),
+        ("exhaust", [2, -2, 12], [14, 0, 14]),
+        ("timing_cover", [-1, 0, 5], [0, 8, 9]),
+        ("water_pump", [-3, 2, 6], [-1, 6, 8]),
+        ("alternator", [9, -2, 5], [13, 0, 8]),
+        ("starter", [3, 8, 1], [7, 10, 3]),
+        ("oil_filter", [9, 8, 1], [11, 10, 3]),
+    ];
+    let geometry: Vec<PartInput3> = boxes
+        .iter()
+        .map(|&(n, lo, hi)| part(n, vec![box_piece(n, lo, hi)]))
+        .collect();
+    let asm = crate::geom3::Assembly3::new(None, geometry).expect("the housings do not overlap");
+    let housing =
+        super::simplify(&super::polyhedral_contacts(&asm).expect("contacts of a valid assembly"));
+    let mut names: Vec<String> = housing.parts.clone();
+    let mut contacts = housing.contacts;
+    let id = |names: &mut Vec<String>, n: &str| -> usize {
+        if let Some(i) = names.iter().position(|x| x == n) {
+            return i;
+        }
+        names.push(n.to_string());
+        names.len() - 1
+    };
+    let x = [1, 0, 0];
+    let y = [0, 1, 0];
+    let z = [0, 0, 1];
+    let pitch = || BigRational::new((-1).into(), 8.into());
+    let cyl = |a: usize, b: usize, p: [i64; 3], ax: [i64; 3]| Contact::Cylinder {
+        parts: [a, b],
+        point: rv(p),
+        axis: Some(rv(ax)),
+    };
+    let thread = |a: usize, b: usize, p: [i64; 3], ax: [i64; 3]| Contact::Thread {
+        parts: [a, b],
+        point: rv(p),
+        axis: rv(ax),
+        pitch: pitch(),
+    };
+    let face = |a: usize, b: usize, c: [[i64; 3]; 4], n: [i64; 3]| Contact::Polygon {
+        parts: [a, b],
+        points: square(c),
+        normal: rv(n),
+    };
+    let g = |names: &Vec<String>, n: &str| names.iter().position(|x| x == n).expect("a housing");
+    let (crankcase, pan, block, gasket, head) = (
+        g(&names, "crankcase"),
+        g(&names, "oil_pan"),
+        g(&names, "block"),
+        g(&names, "gasket"),
+        g(&names, "head"),
+    );
+    let (cover, intake, exhaust, timing, pump, alternator, starter, filter) = (
+        g(&names, "valve_cover"),
+        g(&names, "intake"),
+        g(&names, "exhaust"),
+        g(&names, "timing_cover"),
+        g(&names, "water_pump"),
+        g(&names, "alternator"),
+        g(&names, "starter"),
+        g(&names, "oil_filter"),
+    );
+    // the crankshaft and the camshaft: bearings and thrust faces at both ends
+    let crank = id(&mut names, "crankshaft");
+    contacts.push(cyl(crank, crankcase, [0, 4, 2], x));
+    contacts.push(face(
+        crank,
+        crankcase,
+        [[0, 3, 1], [0, 5, 1], [0, 5, 3], [0, 3, 3]],
+        [-1, 0, 0],
+    ));
+    contacts.push(face(
+        crank,
+        crankcase,
+        [[16, 3, 1], [16, 5, 1], [16, 5, 3], [16, 3, 3]],
+        x,
+    ));
+    let cam = id(&mut names, "camshaft");
+    contacts.push(cyl(cam, head, [0, 4, 13], x));
+    contacts.push(face(
+        cam,
+        head,
+        [[0, 3, 12], [0, 5, 12], [0, 5, 13], [0, 3, 13]],
+        [-1, 0, 0],
+    ));
+    contacts.push(face(
+        cam,
+        head,
+        [[16, 3, 12], [16, 5, 12], [16, 5, 13], [16, 3, 13]],
+        x,
+    ));
+    // pistons in their bores, pinned to crank pins (offset axes, two up and two down)
+    for k in 0..4i64 {
+        let p = id(&mut names, &format!("piston{k}"));
+        contacts.push(cyl(p, block, [2 + 4 * k, 4, 4], z));
+        let pin = if k == 0 || k == 3 { 3 } else { 1 };
+        contacts.push(cyl(p, crank, [0, 4, pin], x));
+    }
+    // a fastener: a cylinder with every part it passes through, a thread in the last, its head
+    // resting on the first (outward normal `n`)
+    let bolt = |names: &mut Vec<String>,
+                contacts: &mut Vec<Contact>,
+                name: &str,
+                through: &[usize],
+                into: usize,
+                p: [i64; 3],
+                ax: [i64; 3],
+                head_face: [[i64; 3]; 4],
+                n: [i64; 3]| {
+        let b = id(names, name);
+        for &t in through {
+            contacts.push(cyl(b, t, p, ax));
+        }
+        contacts.push(thread(b, into, p, ax));
+        contacts.push(face(b, through[0], head_face, n));
+        b
+    };
+    let down = [0, 0, -1];
+    for (k, (bx, by)) in [(1, 1), (15, 1), (1, 7), (15, 7)].into_iter().enumerate() {
+        let c = [
+            [bx - 1, by - 1, 14],
+            [bx + 1, by - 1, 14],
+            [bx + 1, by + 1, 14],
+            [bx - 1, by + 1, 14],
+        ];
+        bolt(
+            &mut names,
+            &mut contacts,
+            &format!("head_bolt{k}"),
+            &[head, gasket],
+            block,
+            [bx, by, 0],
+            z,
+            c,
+            z,
+        );
+    }
+    for (k, bx) in [4, 12].into_iter().enumerate() {
+        let c = [
+            [bx - 1, 3, 15],
+            [bx + 1, 3, 15],
+            [bx + 1, 5, 15],
+            [bx - 1, 5, 15],
+        ];
+        bolt(
+            &mut names,
+            &mut contacts,
+            &format!("cover_bolt{k}"),
+            &[cover],
+            head,
+            [bx, 4, 0],
+            z,
+            c,
+            z,
+        );
+    }
+    for (k, bx) in [2, 14].into_iter().enumerate() {
+        let c = [
+            [bx - 1, 3, -1],
+            [bx + 1, 3, -1],
+            [bx + 1, 5, -1],
+            [bx - 1, 5, -1],
+        ];
+        bolt(
+            &mut names,
+            &mut contacts,
+            &format!("pan_bolt{k}"),
+            &[pan],
+            crankcase,
+            [bx, 4, 0],
+            z,
+            c,
+            down,
+        );
+    }
+    bolt(
+        &mut names,
+        &mut contacts,
+        "intake_bolt",
+        &[intake],
+        head,
+        [8, 0, 13],
+        y,
+        [[7, 10, 12], [9, 10, 12], [9, 10, 14], [7, 10, 14]],
+        y,
+    );
+    bolt(
+        &mut names,
+        &mut contacts,
+        "exhaust_bolt",
+        &[exhaust],
+        head,
+        [6, 0, 13],
+        y,
+        [[5, -2, 12], [7, -2, 12], [7, -2, 14], [5, -2, 14]],
+        [0, -1, 0],
+    );
+    bolt(
+        &mut names,
+        &mut contacts,
+        "pump_bolt",
+        &[pump, timing],
+        block,
+        [0, 4, 7],
+        x,
+        [[-3, 3, 6], [-3, 5, 6], [-3, 5, 8], [-3, 3, 8]],
+        [-1, 0, 0],
+    );
+    bolt(
+        &mut names,
+        &mut contacts,
+        "alternator_bolt",
+        &[alternator],
+        block,
+        [11, 0, 6],
+        y,
+        [[10, -2, 5], [12, -2, 5], [12, -2, 7], [10, -2, 7]],
+        [0, -1, 0],
+    );
+    bolt(
+        &mut names,
+        &mut contacts,
+        "starter_bolt",
+        &[starter],
+        crankcase,
+        [5, 0, 2],
+        y,
+        [[4, 10, 1], [6, 10, 1], [6, 10, 3], [4, 10, 3]],
+        y,
+    );
+    // the flywheel on the crankshaft's end: centred by a cylinder, against the end face,
+    // held by a bolt on the axis, located by a round key on an offset axis
+    let fly = id(&mut names, "flywheel");
+    contacts.push(cyl(fly, crank, [0, 4, 2], x));
+    contacts.push(face(
+        fly,
+        crank,
+        [[17, 3, 1], [17, 5, 1], [17, 5, 3], [17, 3, 3]],
+        x,
+    ));
+    bolt(
+        &mut names,
+        &mut contacts,
+        "flywheel_bolt",
+        &[fly],
+        crank,
+        [0, 4, 2],
+        x,
+        [[18, 3, 1], [18, 5, 1], [18, 5, 3], [18, 3, 3]],
+        x,
+    );
+    let key = id(&mut names, "flywheel_key");
+    contacts.push(cyl(key, crank, [0, 4, 3], x));
+    contacts.push(cyl(key, fly, [0, 4, 3], x));
+    contacts.push(Contact::Point {
+        parts: [key, crank],
+        point: rv([16, 4, 3]),
+        normal: rv(x),
+    });
+    contacts.push(Contact::Point {
+        parts: [key, fly],
+        point: rv([18, 4, 3]),
+        normal: rv([-1, 0, 0]),
+    });
+    // spark plugs screwed into the head, seated on it, under the valve cover
+    for k in 0..4i64 {
+        let p = id(&mut names, &format!("plug{k}"));
+        let cx = 3 + 3 * k;
+        contacts.push(thread(p, head, [cx, 4, 0], z));
+        contacts.push(face(
+            p,
+            head,
+            [
+                [cx - 1, 3, 13],
+                [cx + 1, 3, 13],
+                [cx + 1, 5, 13],
+                [cx - 1, 5, 13],
+            ],
+            z,
+        ));
+        contacts.push(face(
+            p,
+            cover,
+            [
+                [cx - 1, 3, 14],
+                [cx + 1, 3, 14],
+                [cx + 1, 5, 14],
+                [cx - 1, 5, 14],
+            ],
+            down,
+        ));
+    }
+    // the oil filter screws onto the crankcase; the dipstick slides in its tube
+    contacts.push(thread(filter, crankcase, [10, 0, 2], y));
+    let dip = id(&mut names, "dipstick");
+    contacts.push(cyl(dip, block, [12, 7, 0], z));
+    contacts.push(Contact::Point {
+        parts: [dip, crankcase],
+        point: rv([12, 7, 4]),
+        normal: rv(z),
+    });
+    ContactModel::new(
+        Some("engine-like assembly, 40 parts".into()),
+        3,
+        names,
+        contacts,
+    )
+    .expect("the engine's contacts are valid")
+}

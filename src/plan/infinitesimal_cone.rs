@@ -184,32 +184,34 @@ impl<'a, N: RowNum> Engine<'a, N> {
         want_separating: bool,
     ) -> Result<Option<Found<N>>, EngineError> {
         let mut fallback: Option<Vec<N>> = None;
-        let order: Vec<&[N]> = if candidates_first {
-            self.candidates
-                .iter()
-                .map(|c| c.as_slice())
-                .chain(hints.iter().copied())
-                .collect()
-        } else {
-            hints
-                .iter()
-                .copied()
-                .chain(self.candidates.iter().map(|c| c.as_slice()))
-                .collect()
-        };
-        let order: Vec<Vec<N>> = order.into_iter().map(<[N]>::to_vec).collect();
-        for x in &order {
-            if let Some(sep) = self.check(groups, x) {
-                if sep || !want_separating {
-                    return Ok(Some(Found {
-                        x: x.clone(),
-                        separating: sep,
-                    }));
-                }
-                if fallback.is_none() {
-                    fallback = Some(x.clone());
+        let cands = std::mem::take(&mut self.candidates);
+        let mut quick: Option<Found<N>> = None;
+        {
+            let c = cands.iter().map(|c| c.as_slice());
+            let h = hints.iter().copied();
+            let order: Box<dyn Iterator<Item = &[N]>> = if candidates_first {
+                Box::new(c.chain(h))
+            } else {
+                Box::new(h.chain(c))
+            };
+            for x in order {
+                if let Some(sep) = self.check(groups, x) {
+                    if sep || !want_separating {
+                        quick = Some(Found {
+                            x: x.to_vec(),
+                            separating: sep,
+                        });
+                        break;
+                    }
+                    if fallback.is_none() {
+                        fallback = Some(x.to_vec());
+                    }
                 }
             }
+        }
+        self.candidates = cands;
+        if quick.is_some() {
+            return Ok(quick);
         }
         let mut convex: Vec<(usize, Sign)> = Vec::new();
         let mut disj: Vec<Group> = Vec::new();
