@@ -445,7 +445,7 @@ fn square(corners: [[i64; 3]; 4]) -> Vec<Vector> {
 /// coplanar points), and, written as contacts, the round parts: the crankshaft and the
 /// camshaft turning in their bearings (cylinders with thrust faces), four pistons in their
 /// bores (cylinders) pinned to the crank (cylinders about offset crank-pin axes: the
-/// mechanism is locked), sixteen threaded fasteners (a cylinder with each part they pass
+/// mechanism is locked), fourteen threaded fasteners (a cylinder with each part they pass
 /// through, a thread in the part they screw into, the head resting on the last part), a
 /// flywheel on the crankshaft's end held by its bolt and located by a round key, four spark
 /// plugs screwed into the head under the valve cover, an oil filter screwed onto the
@@ -771,4 +771,125 @@ pub fn engine_model() -> ContactModel {
         contacts,
     )
     .expect("the engine's contacts are valid")
+}
+
+/// A contact model moved by an exact rigid motion drawn from `seed`: a rotation composed of
+/// Pythagorean rotations (`(3,4,5)`, `(7,24,25)`: their entries are finite decimals) about
+/// `z` and, in space, about `x`, and a translation by decimals with one or two digits.
+/// Points move, normals and axes turn, pitches stay. The allowed motions are the same (moved
+/// along), so the locally free splits and their kinds are too; the rows now have long
+/// decimal expansions, and four coplanar points stay exactly coplanar only in exact
+/// arithmetic: the inputs on which float kernels go wrong.
+pub fn moved(model: &ContactModel, seed: u64) -> ContactModel {
+    let mut rng = SplitMix64::new(seed);
+    let triples = [(3i64, 4i64, 5i64), (7, 24, 25)];
+    let pick = |rng: &mut SplitMix64| {
+        let (a, b, c) = triples[rng.index(2)];
+        let (sa, sb) = (
+            if rng.chance(1, 2) { 1 } else { -1 },
+            if rng.chance(1, 2) { 1 } else { -1 },
+        );
+        (
+            BigRational::new((sa * a).into(), c.into()),
+            BigRational::new((sb * b).into(), c.into()),
+        )
+    };
+    let d = model.dimension;
+    let zero = || q(0);
+    let one = || q(1);
+    let (c1, s1) = pick(&mut rng);
+    let rz = [
+        [c1.clone(), -&s1, zero()],
+        [s1.clone(), c1.clone(), zero()],
+        [zero(), zero(), one()],
+    ];
+    let r = if d == 3 {
+        let (c2, s2) = pick(&mut rng);
+        let rx = [
+            [one(), zero(), zero()],
+            [zero(), c2.clone(), -&s2],
+            [zero(), s2, c2],
+        ];
+        let mut m: [[BigRational; 3]; 3] = Default::default();
+        for (i, row) in m.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                *e = (0..3).map(|k| &rz[i][k] * &rx[k][j]).sum();
+            }
+        }
+        m
+    } else {
+        rz
+    };
+    let t: Vec<BigRational> = (0..d)
+        .map(|_| {
+            let digits = 1 + rng.below(2) as u32;
+            BigRational::new(
+                (rng.below(2000) as i64 - 1000).into(),
+                10i64.pow(digits).into(),
+            )
+        })
+        .collect();
+    let turn = |v: &Vector| -> Vector {
+        (0..d)
+            .map(|i| (0..d).map(|k| &r[i][k] * &v[k]).sum())
+            .collect()
+    };
+    let place = |p: &Vector| -> Vector { turn(p).iter().zip(&t).map(|(a, b)| a + b).collect() };
+    fn map(
+        c: &Contact,
+        turn: &dyn Fn(&Vector) -> Vector,
+        place: &dyn Fn(&Vector) -> Vector,
+    ) -> Contact {
+        match c {
+            Contact::Point {
+                parts,
+                point,
+                normal,
+            } => Contact::Point {
+                parts: *parts,
+                point: place(point),
+                normal: turn(normal),
+            },
+            Contact::Polygon {
+                parts,
+                points,
+                normal,
+            } => Contact::Polygon {
+                parts: *parts,
+                points: points.iter().map(place).collect(),
+                normal: turn(normal),
+            },
+            Contact::AnyOf(alts) => {
+                Contact::AnyOf(alts.iter().map(|a| map(a, turn, place)).collect())
+            }
+            Contact::Cylinder { parts, point, axis } => Contact::Cylinder {
+                parts: *parts,
+                point: place(point),
+                axis: axis.as_ref().map(turn),
+            },
+            Contact::Thread {
+                parts,
+                point,
+                axis,
+                pitch,
+            } => Contact::Thread {
+                parts: *parts,
+                point: place(point),
+                axis: turn(axis),
+                pitch: pitch.clone(),
+            },
+        }
+    }
+    let contacts = model
+        .contacts
+        .iter()
+        .map(|c| map(c, &turn, &place))
+        .collect();
+    ContactModel::new(
+        model.name.as_ref().map(|n| format!("{n}, moved {seed}")),
+        d,
+        model.parts.clone(),
+        contacts,
+    )
+    .expect("a rigid motion keeps a contact model valid")
 }

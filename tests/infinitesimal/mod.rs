@@ -5,5 +5,7 @@
 mod cli;
 mod common;
 mod fixtures;
+mod float_rates;
 mod geometry;
+mod models;
 mod props;

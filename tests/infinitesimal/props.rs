@@ -96,3 +96,17 @@ proptest! {
         prop_assert_eq!(a, b);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+    /// Moving a model by an exact rigid motion keeps its locally free splits and their kinds.
+    #[test]
+    fn rigid_motions_keep_the_answer(dim in 2usize..=3, parts in 2usize..=4, extra in 0usize..=6, seed in any::<u64>()) {
+        let m = random_contact_model(dim, parts, parts - 1 + extra, seed);
+        let mm = apart::contact::generate::moved(&m, seed ^ 0x9e37);
+        let a = splits_of(&search::<Exact>(&m.rows()).map_err(TestCaseError::fail)?);
+        let b = splits_of(&search::<Exact>(&mm.rows()).map_err(TestCaseError::fail)?);
+        prop_assert_eq!(a, b);
+    }
+}
