@@ -42,6 +42,10 @@ pub struct PartitionArgs {
     /// a lower bound).
     #[arg(long, default_value_t = 5_000_000)]
     pub budget: u64,
+    /// With --motion infinitesimal --all: beyond the cap, keep counting the splits exactly
+    /// (within --budget).
+    #[arg(long)]
+    pub count: bool,
 }
 
 /// The motion flag.

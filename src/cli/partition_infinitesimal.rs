@@ -199,7 +199,7 @@ fn search<K: RowKernel>(
     let all = PartSet::full(rows.part_count());
     let opts = SearchOptions {
         cap: args.cap,
-        count: true,
+        count: args.count,
         node_budget: args.budget,
         verify_certificates: false,
     };
@@ -223,9 +223,20 @@ fn search<K: RowKernel>(
         if r.splits.is_empty() && r.count.is_none() {
             return Err(budget_error());
         }
+        // listing stopped at the cap without counting: the split found past the cap is known
+        let counted = if r.truncated && !args.count {
+            r.splits.len() + 1
+        } else {
+            0
+        };
+        let r = crate::plan::LocallyFree {
+            counted: r.counted.clone().max(counted.into()),
+            ..r
+        };
         let count_text = match &r.count {
             Some(c) => format!("{c}"),
-            None => format!("at least {} (node budget reached)", r.counted),
+            None if args.count => format!("at least {} (node budget reached)", r.counted),
+            None => format!("at least {} (--count counts them all)", r.counted),
         };
         let summary = if r.splits.is_empty() {
             "not partitionable by an infinitesimal rigid motion: no locally free split\n".into()
