@@ -5,6 +5,7 @@ mod fixtures2d;
 mod fixtures3d;
 mod hardness;
 mod hyperplane;
+mod infinitesimal;
 mod props2d;
 mod props3d;
 mod relational;

@@ -12,6 +12,7 @@ pub mod cone;
 mod gadget;
 mod generate;
 mod partition;
+pub mod partition_infinitesimal;
 mod render;
 mod render3;
 pub mod reproduce;

@@ -12,6 +12,10 @@
 mod andor;
 mod andor_build;
 mod disassemble;
+mod infinitesimal;
+mod infinitesimal_cone;
+mod infinitesimal_rays;
+mod infinitesimal_search;
 mod motion2;
 mod motion2_check;
 mod motion2_graph;
@@ -26,6 +30,12 @@ mod translate3;
 pub use andor::{AndOrGraph, AssemblyTree, Hyperarc, dot_escape};
 pub use andor_build::{AndOrLimits, LimitExceeded, and_or_graph};
 pub use disassemble::{Step, Stuck, disassemble};
+pub use infinitesimal::{
+    CutCone, FreeSplit, Infinitesimal, InfinitesimalError, LocallyFree, MotionKind, SearchOptions,
+    TwistCell,
+};
+pub use infinitesimal_cone::EngineStats;
+pub use infinitesimal_rays::{InfinitesimalNdbg, RayCell, RaysError};
 pub use motion2::{
     CObstacle2, FreeCell, FreeSpace2, FreeSpaceError, FreeSpaceStats, NotFree, RatPoint2,
     c_obstacles, is_convex_ccw_polygon, translation_obstacles,
