@@ -1,4 +1,5 @@
-//! `apart scaling [--dim 2|3] [--family F] [--json]`: how the NDBG grows with the assembly.
+//! `apart scaling [--dim 2|3] [--motion translation|infinitesimal] [--family F] [--json]`: how
+//! the NDBG grows with the assembly.
 //!
 //! Wilson et al. (`000`, Section 5): n(n−1) blocked arcs on S¹ for n planar parts; on S²
 //! an arrangement of complexity O(v⁴) for v vertices, and O(n²v⁴) time to partition. This
@@ -33,6 +34,17 @@ pub struct ScalingArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+    /// `translation` (default: `--dim` picks S¹ or S²) or `infinitesimal` (the arrangement of
+    /// point-plane constraints on S⁵ against their number c; families `points`, `faces`,
+    /// `random`).
+    #[arg(long, default_value = "translation")]
+    pub motion: String,
+    /// Largest number of point-plane constraints (`--motion infinitesimal`).
+    #[arg(long, default_value_t = 24)]
+    pub max_rows: usize,
+    /// Enumerate the faces (f-vector, cells) only up to this many (`--motion infinitesimal`).
+    #[arg(long, default_value_t = 3_000_000)]
+    pub max_faces: usize,
 }
 
 /// Least-squares slope of log y against log x.
@@ -53,7 +65,7 @@ pub fn fitted_exponent(points: &[(f64, f64)]) -> Option<f64> {
     if den == 0.0 { None } else { Some(num / den) }
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.total_cmp(b));
     v[v.len() / 2]
 }
@@ -109,7 +121,24 @@ fn planar(args: &ScalingArgs) -> Result<Vec<Value>, Error> {
 
 /// Runs `apart scaling`.
 pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
+    let infinitesimal = match args.motion.as_str() {
+        "translation" => false,
+        "infinitesimal" => true,
+        m => {
+            return Err(Error::new(format!(
+                "scaling: --motion must be translation or infinitesimal, not {m}"
+            )));
+        }
+    };
+    let family = if infinitesimal && args.family == "wall" {
+        "points"
+    } else {
+        args.family.as_str()
+    };
     let rows = match args.dim {
+        _ if infinitesimal => {
+            super::scaling_inf::infinitesimal(family, args.max_rows, args.max_faces, args.repeat)?
+        }
         2 => planar(args)?,
         3 => super::scaling3::polyhedral(&args.family, args.repeat)?,
         d => {
@@ -118,21 +147,45 @@ pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
             )));
         }
     };
-    let x_key = if args.dim == 2 { "parts" } else { "vertices" };
-    let fit = |key: &str| -> Option<f64> {
-        fitted_exponent(
-            &rows
-                .iter()
-                .map(|r| {
-                    (
-                        r[x_key].as_f64().unwrap_or(0.0),
-                        r[key].as_f64().unwrap_or(0.0),
-                    )
-                })
-                .collect::<Vec<_>>(),
-        )
+    let x_key = if infinitesimal {
+        "rows"
+    } else if args.dim == 2 {
+        "parts"
+    } else {
+        "vertices"
     };
-    let measures: &[&str] = if args.dim == 2 {
+    let points = |key: &str| -> Vec<(f64, f64)> {
+        rows.iter()
+            .map(|r| {
+                (
+                    r[x_key].as_f64().unwrap_or(0.0),
+                    r[key].as_f64().unwrap_or(0.0),
+                )
+            })
+            .filter(|(x, y)| *x > 0.0 && *y > 0.0)
+            .collect()
+    };
+    let fit = |key: &str| fitted_exponent(&points(key));
+    // the slope between the two largest sizes measured: how far from the asymptote the
+    // fitted range is (C(c, 5) has slope 5 + 10/c + … at c)
+    let local = |key: &str| {
+        let p = points(key);
+        (p.len() >= 2)
+            .then(|| fitted_exponent(&p[p.len() - 2..]))
+            .flatten()
+    };
+    let measures: &[&str] = if infinitesimal {
+        &[
+            "general_position_cells",
+            "cells",
+            "general_position_rays",
+            "rays",
+            "faces",
+            "arrangement_ms",
+            "rays_ms",
+            "search_ms",
+        ]
+    } else if args.dim == 2 {
         &["arcs", "cells", "ms"]
     } else {
         &["cells", "ms"]
@@ -141,18 +194,40 @@ pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
         .iter()
         .map(|k| (k.to_string(), json!(fit(k))))
         .collect();
-    let bound = if args.dim == 2 {
+    let locals: serde_json::Map<String, Value> = measures
+        .iter()
+        .map(|k| (k.to_string(), json!(local(k))))
+        .collect();
+    let bound = if infinitesimal {
+        "arrangement on S⁵ of c point-plane constraints: O(c⁵) cells, built in O(c⁵); locally free subassembly in O(m·c⁵) (Section 6)"
+    } else if args.dim == 2 {
         "arcs O(n²) (n(n−1) part pairs, Section 5); cells O(n²); partition O(n²·(log n + q²)) + visits"
     } else {
         "arrangement O(v⁴) cells; partition O(n²v⁴) (Section 5)"
     };
     if args.json {
-        let out = json!({"dim": args.dim, "family": args.family, "rows": rows, "fitted_exponents": fits, "against": x_key, "bound": bound});
+        let out = json!({"dim": if infinitesimal { 6 } else { args.dim }, "motion": args.motion, "family": family, "rows": rows, "fitted_exponents": fits, "local_exponents": locals, "against": x_key, "bound": bound});
         return super::print_out(&(serde_json::to_string_pretty(&out).expect("json") + "\n"))
             .map(|_| Outcome::Yes);
     }
     let mut s = String::new();
-    let keys: Vec<&str> = if args.dim == 2 {
+    let keys: Vec<&str> = if infinitesimal {
+        vec![
+            "rows",
+            "pairs",
+            "hyperplanes",
+            "lineality",
+            "rays",
+            "general_position_rays",
+            "cells",
+            "general_position_cells",
+            "faces",
+            "splits",
+            "arrangement_ms",
+            "rays_ms",
+            "search_ms",
+        ]
+    } else if args.dim == 2 {
         vec![
             "parts",
             "vertices",
@@ -176,7 +251,13 @@ pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
             "ms",
         ]
     };
-    s.push_str(&keys.iter().map(|k| format!("{k:>14}")).collect::<String>());
+    let width = |k: &str| (k.len() + 2).max(14);
+    s.push_str(
+        &keys
+            .iter()
+            .map(|k| format!("{k:>w$}", w = width(k)))
+            .collect::<String>(),
+    );
     s.push('\n');
     for r in &rows {
         for k in &keys {
@@ -185,14 +266,18 @@ pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
                 Some(f) if v.is_f64() => format!("{f:.1}"),
                 _ => v.to_string(),
             };
-            s.push_str(&format!("{cell:>14}"));
+            s.push_str(&format!("{cell:>w$}", w = width(k)));
         }
         s.push('\n');
     }
     for (k, v) in &fits {
         s.push_str(&format!(
-            "fitted exponent of {k} against {x_key}: {}\n",
+            "fitted exponent of {k} against {x_key}: {} (between the two largest sizes: {})\n",
             v.as_f64()
+                .map(|f| format!("{f:.2}"))
+                .unwrap_or_else(|| "n/a".into()),
+            locals[k]
+                .as_f64()
                 .map(|f| format!("{f:.2}"))
                 .unwrap_or_else(|| "n/a".into())
         ));

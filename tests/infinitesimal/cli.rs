@@ -201,3 +201,49 @@ fn bad_input_is_one_line_exit_two() {
     assert_eq!(code, 2);
     assert!(err.contains("--motion infinitesimal"), "{err}");
 }
+
+/// `apart scaling --motion infinitesimal`: on rows in general position the enumerated
+/// arrangement equals the closed forms, its f-vector satisfies the Euler relation, and both
+/// planners (rays, search) ran and agreed (the command fails otherwise).
+#[test]
+fn scaling_infinitesimal_measures_the_arrangement() {
+    let (code, v) = json(&[
+        "scaling",
+        "--motion",
+        "infinitesimal",
+        "--family",
+        "points",
+        "--max-rows",
+        "10",
+        "--repeat",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(v["dim"], 6);
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    for r in rows {
+        assert_eq!(r["cells"], r["general_position_cells"], "{r}");
+        assert_eq!(r["rays"], r["general_position_rays"], "{r}");
+        let f: Vec<i64> = r["f_vector"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_i64().unwrap())
+            .collect();
+        let euler: i64 = f
+            .iter()
+            .enumerate()
+            .map(|(k, x)| if k % 2 == 0 { *x } else { -x })
+            .sum();
+        assert_eq!(euler, 1, "Σ(−1)^k f_k = (−1)^6 on {r}");
+        assert!(r["splits"].as_u64().unwrap() >= 1);
+    }
+    assert!(v["fitted_exponents"]["cells"].as_f64().is_some());
+    let (code, _, err) = apart(&["scaling", "--motion", "sideways"]);
+    assert_eq!(code, 2, "{err}");
+    let (code, _, err) = apart(&["scaling", "--motion", "infinitesimal", "--family", "nope"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("unknown family 'nope'"), "{err}");
+}

@@ -1,0 +1,150 @@
+//! The infinitesimal half of `apart scaling` (`--motion infinitesimal`, see `scaling.rs`):
+//! the arrangement of the point-plane constraints on S⁵ and the planners' times against the
+//! number `c` of point-plane constraints.
+//!
+//! Wilson et al. (`000`, Section 6): `c` constraints cut S⁵ into an arrangement of `O(c⁵)`
+//! cells, built in `O(c⁵)` time, and checking the blocking graph of each cell costs `O(m)`
+//! for `m` pairs of parts in contact: `O(m·c⁵)` to find a locally free subassembly. For each
+//! size this measures the arrangement exactly (every face enumerated: f-vector, rays, cells,
+//! beside the general-position closed forms `2·Σ_{i<6} C(h−1, i)` cells and `2·C(h, 5)` rays
+//! for the same number `h` of distinct hyperplanes), the ray
+//! NDBG planner (rays of the arrangement, a blocking graph at each: the paper's method) and
+//! the exact cone search (`plan::infinitesimal_search`: no arrangement).
+
+use super::Error;
+use super::scaling::median;
+use crate::arrangement::hyperplane::counts::{general_position_cells, general_position_rays};
+use crate::arrangement::hyperplane::{Arrangement, ArrangementError, Options};
+use crate::blocking::PartSet;
+use crate::contact::ContactModel;
+use crate::contact::generate::{random_contact_model, random_point_contacts};
+use crate::exact::Exact;
+use crate::plan::{Infinitesimal, InfinitesimalNdbg, SearchOptions, partition_all};
+use serde_json::{Value, json};
+use std::collections::BTreeSet;
+use std::time::Instant;
+
+/// The families `apart scaling --motion infinitesimal --family F` knows.
+pub const FAMILIES: &[&str] = &["points", "faces", "random"];
+
+/// The model of family `name` with about `c` point-plane constraints (seeded).
+pub fn model(name: &str, c: usize, seed: u64) -> Result<ContactModel, Error> {
+    let parts = (c / 3).max(2);
+    Ok(match name {
+        // c point contacts, random points and normals: rows in general position
+        "points" => random_point_contacts(parts, c, false, seed),
+        // face-face contacts, four coplanar points each (rank 3 per contact)
+        "faces" => random_point_contacts(parts, c, true, seed),
+        // the property tests' degenerate models: repeated normals and points, slots,
+        // any_of vertex contacts, cylinders and threads (c counts rows; contacts ≈ c/2)
+        "random" => random_contact_model(3, parts, (c / 2).max(parts - 1), seed),
+        other => {
+            return Err(Error::new(format!(
+                "scaling --motion infinitesimal: unknown family '{other}' ({})",
+                FAMILIES.join(", ")
+            )));
+        }
+    })
+}
+
+/// Distinct unordered pairs of parts in contact (the paper's `m`).
+fn pairs_in_contact(m: &ContactModel) -> usize {
+    m.contacts
+        .iter()
+        .flat_map(|c| c.alternatives())
+        .filter_map(|c| c.parts())
+        .map(|[a, b]| (a.min(b), a.max(b)))
+        .collect::<BTreeSet<_>>()
+        .len()
+}
+
+/// Rows of the infinitesimal scaling experiment: sizes up to `max_rows` constraints.
+/// Beyond `max_faces` faces the f-vector is not enumerated (cells, faces and the
+/// arrangement's time are then `null`); the rays and both planners still run.
+pub fn infinitesimal(
+    name: &str,
+    max_rows: usize,
+    max_faces: usize,
+    repeat: usize,
+) -> Result<Vec<Value>, Error> {
+    let sizes: &[usize] = if name == "faces" {
+        &[8, 12, 16, 20, 24, 28, 32, 36, 40, 48, 56, 64]
+    } else {
+        &[6, 8, 10, 12, 14, 16, 18, 20, 24, 28, 32, 36, 40, 48, 56, 64]
+    };
+    let mut out = Vec::new();
+    for &c in sizes {
+        if c > max_rows {
+            break;
+        }
+        let m = model(name, c, c as u64)?;
+        let rows = m.rows();
+        let mut t_arr = Vec::new();
+        let mut t_rays = Vec::new();
+        let mut t_search = Vec::new();
+        let mut facts = None;
+        for _ in 0..repeat.max(1) {
+            let t = Instant::now();
+            let options = Options {
+                max_faces,
+                ..Options::faces()
+            };
+            let arr = match Arrangement::build::<Exact>(&rows.rows, &options) {
+                Ok(a) => {
+                    t_arr.push(t.elapsed().as_secs_f64() * 1e3);
+                    a
+                }
+                Err(ArrangementError::TooManyFaces { .. }) => {
+                    Arrangement::build::<Exact>(&rows.rows, &Options::rays())
+                        .map_err(|e| Error::new(format!("scaling: {e}")))?
+                }
+                Err(e) => return Err(Error::new(format!("scaling: {e}"))),
+            };
+            let full = PartSet::full(rows.part_count());
+
+            let t = Instant::now();
+            let ndbg = InfinitesimalNdbg::<Exact>::new(rows.clone())
+                .map_err(|e| Error::new(format!("scaling: {e}")))?;
+            let by_rays = partition_all(&ndbg, &full, usize::MAX);
+            t_rays.push(t.elapsed().as_secs_f64() * 1e3);
+
+            let t = Instant::now();
+            let planner = Infinitesimal::<Exact>::new(rows.clone())
+                .map_err(|e| Error::new(format!("scaling: {e}")))?;
+            let found = planner
+                .locally_free(&full, &SearchOptions::default(), &mut |_, _| {})
+                .map_err(|e| Error::new(format!("scaling: {e}")))?;
+            t_search.push(t.elapsed().as_secs_f64() * 1e3);
+            if Some(by_rays.splits.len()) != found.count.as_ref().and_then(|n| n.try_into().ok()) {
+                return Err(Error::new(format!(
+                    "scaling: family {name}, c = {c}: the ray NDBG finds {} locally free splits, the search {:?}",
+                    by_rays.splits.len(),
+                    found.count
+                )));
+            }
+            facts = Some((arr, ndbg.rays, by_rays.splits.len()));
+        }
+        let (arr, rays_visited, splits) = facts.expect("one run");
+        let f = arr.f_vector();
+        out.push(json!({
+            "rows": rows.rows.len(),
+            "contacts": m.contacts.len(),
+            "parts": m.parts.len(),
+            "pairs": pairs_in_contact(&m),
+            "hyperplanes": arr.hyperplanes().len(),
+            "lineality": arr.lineality_dimension(),
+            "f_vector": f,
+            "rays": arr.one_dimensional_faces(),
+            "cells": arr.cells(),
+            "faces": f.as_ref().map(|f| f.iter().sum::<u64>()),
+            "general_position_cells": general_position_cells(arr.hyperplanes().len() as u64, 6).map(|x| x as u64),
+            "general_position_rays": general_position_rays(arr.hyperplanes().len() as u64, 6).map(|x| x as u64),
+            "rays_visited": rays_visited,
+            "splits": splits,
+            "arrangement_ms": (!t_arr.is_empty()).then(|| median(t_arr)),
+            "rays_ms": median(t_rays),
+            "search_ms": median(t_search),
+        }));
+    }
+    Ok(out)
+}
