@@ -46,6 +46,10 @@ pub struct PartitionArgs {
     /// (within --budget).
     #[arg(long)]
     pub count: bool,
+    /// With --method rays: refuse arrangements with more lines than this (each line is two
+    /// rays; about 1–2 kB of memory per ray).
+    #[arg(long, default_value_t = crate::plan::DEFAULT_MAX_LINES)]
+    pub max_rays: usize,
 }
 
 /// The motion flag.

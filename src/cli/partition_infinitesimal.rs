@@ -290,7 +290,8 @@ fn rays<K: RowKernel>(
     loaded: &LoadedContacts,
     args: &PartitionArgs,
 ) -> Result<Answer, Error> {
-    let ndbg = InfinitesimalNdbg::<K>::new(rows.clone()).map_err(|e| Error::file(&args.file, e))?;
+    let ndbg = InfinitesimalNdbg::<K>::with_limit(rows.clone(), args.max_rays)
+        .map_err(|e| Error::file(&args.file, e))?;
     let all = PartSet::full(rows.part_count());
     let found = if args.all {
         partition_all(&ndbg, &all, args.cap)

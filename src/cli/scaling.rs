@@ -169,7 +169,9 @@ pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
     // the slope between the two largest sizes measured: how far from the asymptote the
     // fitted range is (C(c, 5) has slope 5 + 10/c + … at c)
     let local = |key: &str| {
-        let p = points(key);
+        let mut p = points(key);
+        p.sort_by(|a, b| a.0.total_cmp(&b.0));
+        p.dedup_by(|a, b| a.0 == b.0);
         (p.len() >= 2)
             .then(|| fitted_exponent(&p[p.len() - 2..]))
             .flatten()

@@ -36,8 +36,19 @@ pub fn model(name: &str, c: usize, seed: u64) -> Result<ContactModel, Error> {
         // face-face contacts, four coplanar points each (rank 3 per contact)
         "faces" => random_point_contacts(parts, c, true, seed),
         // the property tests' degenerate models: repeated normals and points, slots,
-        // any_of vertex contacts, cylinders and threads (c counts rows; contacts ≈ c/2)
-        "random" => random_contact_model(3, parts, (c / 2).max(parts - 1), seed),
+        // any_of vertex contacts, cylinders and threads
+        // on 8 parts, one seed: the models for growing c are prefixes of one another (the
+        // first of k = 7, 8, … contacts with at least c rows)
+        "random" => {
+            let (parts, mut k) = (8, 7);
+            loop {
+                let m = random_contact_model(3, parts, k, 1 + seed / 1_000_000);
+                if m.row_count() >= c || k > 4 * c {
+                    break m;
+                }
+                k += 1;
+            }
+        }
         other => {
             return Err(Error::new(format!(
                 "scaling --motion infinitesimal: unknown family '{other}' ({})",
@@ -79,6 +90,9 @@ pub fn infinitesimal(
         }
         let m = model(name, c, c as u64)?;
         let rows = m.rows();
+        if out.last().and_then(|r: &Value| r["rows"].as_u64()) == Some(rows.rows.len() as u64) {
+            continue;
+        }
         let mut t_arr = Vec::new();
         let mut t_rays = Vec::new();
         let mut t_search = Vec::new();

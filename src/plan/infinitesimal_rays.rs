@@ -40,6 +40,9 @@ use num_bigint::BigInt;
 use std::collections::{HashMap, HashSet};
 use std::ops::ControlFlow;
 
+/// Default bound on the lines (pairs of opposite rays) of [`InfinitesimalNdbg::new`].
+pub const DEFAULT_MAX_LINES: usize = 1_000_000;
+
 /// A cell of the ray NDBG: a distinct blocking graph (index), or the lineality space.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum RayCell {
@@ -93,7 +96,22 @@ impl<K: RowKernel> InfinitesimalNdbg<K> {
     /// assert_eq!(all.splits.len(), 1);
     /// ```
     pub fn new(rows: ContactRows) -> Result<InfinitesimalNdbg<K>, RaysError> {
-        let arr = Arrangement::build::<K>(&rows.rows, &Options::rays()).map_err(|e| match e {
+        Self::with_limit(rows, DEFAULT_MAX_LINES)
+    }
+
+    /// [`InfinitesimalNdbg::new`], refusing ([`RaysError::TooManyRays`]) arrangements with
+    /// more than `max_lines` lines (each gives two rays; memory is about 1–2 kB per ray on
+    /// 300-row models), so that an arrangement too large for this method fails early
+    /// instead of exhausting memory: use the search method for those.
+    pub fn with_limit(
+        rows: ContactRows,
+        max_lines: usize,
+    ) -> Result<InfinitesimalNdbg<K>, RaysError> {
+        let options = Options {
+            max_faces: max_lines,
+            ..Options::rays()
+        };
+        let arr = Arrangement::build::<K>(&rows.rows, &options).map_err(|e| match e {
             ArrangementError::Kernel(k) => RaysError::Planner(InfinitesimalError::Kernel(k)),
             ArrangementError::TooManyFaces { limit } => RaysError::TooManyRays { limit },
         })?;
@@ -145,7 +163,7 @@ impl<K: RowKernel> InfinitesimalNdbg<K> {
 pub enum RaysError {
     /// The planner could not be built (kernel).
     Planner(InfinitesimalError),
-    /// The arrangement refused to enumerate (a face limit).
+    /// The arrangement has more lines than the limit (its rays were not enumerated).
     TooManyRays {
         /// The limit.
         limit: usize,
@@ -158,7 +176,7 @@ impl std::fmt::Display for RaysError {
             RaysError::Planner(e) => write!(f, "{e}"),
             RaysError::TooManyRays { limit } => write!(
                 f,
-                "the arrangement has more than {limit} faces (use the search method)"
+                "the arrangement on the sphere of twists has more than {limit} lines (raise --max-rays, or use the search method)"
             ),
         }
     }

@@ -35,7 +35,7 @@ pub use infinitesimal::{
     TwistCell,
 };
 pub use infinitesimal_cone::EngineStats;
-pub use infinitesimal_rays::{InfinitesimalNdbg, RayCell, RaysError};
+pub use infinitesimal_rays::{DEFAULT_MAX_LINES, InfinitesimalNdbg, RayCell, RaysError};
 pub use motion2::{
     CObstacle2, FreeCell, FreeSpace2, FreeSpaceError, FreeSpaceStats, NotFree, RatPoint2,
     c_obstacles, is_convex_ccw_polygon, translation_obstacles,

@@ -83,6 +83,9 @@ pub(crate) struct Lattice {
     pub flat_counts: Vec<u64>,
     /// All flats with their upper covers (only when requested), the bottom one last.
     pub flats: Vec<Flat>,
+    /// False when the search stopped at its bound on the number of rays (the other fields
+    /// then describe a part of the lattice only).
+    pub complete: bool,
 }
 
 /// The search as a [`RowTask`].
@@ -91,6 +94,8 @@ pub(crate) struct LatticeTask {
     pub dimension: usize,
     /// Whether to keep all flats and their covers (for the faces).
     pub want_flats: bool,
+    /// Stop after this many ray flats (at least one is always found).
+    pub max_rays: usize,
 }
 
 impl RowTask for LatticeTask {
@@ -102,13 +107,15 @@ impl RowTask for LatticeTask {
         2 * minor_bits(&norms_sq(rows), self.dimension - 1) + 1
     }
     fn run<N: RowNum>(self, rows: Vec<Vec<N>>, _scales: &[BigRational]) -> Lattice {
-        lattice(rows, self.dimension, self.want_flats)
+        lattice(rows, self.dimension, self.want_flats, self.max_rays)
     }
 }
 
 struct Search {
     m: usize,
     want_flats: bool,
+    max_rays: usize,
+    aborted: bool,
     rays: Vec<RayFlat>,
     chains: Vec<usize>,
     counts: Vec<u64>,
@@ -131,8 +138,14 @@ impl<N> Node<N> {
     }
 }
 
-/// Runs the search on rows of type `N` (any scaling; zero rows allowed).
-pub(crate) fn lattice<N: RowNum>(mut rows: Vec<Vec<N>>, d: usize, want_flats: bool) -> Lattice {
+/// Runs the search on rows of type `N` (any scaling; zero rows allowed), stopping after
+/// `max_rays` ray flats ([`Lattice::complete`] is then false).
+pub(crate) fn lattice<N: RowNum>(
+    mut rows: Vec<Vec<N>>,
+    d: usize,
+    want_flats: bool,
+    max_rays: usize,
+) -> Lattice {
     let mut nonzero = Vec::new();
     for (i, r) in rows.iter_mut().enumerate() {
         if N::normalize(r) {
@@ -150,6 +163,8 @@ pub(crate) fn lattice<N: RowNum>(mut rows: Vec<Vec<N>>, d: usize, want_flats: bo
     let mut search = Search {
         m,
         want_flats,
+        max_rays: max_rays.max(1),
+        aborted: false,
         rays: Vec::new(),
         chains: Vec::new(),
         counts: vec![0; d + 1],
@@ -202,6 +217,7 @@ pub(crate) fn lattice<N: RowNum>(mut rows: Vec<Vec<N>>, d: usize, want_flats: bo
         chains: search.chains,
         flat_counts: search.counts,
         flats,
+        complete: !search.aborted,
     }
 }
 
@@ -221,6 +237,10 @@ impl Search {
     /// A flat all of whose restricted forms are parallel: it covers the bottom flat.
     /// `zero` is its zero set when flats are kept (otherwise unused).
     fn ray_flat(&mut self, zero: &BitSet, chain: &[usize], signs: SignVector, dim: usize) {
+        if self.rays.len() >= self.max_rays {
+            self.aborted = true;
+            return;
+        }
         self.counts[dim] += 1;
         if self.bottom.is_none() {
             self.counts[dim - 1] += 1;
@@ -257,6 +277,9 @@ impl Search {
         chain: &mut Vec<usize>,
         node: Node<N>,
     ) {
+        if self.aborted {
+            return;
+        }
         let dim = node.dim;
         let n = node.ids.len();
         if n == 0 {
@@ -405,7 +428,7 @@ mod tests {
             vec![0, 0, 2],
             vec![0, 0, -1],
         ];
-        let l = lattice(rows, 3, true);
+        let l = lattice(rows, 3, true, usize::MAX);
         assert_eq!(l.hyperplane_rep, vec![0, 1, 2]);
         assert_eq!(l.row_map[3], Some((2, Sign::Negative)));
         assert_eq!(l.lineality, 0);
@@ -420,12 +443,12 @@ mod tests {
     fn lineality_of_a_rank_deficient_set() {
         // three planes through the z-axis in R^3
         let rows = vec![vec![1i128, 0, 0], vec![0, 1, 0], vec![1, 1, 0]];
-        let l = lattice(rows, 3, false);
+        let l = lattice(rows, 3, false, usize::MAX);
         assert_eq!(l.lineality, 1);
         assert_eq!(l.rays.len(), 3);
         assert_eq!(l.flat_counts, vec![0, 1, 3, 1]);
         let empty: Vec<Vec<i64>> = vec![vec![0, 0]];
-        let l = lattice(empty, 2, true);
+        let l = lattice(empty, 2, true, usize::MAX);
         assert_eq!((l.lineality, l.rays.len(), l.flats.len()), (2, 0, 1));
     }
 }

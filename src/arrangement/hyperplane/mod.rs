@@ -38,7 +38,8 @@ pub struct Options {
     pub faces: bool,
     /// Compute a direction vector for every ray (one null space per ray).
     pub directions: bool,
-    /// Refuse to enumerate more faces than this ([`ArrangementError::TooManyFaces`]).
+    /// Refuse to enumerate more faces than this ([`ArrangementError::TooManyFaces`]); also
+    /// bounds the number of rays, so the search stops early and memory stays bounded.
     pub max_faces: usize,
 }
 
@@ -164,8 +165,14 @@ impl Arrangement {
             flats::LatticeTask {
                 dimension: d,
                 want_flats: options.faces,
+                max_rays: options.max_faces,
             },
         )?;
+        if !lattice.complete {
+            return Err(ArrangementError::TooManyFaces {
+                limit: options.max_faces,
+            });
+        }
         let m = lattice.hyperplane_rep.len();
         let mut hyperplanes = vec![Vec::new(); m];
         for (i, e) in lattice.row_map.iter().enumerate() {
