@@ -247,3 +247,25 @@ fn scaling_infinitesimal_measures_the_arrangement() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("unknown family 'nope'"), "{err}");
 }
+
+/// The ray method is bounded: beyond `--max-rays` lines it stops early with a one-line error
+/// (exit 2) instead of exhausting memory; at 20 lines (40 rays) it answers.
+#[test]
+fn ray_enumeration_is_bounded() {
+    let f = "fixtures/contact/peg_in_hole.json";
+    let args = [
+        "partition",
+        f,
+        "--motion",
+        "infinitesimal",
+        "--method",
+        "rays",
+    ];
+    let (code, out, err) = apart(&[&args[..], &["--max-rays", "19"]].concat());
+    assert_eq!(code, 2, "{out}");
+    assert!(err.contains("more than 19 lines"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    let (code, v) = json(&[&args[..], &["--max-rays", "20", "--json"]].concat());
+    assert_eq!(code, 0);
+    assert_eq!(v["rays"], 40);
+}
