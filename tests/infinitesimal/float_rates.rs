@@ -74,6 +74,19 @@ fn float_kernels_on_moved_contact_models() {
     let mut rows = Vec::new();
     let families: Vec<(&str, Vec<ContactModel>)> = vec![
         (
+            "random, space, 3-5 parts, integer (not moved)",
+            (0..60u64)
+                .map(|s| random_contact_model(3, 3 + (s % 3) as usize, 4 + (s % 9) as usize, s))
+                .filter(has_face_contact)
+                .collect(),
+        ),
+        (
+            "random, plane, 3-6 parts, integer (not moved)",
+            (0..60u64)
+                .map(|s| random_contact_model(2, 3 + (s % 4) as usize, 4 + (s % 9) as usize, s))
+                .collect(),
+        ),
+        (
             "random, space, 3-5 parts",
             (0..60u64)
                 .map(|s| random_contact_model(3, 3 + (s % 3) as usize, 4 + (s % 9) as usize, s))
