@@ -3,7 +3,8 @@
 //! threads): the locally free splits of the search equal those of a brute force over all
 //! subsets with the LP (an independent code path, every certificate verified), and those of
 //! both NDBGs (rays of the arrangement, witness twists); every kernel runs, exact is the
-//! oracle; witnesses re-check exactly; simplification and the JSON round trip keep answers.
+//! oracle; witnesses re-check exactly; simplification and the JSON round trip keep answers;
+//! the blocking graphs of every face of the full arrangement give the same splits as its rays.
 
 use super::common::{brute, search, splits_of};
 use apart::blocking::{Ndbg, PartSet};
@@ -108,5 +109,58 @@ proptest! {
         let a = splits_of(&search::<Exact>(&m.rows()).map_err(TestCaseError::fail)?);
         let b = splits_of(&search::<Exact>(&mm.rows()).map_err(TestCaseError::fail)?);
         prop_assert_eq!(a, b);
+    }
+}
+
+/// The moving sets (first part fixed) free at some nonzero face of the *full* arrangement of
+/// the rows: every face of every dimension carries one blocking graph (Wilson et al. 1995,
+/// Section 6); `S` is free at a face when every constraint across the split has an
+/// alternative whose rows keep their sign (oriented by the side that moves) on that face.
+fn free_at_some_face(rows: &ContactRows) -> BTreeSet<Vec<usize>> {
+    use apart::arrangement::hyperplane::{Arrangement, Options};
+    use apart::exact::Sign;
+    let n = rows.part_count();
+    let arr = Arrangement::build::<Exact>(&rows.rows, &Options::faces()).expect("small model");
+    let faces = arr.faces().expect("faces were enumerated");
+    let mut out = BTreeSet::new();
+    for mask in 0u32..(1 << (n - 1)) {
+        let moving: Vec<bool> = (0..n).map(|i| i > 0 && mask >> (i - 1) & 1 == 1).collect();
+        if !moving.iter().any(|&m| m) {
+            continue;
+        }
+        let free = faces.iter().filter(|f| f.dimension >= 1).any(|f| {
+            rows.constraints.iter().all(|c| {
+                let [a, b] = c.parts;
+                let s = match (moving[a], moving[b]) {
+                    (true, false) => Sign::Positive,
+                    (false, true) => Sign::Negative,
+                    _ => return true,
+                };
+                c.alternatives
+                    .iter()
+                    .any(|alt| alt.iter().all(|&r| !(f.signs.get(r) * s).is_negative()))
+            })
+        });
+        if free {
+            out.insert((0..n).filter(|&i| moving[i]).collect());
+        }
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(crate::prop_config(16))]
+
+    /// "Rays suffice": the splits free at some face of the full arrangement (all dimensions)
+    /// are exactly those the brute force finds, and those of the ray NDBG.
+    #[test]
+    fn full_arrangement_cross_check(dim in 2usize..=3, parts in 2usize..=4, extra in 0usize..=5, seed in any::<u64>()) {
+        let m = random_contact_model(dim, parts, parts - 1 + extra, seed);
+        let rows = m.rows();
+        let keys: BTreeSet<Vec<usize>> = brute::<Exact>(&rows).keys().cloned().collect();
+        prop_assert_eq!(&free_at_some_face(&rows), &keys);
+        let ndbg = InfinitesimalNdbg::<Exact>::new(rows.clone())
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(&moving_sets(&ndbg, rows.part_count()), &keys);
     }
 }
