@@ -26,16 +26,7 @@ use num_rational::BigRational;
 use num_traits::{One, ToPrimitive};
 use serde_json::{Map, Value, json};
 
-fn kind(v: &Value) -> &'static str {
-    match v {
-        Value::Null => "null",
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "an array",
-        Value::Object(_) => "an object",
-    }
-}
+use crate::io::json::json_kind as kind;
 
 fn number(v: &Value) -> Result<BigRational, String> {
     let r = match v {
