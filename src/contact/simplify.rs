@@ -15,6 +15,12 @@
 //! 3. **Duplicates** (equal contacts after orienting them from the lower part index to the
 //!    higher) are kept once.
 //!
+//! The locally free splits are therefore the same; a split's kind can change from
+//! `separating` to `sliding` (never back) under rule 2: a corner contact inside a face
+//! contact may break while the face slides, and the simplified model, in which the parts
+//! still touch along the face, calls that sliding. Assemblies' contacts are always read
+//! simplified by the command line.
+//!
 //! Cylinders and threads are kept as they are. Complexity: `O(k log k)` rational operations
 //! for `k` contact points, plus one planar hull per merged polygon.
 

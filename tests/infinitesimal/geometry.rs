@@ -23,7 +23,7 @@ use apart::exact::{Exact, Sign};
 use apart::exact::{RowSet, linalg};
 use apart::geom2::{Assembly2, Family, SplitMix64, interior_witness, random_assembly, wall};
 use apart::geom3::Assembly3;
-use apart::plan::{TranslationNdbg2, TranslationNdbg3, partition_all};
+use apart::plan::{MotionKind, TranslationNdbg2, TranslationNdbg3, partition_all};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use proptest::prelude::*;
@@ -232,10 +232,24 @@ fn planar_case(asm: &Assembly2, seed: u64) {
     let raw = planar_contacts(asm);
     let simple = simplify(&raw);
     let rows = simple.rows();
+    // simplification keeps the allowed twists of every pair, hence the locally free splits;
+    // a kind may change only from separating to sliding: a corner contact inside a face
+    // contact (an implied `any_of`, dropped) may break while the face slides, which the
+    // simplified model rightly calls sliding (the parts still touch along the face)
+    let before = splits_of(&search::<Exact>(&raw.rows()).unwrap());
+    let after = splits_of(&search::<Exact>(&rows).unwrap());
     assert_eq!(
-        splits_of(&search::<Exact>(&raw.rows()).unwrap()),
-        splits_of(&search::<Exact>(&rows).unwrap())
+        before.keys().collect::<Vec<_>>(),
+        after.keys().collect::<Vec<_>>()
     );
+    for (k, kind) in &after {
+        assert!(
+            before[k] == *kind
+                || (before[k] == MotionKind::Separating && *kind == MotionKind::Sliding),
+            "{k:?}: {:?} before simplification, {kind:?} after",
+            before[k]
+        );
+    }
     translations_are_local_motions2(asm, &rows);
     let mut rng = SplitMix64::new(seed);
     let n = asm.parts.len();
