@@ -143,15 +143,35 @@ fn polyhedral_files_and_obj() {
     assert_eq!(code, 0);
     assert_eq!(v["source"], "polyhedral assembly");
     assert_eq!(v["splits"][0]["kind"], "sliding");
+    // the stick maze's contacts from its OBJ geometry: locally, too, only PART_15 is free
+    // (along +y, as by single translation); the interlocked maze has no locally free split
     let (code, v) = json(&[
         "partition",
         "fixtures/3d/sgal/stick_maze_4_separable.obj",
         "--motion",
         "infinitesimal",
+        "--all",
         "--json",
     ]);
-    assert!(code == 0 || code == 1, "{v}");
-    assert!(v["rows"].as_u64().unwrap() > 0);
+    assert_eq!(code, 0, "{v}");
+    assert_eq!(v["count"], "1");
+    assert_eq!(v["splits"][0]["moving"], serde_json::json!(["PART_15"]));
+    assert_eq!(v["splits"][0]["kind"], "separating");
+    assert_eq!(
+        v["splits"][0]["twist"],
+        serde_json::json!([0, 1, 0, 0, 0, 0])
+    );
+    let (code, v) = json(&[
+        "partition",
+        "fixtures/3d/sgal/stick_maze_4_interlocked.obj",
+        "--motion",
+        "infinitesimal",
+        "--all",
+        "--json",
+    ]);
+    assert_eq!(code, 1, "{v}");
+    assert_eq!(v["partitionable"], false);
+    assert_eq!(v["count"], "0");
 }
 
 #[test]
