@@ -71,6 +71,44 @@ fn det_big(a: &[BigInt; 3], b: &[BigInt; 3], c: &[BigInt; 3]) -> Sign {
     Sign::of(&d)
 }
 
+/// The direction operations of the exact kernels: primitive integer vectors
+/// ([`IntVec3`], with its own `i64`/`i128` fast paths and big-integer fallback), the same
+/// for [`Exact`] and [`ExactBig`] (they differ in their coordinates only).
+macro_rules! intvec3_directions {
+    () => {
+        fn cross3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
+            a.cross(b)
+        }
+        fn add3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
+            a.add(b)
+        }
+        fn neg3(a: &IntVec3) -> IntVec3 {
+            a.neg()
+        }
+        fn dot3(a: &IntVec3, b: &IntVec3) -> Sign {
+            a.dot_sign(b)
+        }
+        fn det3(a: &IntVec3, b: &IntVec3, c: &IntVec3) -> Sign {
+            IntVec3::det_sign(a, b, c)
+        }
+        fn is_zero3(a: &IntVec3) -> bool {
+            a.is_zero()
+        }
+        fn key3(a: &IntVec3) -> IntVec3 {
+            a.clone()
+        }
+        fn ints3(a: &IntVec3) -> [BigInt; 3] {
+            a.to_big()
+        }
+        fn from_ints3(v: [i64; 3]) -> IntVec3 {
+            IntVec3::from_i128([v[0] as i128, v[1] as i128, v[2] as i128])
+        }
+        fn same3(a: &IntVec3, b: &IntVec3) -> bool {
+            a == b
+        }
+    };
+}
+
 impl Kernel3 for Exact {
     type Dir = IntVec3;
     type DirKey = IntVec3;
@@ -101,36 +139,7 @@ impl Kernel3 for Exact {
             (b[2] - a[2]) as i128,
         ])
     }
-    fn cross3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
-        a.cross(b)
-    }
-    fn add3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
-        a.add(b)
-    }
-    fn neg3(a: &IntVec3) -> IntVec3 {
-        a.neg()
-    }
-    fn dot3(a: &IntVec3, b: &IntVec3) -> Sign {
-        a.dot_sign(b)
-    }
-    fn det3(a: &IntVec3, b: &IntVec3, c: &IntVec3) -> Sign {
-        IntVec3::det_sign(a, b, c)
-    }
-    fn is_zero3(a: &IntVec3) -> bool {
-        a.is_zero()
-    }
-    fn key3(a: &IntVec3) -> IntVec3 {
-        a.clone()
-    }
-    fn ints3(a: &IntVec3) -> [BigInt; 3] {
-        a.to_big()
-    }
-    fn from_ints3(v: [i64; 3]) -> IntVec3 {
-        IntVec3::from_i128([v[0] as i128, v[1] as i128, v[2] as i128])
-    }
-    fn same3(a: &IntVec3, b: &IntVec3) -> bool {
-        a == b
-    }
+    intvec3_directions!();
 }
 
 impl Kernel3 for ExactBig {
@@ -144,36 +153,7 @@ impl Kernel3 for ExactBig {
     fn dir_between(a: &[BigInt; 3], b: &[BigInt; 3]) -> IntVec3 {
         IntVec3::from_big([&b[0] - &a[0], &b[1] - &a[1], &b[2] - &a[2]])
     }
-    fn cross3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
-        a.cross(b)
-    }
-    fn add3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
-        a.add(b)
-    }
-    fn neg3(a: &IntVec3) -> IntVec3 {
-        a.neg()
-    }
-    fn dot3(a: &IntVec3, b: &IntVec3) -> Sign {
-        a.dot_sign(b)
-    }
-    fn det3(a: &IntVec3, b: &IntVec3, c: &IntVec3) -> Sign {
-        IntVec3::det_sign(a, b, c)
-    }
-    fn is_zero3(a: &IntVec3) -> bool {
-        a.is_zero()
-    }
-    fn key3(a: &IntVec3) -> IntVec3 {
-        a.clone()
-    }
-    fn ints3(a: &IntVec3) -> [BigInt; 3] {
-        a.to_big()
-    }
-    fn from_ints3(v: [i64; 3]) -> IntVec3 {
-        IntVec3::from_i128([v[0] as i128, v[1] as i128, v[2] as i128])
-    }
-    fn same3(a: &IntVec3, b: &IntVec3) -> bool {
-        a == b
-    }
+    intvec3_directions!();
 }
 
 /// Exact sign of a sum of `f64` products `Σ aᵢ·bᵢ` (error-free transformations: each
