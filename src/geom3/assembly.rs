@@ -14,7 +14,7 @@ use crate::exact::{
 };
 use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
-use num_traits::{Signed, Zero};
+use num_traits::Zero;
 use std::collections::HashSet;
 use std::fmt;
 
@@ -265,83 +265,74 @@ fn boxes_overlap<K: Kernel>(a: &[K::Coord; 6], b: &[K::Coord; 6]) -> bool {
     (0..3).all(|k| K::cmp_coord(&a[k], &b[k + 3]).is_lt() && K::cmp_coord(&b[k], &a[k + 3]).is_lt())
 }
 
-/// Facet planes `n · x ≤ c` (outward normals, exact rationals) of a convex point set.
-fn planes(pts: &[RatPoint3]) -> Vec<([BigRational; 3], BigRational)> {
-    let n = pts.len();
-    let mut out: Vec<([BigRational; 3], BigRational)> = Vec::new();
-    let sub = |a: &RatPoint3, b: &RatPoint3| [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]];
-    let dot =
-        |a: &[BigRational; 3], b: &[BigRational; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
-    for i in 0..n {
-        for j in i + 1..n {
-            for k in j + 1..n {
-                let (u, v) = (sub(&pts[j], &pts[i]), sub(&pts[k], &pts[i]));
-                let nrm = [
-                    &u[1] * &v[2] - &u[2] * &v[1],
-                    &u[2] * &v[0] - &u[0] * &v[2],
-                    &u[0] * &v[1] - &u[1] * &v[0],
-                ];
-                if nrm.iter().all(|x| x.is_zero()) {
-                    continue;
-                }
-                let c = dot(&nrm, &pts[i]);
-                let s: Vec<BigRational> = pts.iter().map(|p| dot(&nrm, p) - &c).collect();
-                if s.iter().all(|x| !x.is_positive()) {
-                    out.push((nrm, c));
-                } else if s.iter().all(|x| !x.is_negative()) {
-                    out.push(([-&nrm[0], -&nrm[1], -&nrm[2]], -c));
-                }
-            }
-        }
-    }
-    out
+/// Facet planes `n · X ≤ c` (outward integer normals) of the hull of integer points `X`
+/// (`None` if the points are flat).
+fn facet_planes(pts: &[[BigInt; 3]]) -> Option<Vec<([BigInt; 3], BigInt)>> {
+    let hull = Hull::<ExactBig>::new(pts.to_vec()).ok()?;
+    Some(
+        hull.facets
+            .iter()
+            .map(|f| {
+                let n = hull.normal(f).to_big();
+                let p = &hull.points[f.vertices[0]];
+                let c = &n[0] * &p[0] + &n[1] * &p[1] + &n[2] * &p[2];
+                (n, c)
+            })
+            .collect(),
+    )
 }
 
-/// A point in the interior of two convex point sets' hulls, if their interiors meet:
-/// the average of the vertices of the intersection (each the solution of three facet planes).
+/// A point in the interior of two convex point sets' hulls, if their interiors meet.
+///
+/// Method: both point sets on one integer scale `L`, the facet planes `n·X ≤ c` of both
+/// hulls (exact incremental hull), then one exact LP ([`crate::exact::lp`]) for
+/// `(X, w)` with `n·X − c·w < 0` on every facet and `w > 0`; the witness is `X/(w·L)`.
+/// `O(h)` hull work and one LP with `f_a + f_b + 1` rows in R⁴.
+///
+/// ```
+/// use apart::geom3::interior_witness3;
+/// use num_rational::BigRational;
+/// let q = |x: i64| BigRational::from_integer(x.into());
+/// let cube = |o: i64| -> Vec<[BigRational; 3]> {
+///     (0..8).map(|i| [q(o + 2 * (i & 1)), q(o + (i & 2)), q(o + (i >> 1 & 2))]).collect()
+/// };
+/// let w = interior_witness3(&cube(0), &cube(1)).unwrap();
+/// assert!(w.iter().all(|x| *x > q(1) && *x < q(2)));
+/// assert!(interior_witness3(&cube(0), &cube(2)).is_none()); // they touch at a corner only
+/// ```
 pub fn interior_witness3(a: &[RatPoint3], b: &[RatPoint3]) -> Option<RatPoint3> {
-    let mut pl = planes(a);
-    pl.extend(planes(b));
-    let dot =
-        |a: &[BigRational; 3], b: &[BigRational; 3]| &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
-    let mut verts: Vec<RatPoint3> = Vec::new();
-    let m = pl.len();
-    for i in 0..m {
-        for j in i + 1..m {
-            for k in j + 1..m {
-                let (a, b, c) = (&pl[i].0, &pl[j].0, &pl[k].0);
-                let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
-                    - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-                    + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
-                if det.is_zero() {
-                    continue;
-                }
-                // Cramer's rule
-                let (p, q, r) = (&pl[i].1, &pl[j].1, &pl[k].1);
-                let dx = p * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (q * &c[2] - &b[2] * r)
-                    + &a[2] * (q * &c[1] - &b[1] * r);
-                let dy = &a[0] * (q * &c[2] - &b[2] * r) - p * (&b[0] * &c[2] - &b[2] * &c[0])
-                    + &a[2] * (&b[0] * r - q * &c[0]);
-                let dz = &a[0] * (&b[1] * r - q * &c[1]) - &a[1] * (&b[0] * r - q * &c[0])
-                    + p * (&b[0] * &c[1] - &b[1] * &c[0]);
-                let x = [&dx / &det, &dy / &det, &dz / &det];
-                if pl.iter().all(|(n, c)| dot(n, &x) <= *c) && !verts.contains(&x) {
-                    verts.push(x);
-                }
-            }
+    use crate::exact::RowSet;
+    use crate::exact::lp::{Constraint, LpAnswer, feasible};
+    use num_integer::Integer;
+    let scale = a
+        .iter()
+        .chain(b)
+        .flatten()
+        .fold(BigInt::from(1), |l, x| l.lcm(x.denom()));
+    let ints = |pts: &[RatPoint3]| -> Vec<[BigInt; 3]> {
+        pts.iter()
+            .map(|p| {
+                let s = |x: &BigRational| (x * &scale).to_integer();
+                [s(&p[0]), s(&p[1]), s(&p[2])]
+            })
+            .collect()
+    };
+    let mut planes = facet_planes(&ints(a))?;
+    planes.extend(facet_planes(&ints(b))?);
+    let mut rows: Vec<Vec<BigInt>> = planes
+        .iter()
+        .map(|(n, c)| vec![n[0].clone(), n[1].clone(), n[2].clone(), -c])
+        .collect();
+    let mut pattern = vec![Constraint::Negative; rows.len()];
+    rows.push(vec![0.into(), 0.into(), 0.into(), 1.into()]);
+    pattern.push(Constraint::Positive);
+    let rows = RowSet::from_bigints(4, &rows).ok()?;
+    match feasible::<ExactBig>(&rows, &pattern).ok()? {
+        LpAnswer::Feasible { point } => {
+            let w = &point[3] * BigRational::from_integer(scale);
+            Some([&point[0] / &w, &point[1] / &w, &point[2] / &w])
         }
-    }
-    if verts.len() < 4 {
-        return None;
-    }
-    let k = BigRational::from_integer(verts.len().into());
-    let avg = |c: usize| verts.iter().map(|v| v[c].clone()).sum::<BigRational>() / &k;
-    let w = [avg(0), avg(1), avg(2)];
-    // strictly inside both
-    if pl.iter().all(|(n, c)| dot(n, &w) < *c) {
-        Some(w)
-    } else {
-        None
+        LpAnswer::Infeasible { .. } => None,
     }
 }
 
