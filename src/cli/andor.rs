@@ -181,7 +181,7 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
             Origin::Inferred => "inferred".to_string(),
         };
         let name = |i: usize| model.parts[i].name.clone();
-        print!("{}", g.to_dot(&name, &label));
+        out!("{}", g.to_dot(&name, &label));
         return Ok(outcome);
     }
     let listed = g.trees(args.trees.max(if args.sequences > 0 { 1 } else { 0 }));
@@ -257,24 +257,25 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
                 "sequence": t.linear_orders(1).swap_remove(0),
             });
         }
-        println!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
+        outln!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
         return Ok(outcome);
     }
-    println!("model: {}", model.name.as_deref().unwrap_or("(unnamed)"));
-    println!("nodes: {}", g.nodes.len());
-    println!("hyperarcs: {}", g.hyperarcs.len());
-    println!("decompositions analysed: {}", r.analysed);
+    outln!("model: {}", model.name.as_deref().unwrap_or("(unnamed)"));
+    outln!("nodes: {}", g.nodes.len());
+    outln!("hyperarcs: {}", g.hyperarcs.len());
+    outln!("decompositions analysed: {}", r.analysed);
     if args.prune {
-        println!(
+        outln!(
             "decompositions inferred: {} feasible, {} infeasible",
-            r.inferred_feasible, r.inferred_infeasible
+            r.inferred_feasible,
+            r.inferred_infeasible
         );
     }
-    println!("assembly trees: {trees}");
-    println!("assembly sequences: {}", g.count_sequences());
+    outln!("assembly trees: {trees}");
+    outln!("assembly sequences: {}", g.count_sequences());
     if !args.count {
         for (k, h) in g.hyperarcs.iter().enumerate() {
-            println!(
+            outln!(
                 "  h{k}: {{{}}} -> {{{}}} + {{{}}}{}",
                 names(&model, g, h.parent).join(" "),
                 names(&model, g, h.children[0]).join(" "),
@@ -288,14 +289,14 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
         }
     }
     for (i, t) in listed.iter().take(args.trees).enumerate() {
-        println!("tree {}: {}", i + 1, tree_text(&model, g, t));
+        outln!("tree {}: {}", i + 1, tree_text(&model, g, t));
     }
     for (i, s) in seqs.iter().enumerate() {
         let ops: Vec<String> = s.iter().map(|&h| op_text(&model, g, h)).collect();
-        println!("sequence {}: {}", i + 1, ops.join("; "));
+        outln!("sequence {}: {}", i + 1, ops.join("; "));
     }
     if let Some((t, d, re)) = &chosen {
-        println!(
+        outln!(
             "chosen ({}): {}  depth {d}, reorientations {re}",
             format!("{:?}", args.choose.expect("set")).to_lowercase(),
             tree_text(&model, g, t)

@@ -101,11 +101,11 @@ pub fn run(mut args: ConeArgs) -> Result<Outcome, Error> {
         if args.steps {
             v["steps"] = Value::Array(sol.steps.iter().map(|c| json!(c.paper_form())).collect());
         }
-        println!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
+        outln!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
     } else {
         if args.steps {
             for (i, c) in sol.steps.iter().enumerate() {
-                println!(
+                outln!(
                     "iteration {}: n = {} -> {}",
                     i + 1,
                     vecs(&sol.normals[i..=i]),
@@ -114,10 +114,10 @@ pub fn run(mut args: ConeArgs) -> Result<Outcome, Error> {
             }
         }
         let r = sol.cone.representations();
-        println!("shape: {}", r.shape);
-        println!("tangent (minimal): {}", vecs(&r.tangent));
-        println!("point (minimal): {}", vecs(&r.point));
-        println!("paper form: {}", sol.cone.paper_form());
+        outln!("shape: {}", r.shape);
+        outln!("tangent (minimal): {}", vecs(&r.tangent));
+        outln!("point (minimal): {}", vecs(&r.point));
+        outln!("paper form: {}", sol.cone.paper_form());
     }
     Ok(Outcome::from_bool(sol.cone.is_nonzero()))
 }

@@ -97,16 +97,16 @@ fn fig22(args: &ReproduceArgs) -> Result<Outcome, Error> {
             "final": cone_json(&sol.cone),
             "match": all,
         });
-        println!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
+        outln!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
     } else {
         for (i, n, o, p, ok) in &steps {
-            println!("iteration {i}: n{i} = ({} {} {})", n[0], n[1], n[2]);
-            println!("  ours:  {o}");
-            println!("  paper: {p}  [{}]", if *ok { "same" } else { "DIFFERENT" });
+            outln!("iteration {i}: n{i} = ({} {} {})", n[0], n[1], n[2]);
+            outln!("  ours:  {o}");
+            outln!("  paper: {p}  [{}]", if *ok { "same" } else { "DIFFERENT" });
         }
         let r = sol.cone.representations();
-        println!("final: {}", r.shape);
-        println!(
+        outln!("final: {}", r.shape);
+        outln!(
             "{}",
             if all {
                 "all seven iterations as in the paper"
@@ -182,15 +182,18 @@ fn table(args: &ReproduceArgs, c: Connectivity) -> Result<Outcome, Error> {
     };
     if args.json {
         let v = json!({"claim": name, "prune": args.prune, "budget": args.budget, "rows": rows, "match": all});
-        println!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
+        outln!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
     } else {
-        println!(
+        outln!(
             "{name}{}: decompositions analysed, ours / paper (closed form where not run)",
             if args.prune { ", with pruning" } else { "" }
         );
-        println!(
+        outln!(
             "{:>3}  {:>28}  {:>28}  {:>36}",
-            "N", "balanced", "one-part-at-a-time", "network"
+            "N",
+            "balanced",
+            "one-part-at-a-time",
+            "network"
         );
         for r in &rows {
             let cell = |k: &str| {
@@ -200,7 +203,7 @@ fn table(args: &ReproduceArgs, c: Connectivity) -> Result<Outcome, Error> {
                     None => format!("({}) / {p}", r["closed_form"][k].as_str().unwrap_or("-")),
                 }
             };
-            println!(
+            outln!(
                 "{:>3}  {:>28}  {:>28}  {:>36}",
                 r["N"],
                 cell("balanced"),
@@ -208,7 +211,7 @@ fn table(args: &ReproduceArgs, c: Connectivity) -> Result<Outcome, Error> {
                 cell("network")
             );
         }
-        println!(
+        outln!(
             "{}",
             if all {
                 "every entry run equals the paper's"
