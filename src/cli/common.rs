@@ -271,3 +271,12 @@ impl<K: crate::exact::Kernel3> Describe for crate::plan::TranslationNdbg3<K> {
         o
     }
 }
+
+/// A flag value that must be a positive integer (a cap of 0 would report "none found").
+pub fn positive_usize(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(0) => Err("must be at least 1".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(e.to_string()),
+    }
+}
