@@ -109,6 +109,18 @@ fn spec_of(args: &AndorArgs, model: &Model) -> Result<FeasibilitySpec, Error> {
     if let Some(path) = &args.oracle {
         let text = read_input(path)?;
         let f = parse_oracle_file(model, &text).map_err(|e| Error::file(path, e))?;
+        // the inference of --prune carries verdicts over to larger or smaller sides, which
+        // holds for the geometric and mechanical predicates (monotone) and for a constant
+        // table, not for a table that lists individual decompositions
+        let listed = [&f.geometric, &f.mechanical, &f.feasibility]
+            .iter()
+            .any(|t| t.as_ref().is_some_and(|t| !t.entries.is_empty()));
+        if args.prune && listed {
+            return Err(Error::file(
+                path,
+                "--prune infers verdicts from decompositions already analysed, which assumes monotone predicates; a table listing individual decompositions need not be: drop --prune or the table's entries",
+            ));
+        }
         if let Some(t) = f.geometric {
             spec.geometric = GeometricSpec::Table(t);
         }

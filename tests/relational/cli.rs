@@ -146,3 +146,35 @@ fn reproduce_contracts() {
     assert!(rows[10]["network"].is_null());
     assert_eq!(rows[10]["closed_form"]["network"], "524287");
 }
+
+/// `--prune` assumes monotone predicates: with a table that lists a decomposition as
+/// infeasible it would infer that decomposition feasible from a larger one (3 trees instead
+/// of 2), so the combination is refused; without `--prune` the table is obeyed.
+#[test]
+fn prune_refuses_a_table_of_individual_decompositions() {
+    let dir = std::env::temp_dir().join(format!("apart-prune-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("triangle.json");
+    std::fs::write(
+        &model,
+        r#"{"parts":[{"name":"a"},{"name":"b"},{"name":"c"}],"contacts":[
+{"name":"ab","parts":["a","b"],"type":"planar","normal":[0,0,1],"back":"a","forward":"b"},
+{"name":"bc","parts":["b","c"],"type":"planar","normal":[0,0,1],"back":"b","forward":"c"},
+{"name":"ac","parts":["a","c"],"type":"planar","normal":[0,0,1],"back":"a","forward":"c"}]}"#,
+    )
+    .unwrap();
+    let oracle = dir.join("oracle.json");
+    std::fs::write(
+        &oracle,
+        r#"{"geometric":{"default":true,"decompositions":[{"sides":[["c"],["b"]],"feasible":false}]}}"#,
+    )
+    .unwrap();
+    let (m, o) = (model.to_str().unwrap(), oracle.to_str().unwrap());
+    let (code, out, _) = apart(&["andor", m, "--oracle", o, "--json"]);
+    assert_eq!(code, 0);
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["assembly_trees"], "2", "{v}");
+    let (code, _, err) = apart(&["andor", m, "--oracle", o, "--prune"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--prune"), "{err}");
+}
