@@ -39,7 +39,13 @@ pub fn parse_vector(text: &str, what: &str) -> Result<V3<BigInt>, Error> {
     for (i, p) in parts.iter().enumerate() {
         v[i] = parse_rational(p).map_err(|e| Error::new(format!("{what} '{text}': {e}")))?;
     }
-    Ok(primitive_rational(&v))
+    let v = primitive_rational(&v);
+    if v.iter().all(|x| x.sign() == num_bigint::Sign::NoSign) {
+        return Err(Error::new(format!(
+            "{what} '{text}': a normal must not be the zero vector"
+        )));
+    }
+    Ok(v)
 }
 
 /// A vector as a JSON array of exact integers.

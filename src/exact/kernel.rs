@@ -310,9 +310,25 @@ fn f64_coord(kernel: &'static str, value: &BigRational) -> Result<f64, KernelErr
     } else {
         Err(KernelError {
             kernel,
-            message: format!("coordinate {value} is beyond the f64 range of this kernel"),
+            message: format!(
+                "coordinate {} is beyond the f64 range of this kernel",
+                short_number(value)
+            ),
         })
     }
+}
+
+/// A number for an error message: in full up to 40 characters, otherwise its sign and
+/// approximate size (`about 10^4000`).
+fn short_number(value: &BigRational) -> String {
+    let text = value.to_string();
+    if text.len() <= 40 {
+        return text;
+    }
+    let digits = |x: &BigInt| x.magnitude().to_string().len() as i64;
+    let e = digits(value.numer()) - digits(value.denom());
+    let sign = if value.is_negative() { "-" } else { "" };
+    format!("{sign}about 10^{e}")
 }
 
 fn f64_to_rational(c: f64) -> BigRational {
