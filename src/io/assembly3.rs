@@ -176,7 +176,8 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 }
                 let num = |s: &str| parse_rational(s).map_err(|e| err(format!("{}: {e}", at())));
                 let p = [num(c[0])?, num(c[1])?, num(c[2])?];
-                if c.len() >= 4 {
+                // `v x y z w` (a weight) or `v x y z r g b` (a colour, ignored)
+                if c.len() == 4 {
                     let w = num(c[3])?;
                     if w != num_rational::BigRational::from_integer(1.into()) {
                         return Err(err(format!(
@@ -186,8 +187,20 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                     }
                 }
                 verts.push(p);
-                if let Some(piece) = parts.last_mut().and_then(|p| p.1.last_mut()) {
-                    piece.listed.push(verts.len() - 1);
+                if let Some(part) = parts.last_mut() {
+                    if part.1.is_empty() {
+                        // vertices listed after `o` without a `g`: the part's one piece
+                        part.1.push(ObjPiece {
+                            name: "0".into(),
+                            listed: Vec::new(),
+                            faces: Vec::new(),
+                        });
+                    }
+                    part.1
+                        .last_mut()
+                        .expect("a piece")
+                        .listed
+                        .push(verts.len() - 1);
                 }
             }
             "f" => {
@@ -231,11 +244,8 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             } else {
                 used
             };
-            let local = |g: usize| {
-                ids.iter()
-                    .position(|&x| x == g)
-                    .expect("vertex of the piece")
-            };
+            // `ids` is increasing (the used indices sorted, or the listed ones in file order)
+            let local = |g: usize| ids.binary_search(&g).expect("vertex of the piece");
             let faces = piece
                 .faces
                 .iter()
@@ -247,12 +257,13 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 faces,
             });
         }
-        if !pp.is_empty() {
-            out.push(PartInput3 {
-                name: pname,
-                pieces: pp,
-            });
+        if pp.is_empty() {
+            return Err(err(format!("part \"{pname}\" has no vertices")));
         }
+        out.push(PartInput3 {
+            name: pname,
+            pieces: pp,
+        });
     }
     Ok((None, out))
 }
@@ -269,4 +280,26 @@ pub fn is_assembly3_json(doc: &Value) -> bool {
         .and_then(|p| p.as_array())
         .and_then(|a| a.first())
         .is_some_and(|p| p.get("pieces").is_some())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parts3_from_obj;
+
+    #[test]
+    fn obj_vertices_after_a_part_make_its_piece_and_colours_are_ignored() {
+        let text = "o A\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n\
+                    o B\nv 2 0 0 1 0.5 0\nv 3 0 0 1 0.5 0\nv 2 1 0 1 0.5 0\nv 2 0 1 1 0.5 0\n";
+        let (_, parts) = parts3_from_obj(text).unwrap();
+        assert_eq!(parts.len(), 2);
+        assert!(
+            parts
+                .iter()
+                .all(|p| p.pieces.len() == 1 && p.pieces[0].vertices.len() == 4)
+        );
+        // a weight other than 1 is refused; a part without vertices is an error, not dropped
+        assert!(parts3_from_obj("o A\nv 0 0 0 2\n").is_err());
+        let e = parts3_from_obj("o A\no B\nv 0 0 0\n").unwrap_err();
+        assert!(e.to_string().contains("part \"A\" has no vertices"), "{e}");
+    }
 }
