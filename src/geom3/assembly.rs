@@ -49,6 +49,8 @@ pub enum Assembly3Error {
     TooFewParts(usize),
     /// Two parts with one name.
     DuplicateName(String),
+    /// A part whose name is empty (its index).
+    EmptyName(usize),
     /// A part without pieces.
     NoPiece(String),
     /// A piece whose vertices are coplanar (or fewer than four).
@@ -85,6 +87,7 @@ impl fmt::Display for Assembly3Error {
                 write!(f, "an assembly needs at least 2 parts, this one has {n}")
             }
             Assembly3Error::DuplicateName(n) => write!(f, "two parts are named \"{n}\""),
+            Assembly3Error::EmptyName(i) => write!(f, "part {i} has an empty name"),
             Assembly3Error::NoPiece(n) => write!(f, "part \"{n}\" has no convex piece"),
             Assembly3Error::Flat { part, piece } => {
                 write!(
@@ -146,7 +149,10 @@ impl Assembly3 {
             return Err(Assembly3Error::TooFewParts(parts.len()));
         }
         let mut seen = HashSet::new();
-        for p in &parts {
+        for (i, p) in parts.iter().enumerate() {
+            if p.name.is_empty() {
+                return Err(Assembly3Error::EmptyName(i));
+            }
             if !seen.insert(p.name.as_str()) {
                 return Err(Assembly3Error::DuplicateName(p.name.clone()));
             }

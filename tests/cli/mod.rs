@@ -99,6 +99,11 @@ fn bad_input(name: &str, text: &str, expect: &[&str]) {
 fn bad_input_is_a_one_line_error_naming_file_and_part() {
     bad_input("syntax.json", "{\"parts\": [", &["invalid JSON", "line 1"]);
     bad_input(
+        "empty_name3.json",
+        r#"{"parts": [{"name": "", "pieces": [{"vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1]]}]}, {"name": "B", "pieces": [{"vertices": [[2,0,0],[3,0,0],[2,1,0],[2,0,1]]}]}]}"#,
+        &["part 0 has an empty name"],
+    );
+    bad_input(
         "number.json",
         r#"{"parts": [{"name": "A", "polygon": [[0,0],[1,"x"],[0,1]]}, {"name": "B", "polygon": [[5,5],[6,5],[6,6]]}]}"#,
         &["part \"A\"", "vertex 1", "'x'"],
