@@ -22,7 +22,7 @@ use std::fmt;
 pub enum CertificateError {
     /// The point or the multipliers have the wrong length.
     Length {
-        /// `"point"` or `"multipliers"`.
+        /// `"point"`, `"multipliers"` or `"row"` (rows of different lengths).
         what: &'static str,
         /// Entries found.
         found: usize,
@@ -139,6 +139,13 @@ pub fn check(
         });
     }
     let d = rows.first().map_or(0, Vec::len);
+    if let Some(r) = rows.iter().find(|r| r.len() != d) {
+        return Err(CertificateError::Length {
+            what: "row",
+            found: r.len(),
+            expected: d,
+        });
+    }
     match answer {
         LpAnswer::Feasible { point } => {
             if !rows.is_empty() && point.len() != d {

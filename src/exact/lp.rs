@@ -42,7 +42,6 @@ use crate::exact::wide::{minor_bits, norms_sq};
 use crate::exact::{KernelError, RowSet, Sign};
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::Zero;
 use std::fmt;
 
 /// What a sign pattern asks of one row `a_i`.
@@ -536,35 +535,6 @@ pub fn simplex<N: RowNum>(
             }
         }
         Ok((RawAnswer::Infeasible(lambda), pivots))
-    }
-}
-
-/// The multipliers of an exact answer as integers (helper for callers on integer rows).
-pub fn integer_multipliers(answer: &LpAnswer) -> Option<Vec<BigInt>> {
-    match answer {
-        LpAnswer::Infeasible { multipliers } => {
-            let den = multipliers.iter().fold(BigInt::from(1), |acc, m| {
-                num_integer::lcm(acc, m.denom().clone())
-            });
-            Some(
-                multipliers
-                    .iter()
-                    .map(|m| m.numer() * (&den / m.denom()))
-                    .collect(),
-            )
-        }
-        LpAnswer::Feasible { .. } => None,
-    }
-}
-
-/// Whether every multiplier of a strict row is zero (then the answer is not a certificate).
-pub fn is_trivial(answer: &LpAnswer, pattern: &[Constraint]) -> bool {
-    match answer {
-        LpAnswer::Infeasible { multipliers } => multipliers
-            .iter()
-            .zip(pattern)
-            .all(|(m, c)| !c.is_strict() || m.is_zero()),
-        LpAnswer::Feasible { .. } => false,
     }
 }
 
