@@ -77,25 +77,9 @@ pub fn disassemble<N: Ndbg>(
         let mut later = Vec::new();
         for (k, comp) in comps.into_iter().enumerate() {
             if k < last {
-                let rest = remaining.difference(&comp);
-                let first = remaining.first().expect("nonempty");
-                let split = if comp.contains(first) {
-                    CellSplit {
-                        moving: rest.clone(),
-                        rest: comp.clone(),
-                        cell,
-                        reversed: true,
-                    }
-                } else {
-                    CellSplit {
-                        moving: comp.clone(),
-                        rest: rest.clone(),
-                        cell,
-                        reversed: false,
-                    }
-                };
+                let split = super::partition::normalise(&remaining, comp.clone(), cell);
+                remaining = remaining.difference(&comp);
                 steps.push(Step { split });
-                remaining = rest;
             }
             if comp.len() > 1 {
                 later.push(comp);

@@ -463,6 +463,9 @@ impl<K: RowKernel> Ndbg for Infinitesimal<K> {
     }
 
     fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(TwistCell, &Dbg) -> ControlFlow<()>) {
+        if let Ok(mut g) = self.incomplete.lock() {
+            *g = None;
+        }
         if sub.len() < 2 {
             return;
         }

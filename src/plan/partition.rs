@@ -45,7 +45,10 @@ pub struct AllSplits<C> {
     pub count_at_cap: Option<num_bigint::BigUint>,
 }
 
-fn normalise<C: Copy>(sub: &PartSet, free_side: PartSet, cell: C) -> CellSplit<C> {
+/// The split of `sub` whose free side is `free_side`, with the moving convention of every
+/// planner: `moving` is the side without the first part of `sub` (`reversed` when that is
+/// the complement of the free side).
+pub(super) fn normalise<C: Copy>(sub: &PartSet, free_side: PartSet, cell: C) -> CellSplit<C> {
     let first = sub.first().expect("nonempty subassembly");
     let other = sub.difference(&free_side);
     if free_side.contains(first) {
