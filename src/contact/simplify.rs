@@ -12,8 +12,9 @@
 //!    polygon of the same pair (same normal, same plane, points inside the hull) always holds
 //!    when the polygon's constraint does, and is dropped: the edge and corner contacts between
 //!    pieces of two parts that also touch along a face.
-//! 3. **Duplicates** (equal contacts after orienting them from the lower part index to the
-//!    higher) are kept once.
+//! 3. **Duplicates.** Point and polygon duplicates vanish in the merge of rule 1 (keyed by
+//!    the pair oriented from the lower part index to the higher); `any_of`, cylinder and
+//!    thread contacts equal as written are kept once.
 //!
 //! The locally free splits are therefore the same; a split's kind can change from
 //! `separating` to `sliding` (never back) under rule 2: a corner contact inside a face
