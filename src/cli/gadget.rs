@@ -196,9 +196,10 @@ pub fn parse_random(spec: &str) -> Result<(usize, usize, u64), Error> {
     if n == 0 {
         return Err(bad());
     }
-    if n > 100_000 || m > 1_000_000 {
+    // generation time grows quadratically in n (about 8 s at n = 20000 on 2 cores)
+    if n > 20_000 || m > 1_000_000 {
         return Err(Error::new(format!(
-            "--random: {n} variables and {m} clauses is beyond the supported size (100000, 1000000)"
+            "--random: {n} variables and {m} clauses is beyond the supported size (20000 variables, 1000000 clauses)"
         )));
     }
     Ok((n, m, seed))

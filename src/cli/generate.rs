@@ -51,7 +51,7 @@ enum What {
 pub fn run(args: &GenerateArgs) -> Result<Outcome, Error> {
     let g: Generated = match &args.what {
         What::Wall { rows, cols } => {
-            if *rows == 0 || *cols == 0 || rows * cols > 1_000_000 {
+            if *rows == 0 || *cols == 0 || rows.checked_mul(*cols).is_none_or(|x| x > 1_000_000) {
                 return Err(Error::new(format!(
                     "generate wall: --rows and --cols must be positive, with at most 10^6 bricks (got {rows} × {cols})"
                 )));
