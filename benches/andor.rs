@@ -31,9 +31,16 @@ fn network(c: &mut Criterion) {
             &n,
             |b, _| {
                 b.iter(|| {
-                    generate_and_or_graph(&m, &spec, GenerateOptions { prune: true })
-                        .unwrap()
-                        .analysed
+                    generate_and_or_graph(
+                        &m,
+                        &spec,
+                        GenerateOptions {
+                            prune: true,
+                            ..GenerateOptions::default()
+                        },
+                    )
+                    .unwrap()
+                    .analysed
                 })
             },
         );

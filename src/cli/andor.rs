@@ -63,6 +63,10 @@ pub struct AndorArgs {
     /// Infer feasibility from decompositions already analysed (Sections 5, 6.5).
     #[arg(long)]
     pub prune: bool,
+    /// Stop (exit 2) beyond this many decompositions, analysed or inferred (about 10⁷ per
+    /// second; the graph's memory grows with them).
+    #[arg(long, default_value_t = 20_000_000)]
+    pub max_decompositions: u64,
     /// GEOMETRIC-FEASIBILITY.
     #[arg(long, value_enum, default_value_t = GeometricChoice::Local)]
     pub geometric: GeometricChoice,
@@ -182,8 +186,15 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
     let text = read_input(&args.model)?;
     let model = parse_model(&text).map_err(|e| Error::file(&args.model, e))?;
     let spec = spec_of(&args, &model)?;
-    let r = generate_and_or_graph(&model, &spec, GenerateOptions { prune: args.prune })
-        .map_err(|e| Error::file(&args.model, e))?;
+    let r = generate_and_or_graph(
+        &model,
+        &spec,
+        GenerateOptions {
+            prune: args.prune,
+            max_decompositions: args.max_decompositions,
+        },
+    )
+    .map_err(|e| Error::file(&args.model, e))?;
     let g = &r.graph;
     let trees = g.count_trees();
     let outcome = Outcome::from_bool(trees > num_bigint::BigUint::from(0u32));

@@ -132,7 +132,10 @@ pub fn run(c: Connectivity, shape: TreeShape, n: usize, prune: bool) -> Generate
     generate_and_or_graph(
         &m,
         &FeasibilitySpec::shape(shape),
-        GenerateOptions { prune },
+        GenerateOptions {
+            prune,
+            ..GenerateOptions::default()
+        },
     )
     .expect("oracles never fail")
 }

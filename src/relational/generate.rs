@@ -39,10 +39,22 @@ pub enum Origin {
 }
 
 /// Options of the generator.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct GenerateOptions {
     /// Infer feasibility and infeasibility from decompositions already analysed.
     pub prune: bool,
+    /// Stop with an error beyond this many decompositions (analysed or inferred): the
+    /// number grows as `3^N` for `N` parts, and the graph's memory with it.
+    pub max_decompositions: u64,
+}
+
+impl Default for GenerateOptions {
+    fn default() -> GenerateOptions {
+        GenerateOptions {
+            prune: false,
+            max_decompositions: u64::MAX,
+        }
+    }
 }
 
 /// What GENERATE-AND-OR-GRAPH returns, with its counts.
@@ -157,6 +169,14 @@ pub fn generate_and_or_graph_with<B: Bits>(
         let larger_pending = open_sizes[s.len() + 1..].iter().any(|&c| c > 0);
         for_each_decomposition(&g, &s, |x, y| {
             if error.is_some() {
+                return;
+            }
+            let seen = out.analysed + out.inferred_feasible + out.inferred_infeasible;
+            if seen >= opts.max_decompositions {
+                error = Some(FeasibilityError(format!(
+                    "more than {} decompositions: stopped (raise --max-decompositions)",
+                    opts.max_decompositions
+                )));
                 return;
             }
             let mut verdict = None;

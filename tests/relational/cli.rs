@@ -177,4 +177,10 @@ fn prune_refuses_a_table_of_individual_decompositions() {
     let (code, _, err) = apart(&["andor", m, "--oracle", o, "--prune"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--prune"), "{err}");
+    // the generator is bounded: 3 decompositions of the whole, 1 of each pair
+    let (code, _, err) = apart(&["andor", m, "--max-decompositions", "5"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("more than 5 decompositions"), "{err}");
+    let (code, _, _) = apart(&["andor", m, "--max-decompositions", "6"]);
+    assert_eq!(code, 0);
 }

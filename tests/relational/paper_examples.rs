@@ -110,8 +110,15 @@ fn section_5_four_feasible_decompositions() {
 fn figure_15_and_or_graph() {
     let m = fixture("fig3_cap_stick.json");
     for prune in [false, true] {
-        let r = generate_and_or_graph(&m, &FeasibilitySpec::default(), GenerateOptions { prune })
-            .unwrap();
+        let r = generate_and_or_graph(
+            &m,
+            &FeasibilitySpec::default(),
+            GenerateOptions {
+                prune,
+                ..GenerateOptions::default()
+            },
+        )
+        .unwrap();
         let g = &r.graph;
         assert_eq!(g.nodes.len(), 12, "prune {prune}");
         assert_eq!(g.hyperarcs.len(), 15);
@@ -267,6 +274,14 @@ fn stability_by_degrees_of_freedom() {
             .iter()
             .all(|s| names(&m, s) != side(&["cap", "stick"]))
     );
-    let pruned = generate_and_or_graph(&m, &spec, GenerateOptions { prune: true }).unwrap();
+    let pruned = generate_and_or_graph(
+        &m,
+        &spec,
+        GenerateOptions {
+            prune: true,
+            ..GenerateOptions::default()
+        },
+    )
+    .unwrap();
     assert_eq!(pruned.graph.count_trees(), r.graph.count_trees());
 }

@@ -222,7 +222,10 @@ proptest! {
         prop_assert_eq!(r.graph.count_trees(), want.clone());
         prop_assert_eq!(r.inferred_feasible + r.inferred_infeasible, 0);
         // The pruning test infers, never changes the graph.
-        let p = generate_and_or_graph(&m, &spec, GenerateOptions { prune: true }).unwrap();
+        let p = generate_and_or_graph(&m, &spec, GenerateOptions {
+            prune: true,
+            ..GenerateOptions::default()
+        }).unwrap();
         prop_assert_eq!(p.graph.count_trees(), want);
         prop_assert_eq!(hyperarc_set(&p.graph), hyperarc_set(&r.graph));
         prop_assert_eq!(p.cut_sets(), r.cut_sets());
