@@ -10,7 +10,7 @@
 //! | [`Exact`] | `i64` grid integers, `|X| < 2^60` (checked once per model) | `i128` products, no overflow possible | yes |
 //! | [`ExactBig`] | `BigInt` grid integers (models beyond the `i64` bound) | big-integer products | yes |
 //! | [`RobustF64`] | the input rounded to `f64` | Shewchuk's adaptive predicates (`robust` crate), exact on the rounded values | on its rounded input only |
-//! | [`NaiveF64`] | the input rounded to `f64` | plain `f64` with a relative epsilon of `1e-9`; directions ordered by `atan2` | no |
+//! | [`NaiveF64`] | the input rounded to `f64` | plain `f64` with an epsilon of `1e-9`, relative to the operands in the predicates (absolute on a single coordinate); directions ordered by `atan2` | no |
 //!
 //! The bound of [`Exact`]: grid coordinates `|X| < 2^60`, so a
 //! Minkowski-difference vertex `q − p` is below `2^61`, an edge of a Minkowski
