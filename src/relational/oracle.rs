@@ -55,7 +55,10 @@ fn names_to_parts(model: &Model, v: &Value, who: &str) -> Result<Vec<usize>, Mod
     })?;
     let mut out = Vec::new();
     for x in a {
-        let name = x.as_str().unwrap_or_default();
+        let name = x.as_str().ok_or_else(|| ModelError {
+            entity: Some(who.into()),
+            message: format!("a part name must be a string, found {x}"),
+        })?;
         let p = model.part_index(name).ok_or_else(|| ModelError {
             entity: Some(who.into()),
             message: format!("'{name}' is not a part of the model"),
@@ -85,21 +88,41 @@ fn err(who: &str, msg: &str) -> ModelError {
     }
 }
 
+/// A table object's fields, strictly: only `default` (a boolean, `true` when absent),
+/// `list` (an array, empty when absent) and `comment`.
+fn table_fields<'a>(
+    v: &'a Value,
+    who: &str,
+    list: &str,
+) -> Result<(bool, &'a [Value]), ModelError> {
+    let o = v.as_object().ok_or_else(|| err(who, "must be an object"))?;
+    if let Some(k) = o
+        .keys()
+        .find(|k| !["default", list, "comment"].contains(&k.as_str()))
+    {
+        return Err(err(
+            who,
+            &format!("unknown field '{k}' (expected default, {list})"),
+        ));
+    }
+    let default = match o.get("default") {
+        None => true,
+        Some(Value::Bool(b)) => *b,
+        Some(_) => return Err(err(who, "\"default\" must be true or false")),
+    };
+    let entries = match o.get(list) {
+        None => &[][..],
+        Some(Value::Array(a)) => a.as_slice(),
+        Some(_) => return Err(err(who, &format!("\"{list}\" must be an array"))),
+    };
+    Ok((default, entries))
+}
+
 fn decomposition_table(model: &Model, v: &Value, key: &str) -> Result<OracleTable, ModelError> {
     let who = format!("oracle '{key}'");
-    let o = v
-        .as_object()
-        .ok_or_else(|| err(&who, "must be an object"))?;
-    let default = o.get("default").and_then(Value::as_bool).unwrap_or(true);
+    let (default, list) = table_fields(v, &who, "decompositions")?;
     let mut entries = Vec::new();
-    for (i, e) in o
-        .get("decompositions")
-        .and_then(Value::as_array)
-        .map(Vec::as_slice)
-        .unwrap_or(&[])
-        .iter()
-        .enumerate()
-    {
+    for (i, e) in list.iter().enumerate() {
         let w = format!("{who} entry #{}", i + 1);
         let sides = e
             .get("sides")
@@ -159,17 +182,9 @@ pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, ModelE
     }
     if let Some(t) = o.get("stability") {
         let who = "oracle 'stability'";
-        let so = t.as_object().ok_or_else(|| err(who, "must be an object"))?;
-        let default = so.get("default").and_then(Value::as_bool).unwrap_or(true);
+        let (default, list) = table_fields(t, who, "subassemblies")?;
         let mut entries = Vec::new();
-        for (i, e) in so
-            .get("subassemblies")
-            .and_then(Value::as_array)
-            .map(Vec::as_slice)
-            .unwrap_or(&[])
-            .iter()
-            .enumerate()
-        {
+        for (i, e) in list.iter().enumerate() {
             let w = format!("{who} entry #{}", i + 1);
             let parts = names_to_parts(model, e.get("parts").unwrap_or(&Value::Null), &w)?;
             let ans = e

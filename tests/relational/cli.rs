@@ -183,4 +183,24 @@ fn prune_refuses_a_table_of_individual_decompositions() {
     assert!(err.contains("more than 5 decompositions"), "{err}");
     let (code, _, _) = apart(&["andor", m, "--max-decompositions", "6"]);
     assert_eq!(code, 0);
+    // oracle tables are read strictly: a misspelled key or a string for a boolean is an error
+    for (text, expect) in [
+        (
+            r#"{"geometric":{"default":"false"}}"#,
+            "\"default\" must be true or false",
+        ),
+        (
+            r#"{"geometric":{"decompositon":[]}}"#,
+            "unknown field 'decompositon'",
+        ),
+        (
+            r#"{"geometric":{"decompositions":[{"sides":[[1],["b"]],"feasible":false}]}}"#,
+            "must be a string",
+        ),
+    ] {
+        std::fs::write(&oracle, text).unwrap();
+        let (code, _, err) = apart(&["andor", m, "--oracle", o]);
+        assert_eq!(code, 2, "{text}: {err}");
+        assert!(err.contains(expect), "{text}: {err}");
+    }
 }
