@@ -54,7 +54,8 @@ struct Tri {
 impl<K: Kernel3> Hull<K> {
     /// The convex hull of `points` (duplicates allowed).
     ///
-    /// Complexity: O(n·f) orientation tests for n points and f facets.
+    /// Complexity: O(n·T) orientation tests for n points and T triangles ever created (dead
+    /// triangles are kept and skipped), at most O(n³); O(n·f) when few are replaced.
     ///
     /// ```
     /// use apart::exact::Exact;

@@ -278,8 +278,7 @@ pub fn assembly3_from_json(doc: &Value) -> Result<Assembly3, InputError> {
 pub fn is_assembly3_json(doc: &Value) -> bool {
     doc.get("parts")
         .and_then(|p| p.as_array())
-        .and_then(|a| a.first())
-        .is_some_and(|p| p.get("pieces").is_some())
+        .is_some_and(|a| a.iter().any(|p| p.get("pieces").is_some()))
 }
 
 #[cfg(test)]

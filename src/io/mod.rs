@@ -1,4 +1,5 @@
-//! Input and output formats: JSON models, exact numbers in JSON, SVG and DOT.
+//! Input and output formats: JSON and OBJ models, exact numbers in JSON, SVG (DOT is
+//! written by `plan::AndOrGraph::to_dot` and the `sequence` command).
 //!
 //! May depend on every module below it; nothing here prints.
 

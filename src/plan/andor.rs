@@ -403,7 +403,8 @@ impl<M> AndOrGraph<M> {
     /// over its assembly trees of their linear orders. Computed without listing
     /// trees: `S(v) = Σ_h C(|a|−1 + |b|−1, |a|−1)·S(a)·S(b)` over hyperarcs `h = (v; a, b)`.
     ///
-    /// Complexity: O(nodes + hyperarcs) big-integer operations.
+    /// Complexity: O(nodes + hyperarcs) big-integer operations, plus `O(n)` for the binomial
+    /// coefficient of each hyperarc (`n` parts).
     pub fn sequence_counts(&self) -> Vec<BigUint> {
         let mut count = vec![BigUint::zero(); self.nodes.len()];
         for i in self.bottom_up() {

@@ -10,7 +10,7 @@
 //!
 //! [`Infinitesimal`] is the planner: [`Infinitesimal::locally_free`] lists every locally free
 //! split of a subassembly (up to a cap, then counts them) by the exact branch-and-prune search
-//! of [`crate::plan::infinitesimal_search`]-style (module docs of that file), and
+//! over the parts described in `src/plan/infinitesimal_search.rs`, and
 //! [`Infinitesimal::first_free`] stops at the first. It also implements
 //! [`Ndbg`]: its cells are witness twists whose blocking graphs show every locally free
 //! subassembly, so [`crate::plan::partition_all`], [`crate::plan::disassemble`] and

@@ -7,7 +7,7 @@
 //! path; and exact translational motion planning in the plane (`motion2*`: the
 //! free space of a rigid set among fixed polygons, the first piece of the
 //! interference diagram). May depend on `exact`, `geom2`/`geom3`,
-//! `arrangement`, `blocking`.
+//! `arrangement`, `blocking`, `contact`.
 
 mod andor;
 mod andor_build;

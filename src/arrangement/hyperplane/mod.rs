@@ -373,7 +373,13 @@ fn ray_direction<K: RowKernel>(
             b.iter().map(|x| -x).collect()
         });
     }
-    Ok(vec![BigRational::zero(); rows.dimension()])
+    // unreachable in exact arithmetic (the ray's line is the null space of its chain, and the
+    // reference row is nonzero on it); a float kernel's inconsistent answer is an error, not
+    // a zero "direction"
+    Err(KernelError {
+        kernel: K::NAME,
+        message: "the null space of a ray's hyperplanes does not meet its sign vector".into(),
+    })
 }
 
 #[cfg(test)]
