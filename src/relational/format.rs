@@ -445,6 +445,15 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             None => None,
         };
         if let Some(ps) = short_parts {
+            if ps.len() == 2 && ps[0] == ps[1] {
+                return Err(ModelError::at(
+                    &who,
+                    &format!(
+                        "a contact joins two different parts, not '{}' with itself",
+                        ps[0]
+                    ),
+                ));
+            }
             for p in ps {
                 relationships.push(RawRel {
                     name: format!("{cname}/{p}"),

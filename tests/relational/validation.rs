@@ -83,6 +83,14 @@ fn normals_back_forward_and_consistency() {
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "a", "parts": ["a", "b"]}}]}}"#
     ));
     assert!(e.starts_with("contact 'C1': 'back' and 'forward'"), "{e}");
+    // the planar shorthand naming one part twice
+    let e = err(&format!(
+        r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "a"}}]}}"#
+    ));
+    assert_eq!(
+        e,
+        "contact 'C1': a contact joins two different parts, not 'a' with itself"
+    );
     let e = err(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a"}}]}}"#
     ));
