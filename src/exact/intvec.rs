@@ -29,6 +29,31 @@ pub enum IntVec3 {
 
 const SMALL: i128 = 1 << 62;
 
+/// The sign of `det(a, b, c)` for components below `2^62` in absolute value, exactly in
+/// machine integers: `i128` when every component is below `2^40` (each product of three
+/// below `2^120`, the six-term sum below `2^123`), otherwise 256-bit (each product below
+/// `2^186`, the sum below `2^189`); no filter, no allocation.
+pub(crate) fn det3_sign_i64(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3]) -> Sign {
+    const B40: i64 = 1 << 40;
+    if a.iter().chain(b).chain(c).all(|x| x.abs() < B40) {
+        let m = |x: i64| x as i128;
+        let d = m(a[0]) * (m(b[1]) * m(c[2]) - m(b[2]) * m(c[1]))
+            - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
+            + m(a[2]) * (m(b[0]) * m(c[1]) - m(b[1]) * m(c[0]));
+        return Sign::of_i128(d);
+    }
+    use super::wide::I256;
+    let m = |x: i64| I256::from(x);
+    let d = m(a[0]) * (m(b[1]) * m(c[2]) - m(b[2]) * m(c[1]))
+        - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
+        + m(a[2]) * (m(b[0]) * m(c[1]) - m(b[1]) * m(c[0]));
+    match d.signum().as_i64() {
+        1 => Sign::Positive,
+        -1 => Sign::Negative,
+        _ => Sign::Zero,
+    }
+}
+
 /// Binary (Stein) gcd on `u64`: no division.
 fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
     if a == 0 {
@@ -176,40 +201,7 @@ impl IntVec3 {
     /// Sign of `det(a, b, c) = a · (b × c)`.
     pub fn det_sign(a: &IntVec3, b: &IntVec3, c: &IntVec3) -> Sign {
         if let (IntVec3::Small(a), IntVec3::Small(b), IntVec3::Small(c)) = (a, b, c) {
-            const B40: i64 = 1 << 40;
-            if a.iter()
-                .chain(b.iter())
-                .chain(c.iter())
-                .all(|x| x.abs() < B40)
-            {
-                let m = |x: i64| x as i128;
-                let d = m(a[0]) * (m(b[1]) * m(c[2]) - m(b[2]) * m(c[1]))
-                    - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
-                    + m(a[2]) * (m(b[0]) * m(c[1]) - m(b[1]) * m(c[0]));
-                return Sign::of_i128(d);
-            }
-            // f64 filter: inputs below 2^62 convert with relative error ≤ 2^-53 each; the
-            // bound below (Shewchuk's orient3d bound, widened for input rounding) is safe.
-            let f = |x: i64| x as f64;
-            let (a, b, c) = (
-                [f(a[0]), f(a[1]), f(a[2])],
-                [f(b[0]), f(b[1]), f(b[2])],
-                [f(c[0]), f(c[1]), f(c[2])],
-            );
-            let m0 = b[1] * c[2] - b[2] * c[1];
-            let m1 = b[0] * c[2] - b[2] * c[0];
-            let m2 = b[0] * c[1] - b[1] * c[0];
-            let d = a[0] * m0 - a[1] * m1 + a[2] * m2;
-            let perm = a[0].abs() * (b[1].abs() * c[2].abs() + b[2].abs() * c[1].abs())
-                + a[1].abs() * (b[0].abs() * c[2].abs() + b[2].abs() * c[0].abs())
-                + a[2].abs() * (b[0].abs() * c[1].abs() + b[1].abs() * c[0].abs());
-            let bound = 1e-14 * perm;
-            if d > bound {
-                return Sign::Positive;
-            }
-            if d < -bound {
-                return Sign::Negative;
-            }
+            return det3_sign_i64(a, b, c);
         }
         let (a, b, c) = (a.to_big(), b.to_big(), c.to_big());
         let d = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
@@ -233,6 +225,46 @@ impl IntVec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The machine-integer determinant equals the big-integer one on both widths, with
+    /// singular inputs (`c = a + b`) and components up to `2^62 − 1`.
+    #[test]
+    fn det3_machine_integers_against_big_integers() {
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = |bits: u32| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let v = (x >> (64 - bits)) as i64;
+            if x & 1 == 0 { v } else { -v }
+        };
+        for bits in [10u32, 39, 41, 55, 60] {
+            for k in 0..200 {
+                let a = [next(bits), next(bits), next(bits)];
+                let b = [next(bits), next(bits), next(bits)];
+                let c = if k % 3 == 0 {
+                    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+                } else {
+                    [next(bits), next(bits), next(bits)]
+                };
+                let big = |v: &[i64; 3]| v.map(BigInt::from);
+                let (p, q, r) = (big(&a), big(&b), big(&c));
+                let d = &p[0] * (&q[1] * &r[2] - &q[2] * &r[1])
+                    - &p[1] * (&q[0] * &r[2] - &q[2] * &r[0])
+                    + &p[2] * (&q[0] * &r[1] - &q[1] * &r[0]);
+                assert_eq!(det3_sign_i64(&a, &b, &c), Sign::of(&d), "{a:?} {b:?} {c:?}");
+            }
+        }
+        let m = (1i64 << 62) - 1;
+        assert_eq!(
+            det3_sign_i64(&[m, 0, 0], &[0, m, 0], &[0, 0, m]),
+            Sign::Positive
+        );
+        assert_eq!(
+            det3_sign_i64(&[m, m, 0], &[m, m - 1, 0], &[0, 0, -m]),
+            Sign::Positive
+        );
+    }
 
     #[test]
     fn binary_gcd() {

@@ -114,23 +114,11 @@ impl Kernel3 for Exact {
     type DirKey = IntVec3;
 
     fn orient3d(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3], d: &[i64; 3]) -> Sign {
+        // grid coordinates below 2^60: the differences are below 2^61
         let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
         let w = [d[0] - a[0], d[1] - a[1], d[2] - a[2]];
-        const B40: i64 = 1 << 40;
-        if u.iter()
-            .chain(v.iter())
-            .chain(w.iter())
-            .all(|x| x.abs() < B40)
-        {
-            let m = |x: i64| x as i128;
-            let det = m(u[0]) * (m(v[1]) * m(w[2]) - m(v[2]) * m(w[1]))
-                - m(u[1]) * (m(v[0]) * m(w[2]) - m(v[2]) * m(w[0]))
-                + m(u[2]) * (m(v[0]) * m(w[1]) - m(v[1]) * m(w[0]));
-            return Sign::of_i128(det);
-        }
-        let big = |x: [i64; 3]| [BigInt::from(x[0]), BigInt::from(x[1]), BigInt::from(x[2])];
-        det_big(&big(u), &big(v), &big(w))
+        super::intvec::det3_sign_i64(&u, &v, &w)
     }
     fn dir_between(a: &[i64; 3], b: &[i64; 3]) -> IntVec3 {
         IntVec3::from_i128([
