@@ -31,8 +31,9 @@ const SMALL: i128 = 1 << 62;
 
 /// The sign of `det(a, b, c)` for components below `2^62` in absolute value, exactly in
 /// machine integers: `i128` when every component is below `2^40` (each product of three
-/// below `2^120`, the six-term sum below `2^123`), otherwise 256-bit (each product below
-/// `2^186`, the sum below `2^189`); no filter, no allocation.
+/// below `2^120`, the six-term sum below `2^123`), otherwise an `f64` filter with a proven
+/// error bound and, when it cannot decide, 256-bit integers (each product below `2^186`,
+/// the sum below `2^189`); never a big integer.
 pub(crate) fn det3_sign_i64(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3]) -> Sign {
     const B40: i64 = 1 << 40;
     if a.iter().chain(b).chain(c).all(|x| x.abs() < B40) {
@@ -41,6 +42,23 @@ pub(crate) fn det3_sign_i64(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3]) -> Sign {
             - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
             + m(a[2]) * (m(b[0]) * m(c[1]) - m(b[1]) * m(c[0]));
         return Sign::of_i128(d);
+    }
+    // f64 filter: components below 2^62 convert with relative error ≤ 2^-53 each; with
+    // Shewchuk's orient3d error bound (about 7.8·10^-16 of the permanent) widened for the
+    // input rounding, 10^-14 of the permanent is a safe bound on the error of `d`
+    let f = |x: i64| x as f64;
+    let (p, q, r) = (a.map(f), b.map(f), c.map(f));
+    let d = p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0])
+        + p[2] * (q[0] * r[1] - q[1] * r[0]);
+    let perm = p[0].abs() * (q[1].abs() * r[2].abs() + q[2].abs() * r[1].abs())
+        + p[1].abs() * (q[0].abs() * r[2].abs() + q[2].abs() * r[0].abs())
+        + p[2].abs() * (q[0].abs() * r[1].abs() + q[1].abs() * r[0].abs());
+    let bound = 1e-14 * perm;
+    if d > bound {
+        return Sign::Positive;
+    }
+    if d < -bound {
+        return Sign::Negative;
     }
     use super::wide::I256;
     let m = |x: i64| I256::from(x);
