@@ -31,7 +31,10 @@ use std::fmt::Debug;
 pub const EXACT_I64_BITS: u64 = 60;
 
 /// Largest magnitude accepted by the `f64` kernels (`2^500`): products of two
-/// coordinates stay finite, so no predicate sees an infinity.
+/// coordinates stay finite, so no planar predicate sees an infinity. The polyhedral
+/// directions have higher degree (a great-circle normal is a product of four coordinates)
+/// and can overflow beyond about `2^250`: the float kernels are baselines to compare
+/// against, not meant for such inputs.
 pub const F64_MAX_MAGNITUDE: f64 = 3.273390607896142e150;
 
 /// Relative tolerance of [`NaiveF64`].
