@@ -10,23 +10,31 @@
 //!    polygon: the hull of their points.
 //! 2. **Implied alternatives.** An `any_of` one of whose alternatives lies in such a merged
 //!    polygon of the same pair (same normal, same plane, points inside the hull) always holds
-//!    when the polygon's constraint does, and is dropped: the edge and corner contacts between
-//!    pieces of two parts that also touch along a face.
+//!    when the polygon's constraint does. It is dropped when, besides, every row of every one
+//!    of its alternatives is a linear combination of the polygon's rows: then a twist that
+//!    keeps the polygon's rows at zero keeps the `any_of`'s rows at zero too, so dropping it
+//!    changes neither the allowed twists nor which of them break a contact.
 //! 3. **Duplicates.** Point and polygon duplicates vanish in the merge of rule 1 (keyed by
 //!    the pair oriented from the lower part index to the higher); `any_of`, cylinder and
 //!    thread contacts equal as written are kept once.
 //!
-//! The locally free splits are therefore the same; a split's kind can change from
-//! `separating` to `sliding` (never back) under rule 2: a corner contact inside a face
-//! contact may break while the face slides, and the simplified model, in which the parts
-//! still touch along the face, calls that sliding. Assemblies' contacts are always read
-//! simplified by the command line.
+//! Every rule keeps, for every twist, both whether it is allowed and whether it is separating
+//! (some row of an alternative that holds is strictly positive; rule 1 because a row is affine
+//! in the point: positive at some point of a convex set iff at some vertex of its hull). So the
+//! locally free splits **and their kinds** are the same. (An `any_of` inside a face with an
+//! alternative of another normal is not implied in that sense: a twist sliding along the face
+//! can be strictly positive on that alternative, which the model calls separating. Such
+//! corner contacts between the pieces of two parts touching along a face are not produced by
+//! [`crate::contact::planar`] and [`crate::contact::polyhedral`], which merge them into the
+//! parts' contact at the point, see [`crate::contact::local`].) Assemblies' contacts are always
+//! read simplified by the command line.
 //!
 //! Cylinders and threads are kept as they are. Complexity: `O(k log k)` rational operations
 //! for `k` contact points, plus one planar hull per merged polygon.
 
-use super::model::{Contact, ContactModel, Vector, primitive_ints};
+use super::model::{Contact, ContactModel, Vector, point_plane_row, primitive_ints};
 use super::polyhedral::coplanar_hull;
+use crate::exact::{Exact, RowSet, linalg};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use std::collections::HashMap;
@@ -105,21 +113,49 @@ fn inside(hull_pts: &[Vector], extra: &[Vector]) -> bool {
     h == g
 }
 
+/// Whether every row of every alternative is a linear combination of the rows of the merged
+/// polygon `hull` (key `k`): a twist keeping the polygon's rows at zero keeps them at zero.
+fn spans(k: &Key, hull: &[Vector], alts: &[&Contact]) -> bool {
+    let normal: Vector =
+        k.1.iter()
+            .map(|x| BigRational::from_integer(x.clone()))
+            .collect();
+    let base: Vec<Vector> = hull.iter().map(|p| point_plane_row(p, &normal)).collect();
+    let mut all = base.clone();
+    for a in alts {
+        let Some((_, n, pts)) = convex_parts(a) else {
+            return false;
+        };
+        all.extend(pts.iter().map(|p| point_plane_row(p, n)));
+    }
+    let d = base[0].len();
+    let rank = |rows: Vec<Vector>| {
+        linalg::rank::<Exact>(&RowSet::new(d, rows).expect("rows of one dimension"))
+            .expect("exact rank")
+    };
+    rank(base) == rank(all)
+}
+
 /// The simplified model (see the module documentation): the same parts and, for every pair
-/// of parts, the same allowed twists.
+/// of parts, the same allowed twists and the same separating ones.
 ///
 /// ```
 /// use apart::contact::{contact_model_from_json, simplify};
-/// // a face split into two pieces, and a corner contact inside it
+/// // a face split into two pieces, an edge contact along the seam written as an any_of of
+/// // two points of the face, and a corner contact with another normal
 /// let doc = serde_json::from_str(r#"{"dimension": 3, "parts": ["A", "B"], "contacts": [
 ///   {"parts": ["A", "B"], "polygon": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "normal": [0,0,1]},
 ///   {"parts": ["A", "B"], "polygon": [[1,0,0],[2,0,0],[2,1,0],[1,1,0]], "normal": [0,0,2]},
 ///   {"any_of": [{"parts": ["A", "B"], "point": [1,1,0], "normal": [0,0,1]},
+///               {"parts": ["A", "B"], "point": [1,0,0], "normal": [0,0,1]}]},
+///   {"any_of": [{"parts": ["A", "B"], "point": [1,1,0], "normal": [0,0,1]},
 ///               {"parts": ["A", "B"], "point": [1,1,0], "normal": [1,0,0]}]}]}"#).unwrap();
 /// let m = contact_model_from_json(&doc).unwrap();
 /// let s = simplify(&m);
-/// assert_eq!(s.contacts.len(), 1);
-/// assert_eq!(s.rows().rows.len(), 4);
+/// // the face is one polygon; the seam's any_of is implied, the corner's is kept (sliding
+/// // along +x keeps the face and breaks the corner alternative of normal +x)
+/// assert_eq!(s.contacts.len(), 2);
+/// assert_eq!(s.rows().rows.len(), 6);
 /// ```
 pub fn simplify(model: &ContactModel) -> ContactModel {
     let mut order: Vec<Key> = Vec::new();
@@ -162,8 +198,13 @@ pub fn simplify(model: &ContactModel) -> ContactModel {
     for c in &model.contacts {
         match c {
             Contact::AnyOf(_) => {
-                let implied = c.alternatives().into_iter().any(|a| {
-                    key_of(a).is_some_and(|(k, pts)| hulls.get(&k).is_some_and(|h| inside(h, &pts)))
+                let alts = c.alternatives();
+                let implied = alts.iter().any(|a| {
+                    key_of(a).is_some_and(|(k, pts)| {
+                        hulls
+                            .get(&k)
+                            .is_some_and(|h| inside(h, &pts) && spans(&k, h, &alts))
+                    })
                 });
                 if !implied && !out.contains(c) {
                     out.push(c.clone());

@@ -164,3 +164,17 @@ proptest! {
         prop_assert_eq!(&moving_sets(&ndbg, rows.part_count()), &keys);
     }
 }
+
+/// Regression (issue 10, found by a fresh seed): `simplify` dropped an `any_of` implied by a
+/// polygon of the same pair although another of its alternatives, with another normal, is
+/// strictly positive on a twist that keeps the polygon's rows at zero. The raw model calls
+/// that twist separating (a row of a holding alternative breaks), so the split `[2]` was
+/// separating before simplification and sliding after it. Both must agree, exactly.
+#[test]
+fn simplification_keeps_kinds_regression() {
+    let m = random_contact_model(2, 4, 4 - 1 + 4, 16072341314101985399);
+    let s = simplify(&m);
+    assert_eq!(brute::<Exact>(&m.rows()), brute::<Exact>(&s.rows()));
+    let found = search::<Exact>(&s.rows()).unwrap();
+    assert_eq!(splits_of(&found), brute::<Exact>(&m.rows()));
+}
