@@ -13,17 +13,22 @@
 //! - [`json`]: the JSON format `{"dimension": 2|3, "parts": [..], "contacts": [..]}`;
 //! - [`planar`] and [`polyhedral`]: the exact contacts of planar and polyhedral assemblies
 //!   (between convex pieces), emitted as a contact model;
+//! - [`local`]: the contact of two *parts* at a point, merged from the blocked cones of every
+//!   piece pair there, so that answers (allowed motions and their kinds) do not depend on how
+//!   a part is cut into convex pieces;
 //! - [`simplify`]: exact merging of coplanar contacts and removal of implied alternatives;
 //! - [`cone`]: the blocked cone of two touching convex pieces and its facet normals, the
 //!   geometric core of both;
 //! - [`generate`]: random contact models (degenerate on purpose) and an engine-like
 //!   polyhedral assembly, for tests, benches and the proofs.
 //!
-//! May depend on `exact`, `geom2` and `geom3`; nothing here prints.
+//! May depend on `exact`, `geom2`, `geom3` and `arrangement::hyperplane` (the face labels of
+//! [`local`]); nothing here prints.
 
 pub mod cone;
 pub mod generate;
 pub mod json;
+pub mod local;
 pub mod model;
 pub mod planar;
 pub mod polyhedral;

@@ -10,21 +10,30 @@
 //! |---|---|---|
 //! | segment (collinear edges overlapping) | half-plane | [`Contact::Polygon`] with both endpoints, normal = outward normal of `Q`'s edge |
 //! | a vertex of one piece in the relative interior of an edge of the other | half-plane | [`Contact::Point`] |
-//! | vertex against vertex, edges not aligned | pointed cone (less than a half-plane) | [`Contact::AnyOf`] of the two facet constraints of `C` at the point |
 //! | vertex against vertex with an edge of each on one line | half-plane | [`Contact::Point`] |
+//! | vertex against vertex, edges not aligned | pointed cone (less than a half-plane) | the contact of the two *parts* at that point ([`crate::contact::local`]) |
 //!
-//! So `any_of` appears exactly for a vertex of `P` against a vertex of `Q` whose blocked cone
-//! is pointed: the allowed velocities (outside the open cone) are the union of two closed
-//! half-planes, which is not convex. Every form is exact at first order: a point contact has
-//! one velocity, and along a segment the constraint is a half-plane whose row is affine in
-//! the point, so the endpoints suffice. Points are vertices (grid points), normals primitive
-//! integer vectors; a part made of several pieces gets one contact per touching piece pair
-//! (their conjunction is the part's constraint: the interiors of two parts meet iff those of
-//! two of their pieces do).
+//! A pointed cone is where the pieces' view and the parts' view differ: where a polygon is
+//! cut into convex pieces, a piece may meet the other part only at a vertex of the cut, and
+//! its small pointed cone would turn a motion that keeps the parts touching into a
+//! "separating" one. So at every end of a pointed-cone contact the blocked cones of **every**
+//! piece pair containing the point are merged into the parts' allowed cone `K_x` and emitted
+//! canonically: one point contact per facet when `K_x` is convex (a corner inside an edge
+//! contact, a vertex in a notch), an [`Contact::AnyOf`] of the two facets of the blocked cone
+//! when that is convex (a true vertex against vertex: the allowed velocities, outside the open
+//! cone, are the union of two closed half-planes, which is not convex). Every form is exact at
+//! first order: a point contact has one velocity, and along a segment the constraint is a
+//! half-plane whose row is affine in the point, so the endpoints suffice. Points are vertices
+//! (grid points), normals primitive integer vectors. The answers depend only on the parts as
+//! point sets: not on where a polygon's vertex list starts, its orientation, collinear
+//! vertices, or how a part is split into touching polygons.
 //!
-//! Complexity: `O(n_P · n_Q)` orientation tests per touching piece pair, in big integers.
+//! Complexity: `O(n_P · n_Q)` orientation tests per touching piece pair, in big integers,
+//! plus, at each end of a pointed-cone contact, one membership test per piece pair of the two
+//! parts and the merge of [`crate::contact::local`].
 
-use super::cone::{blocked_generators, facet_normals};
+use super::cone::blocked_generators;
+use super::local::{BlockedCone, point_contacts};
 use super::model::{Contact, ContactModel};
 use crate::geom2::Assembly2;
 use num_bigint::BigInt;
@@ -67,9 +76,10 @@ fn boxes_touch(a: &[BigInt; 4], b: &[BigInt; 4]) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
 }
 
-/// The contacts of one pair of convex pieces (`P` of part `i`, `Q` of part `j`), in grid
-/// coordinates: the contact points and the facet normals of the blocked cone.
-pub fn piece_contact(p: &[Pt], q: &[Pt]) -> Option<(Vec<Pt>, Vec<Vec<BigInt>>)> {
+/// The contact of one pair of convex pieces (`P` of part `i`, `Q` of part `j`), in grid
+/// coordinates: the extreme points of `P ∩ Q` (one, or the two ends of a segment) and the
+/// blocked cone; `None` when the pieces do not touch.
+pub fn piece_contact(p: &[Pt], q: &[Pt]) -> Option<(Vec<Pt>, BlockedCone)> {
     let mut pts: Vec<Pt> = p
         .iter()
         .filter(|v| inside(q, v))
@@ -82,7 +92,8 @@ pub fn piece_contact(p: &[Pt], q: &[Pt]) -> Option<(Vec<Pt>, Vec<Vec<BigInt>>)> 
     let moving: Vec<Vec<BigInt>> = p.iter().map(|v| v.to_vec()).collect();
     let fixed: Vec<Vec<BigInt>> = q.iter().map(|v| v.to_vec()).collect();
     let gens = blocked_generators(&moving, &fixed, &first, &BigInt::from(1));
-    let normals = facet_normals(&gens);
+    // no facet: impossible for a valid assembly (the interiors would overlap)
+    let cone = BlockedCone::new(gens)?;
     // the extreme points along the (collinear) contact set
     let ends = if pts.len() == 1 {
         pts
@@ -101,13 +112,15 @@ pub fn piece_contact(p: &[Pt], q: &[Pt]) -> Option<(Vec<Pt>, Vec<Vec<BigInt>>)> 
             .expect("nonempty");
         vec![lo, hi]
     };
-    Some((ends, normals))
+    Some((ends, cone))
 }
 
 /// The exact contacts of a planar assembly, as a contact model with the same parts.
 ///
-/// Each touching pair of convex pieces gives one contact (see the module documentation);
-/// coordinates are the assembly's exact rationals.
+/// Each touching pair of convex pieces whose blocked cone is a half-plane gives its segment or
+/// point contact; at the ends of the others the contact of the two parts is built from every
+/// piece pair containing the point ([`crate::contact::local`]); coordinates are the
+/// assembly's exact rationals.
 ///
 /// ```
 /// use apart::contact::planar_contacts;
@@ -136,20 +149,19 @@ pub fn planar_contacts(asm: &Assembly2) -> ContactModel {
     let mut contacts = Vec::new();
     for i in 0..n {
         for j in i + 1..n {
+            // the touching piece pairs of parts i and j: (piece of i, piece of j, cone)
+            let mut pairs: Vec<(usize, usize, BlockedCone)> = Vec::new();
+            let mut points: Vec<Pt> = Vec::new();
             for (a, p) in asm.parts[i].pieces.iter().enumerate() {
                 for (b, q) in asm.parts[j].pieces.iter().enumerate() {
                     if !boxes_touch(&boxes[i][a], &boxes[j][b]) {
                         continue;
                     }
-                    let Some((ends, normals)) = piece_contact(p, q) else {
+                    let Some((ends, cone)) = piece_contact(p, q) else {
                         continue;
                     };
-                    if normals.is_empty() {
-                        // impossible for a valid assembly (the interiors would overlap)
-                        continue;
-                    }
-                    if normals.len() == 1 {
-                        let normal = ratn(&normals[0]);
+                    if cone.is_half_space() {
+                        let normal = ratn(&cone.facets[0]);
                         contacts.push(if ends.len() == 1 {
                             Contact::Point {
                                 parts: [i, j],
@@ -164,20 +176,22 @@ pub fn planar_contacts(asm: &Assembly2) -> ContactModel {
                             }
                         });
                     } else {
-                        for e in &ends {
-                            contacts.push(Contact::AnyOf(
-                                normals
-                                    .iter()
-                                    .map(|m| Contact::Point {
-                                        parts: [i, j],
-                                        point: rat(e),
-                                        normal: ratn(m),
-                                    })
-                                    .collect(),
-                            ));
-                        }
+                        points.extend(ends);
                     }
+                    pairs.push((a, b, cone));
                 }
+            }
+            points.sort();
+            points.dedup();
+            for x in &points {
+                let cones: Vec<&BlockedCone> = pairs
+                    .iter()
+                    .filter(|(a, b, _)| {
+                        inside(&asm.parts[i].pieces[*a], x) && inside(&asm.parts[j].pieces[*b], x)
+                    })
+                    .map(|(_, _, c)| c)
+                    .collect();
+                contacts.extend(point_contacts([i, j], &rat(x), &cones));
             }
         }
     }

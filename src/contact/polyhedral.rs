@@ -38,7 +38,8 @@
 //! constructions and `O(f)` plane tests each, plus `O(g³)` for the cone (`g` generators);
 //! big integers.
 
-use super::cone::{blocked_generators, facet_normals};
+use super::cone::blocked_generators;
+use super::local::{BlockedCone, point_contacts};
 use super::model::{Contact, ContactModel};
 use crate::exact::{ExactBig, Kernel3};
 use crate::geom3::{Assembly3, Hull};
@@ -178,6 +179,15 @@ impl HPoint {
             w /= &g;
         }
         HPoint { c, w }
+    }
+
+    /// The homogeneous form of a rational point.
+    fn from_rational(p: &[BigRational; 3]) -> HPoint {
+        let den = p.iter().fold(BigInt::one(), |d, x| {
+            num_integer::Integer::lcm(&d, x.denom())
+        });
+        let c = [0, 1, 2].map(|k| p[k].numer() * (&den / p[k].denom()));
+        HPoint::new(c, den)
     }
 
     fn rational(&self) -> [BigRational; 3] {
@@ -379,6 +389,10 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
     let n = asm.parts.len();
     for i in 0..n {
         for j in i + 1..n {
+            // the touching piece pairs of parts i and j, and the contact points where the
+            // parts' contact is built from every piece pair there (crate::contact::local)
+            let mut pairs: Vec<(usize, usize, BlockedCone)> = Vec::new();
+            let mut local: Vec<HPoint> = Vec::new();
             for (a, p) in pieces[i].iter().enumerate() {
                 for (b, q) in pieces[j].iter().enumerate() {
                     if !p.touches(q) {
@@ -397,15 +411,13 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
                     };
                     let moving: Vec<Vec<BigInt>> = p.verts.iter().map(|v| v.to_vec()).collect();
                     let fixed: Vec<Vec<BigInt>> = q.verts.iter().map(|v| v.to_vec()).collect();
-                    let normals =
-                        facet_normals(&blocked_generators(&moving, &fixed, &first.c, &first.w));
-                    if normals.is_empty() {
-                        return Err(overlap());
-                    }
+                    let cone =
+                        BlockedCone::new(blocked_generators(&moving, &fixed, &first.c, &first.w))
+                            .ok_or_else(overlap)?;
                     let verts = contact_vertices(&pts).ok_or_else(overlap)?;
-                    let points: Vec<Vec<BigRational>> = verts.iter().map(scale).collect();
-                    if normals.len() == 1 {
-                        let normal = ratn(&normals[0]);
+                    if cone.is_half_space() {
+                        let normal = ratn(&cone.facets[0]);
+                        let points: Vec<Vec<BigRational>> = verts.iter().map(scale).collect();
                         contacts.push(if points.len() == 1 {
                             Contact::Point {
                                 parts: [i, j],
@@ -420,20 +432,22 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
                             }
                         });
                     } else {
-                        for pt in &points {
-                            contacts.push(Contact::AnyOf(
-                                normals
-                                    .iter()
-                                    .map(|m| Contact::Point {
-                                        parts: [i, j],
-                                        point: pt.clone(),
-                                        normal: ratn(m),
-                                    })
-                                    .collect(),
-                            ));
-                        }
+                        local.extend(verts.iter().map(HPoint::from_rational));
                     }
+                    pairs.push((a, b, cone));
                 }
+            }
+            local.sort();
+            local.dedup();
+            for x in &local {
+                let cones: Vec<&BlockedCone> = pairs
+                    .iter()
+                    .filter(|(a, b, _)| {
+                        pieces[i][*a].contains(&x.c, &x.w) && pieces[j][*b].contains(&x.c, &x.w)
+                    })
+                    .map(|(_, _, c)| c)
+                    .collect();
+                contacts.extend(point_contacts([i, j], &scale(&x.rational()), &cones));
             }
         }
     }

@@ -8,8 +8,8 @@
 //!   alternative, they must (exact convex intersection of the moved pieces);
 //! - **translations**: every split the single-translation planner finds is locally free, and
 //!   its free direction `d` gives an allowed twist `(d, 0)`;
-//! - **simplification**: the merged contacts give the same locally free splits as the raw
-//!   ones, piece pair by piece pair.
+//! - **simplification**: the merged contacts give the same locally free splits, with the same
+//!   kinds, as the raw ones.
 //!
 //! Generators: the degenerate random planar families (`geom2::random_assembly`: shared
 //! edges, T-junctions, slots, diagonal cuts), walls, and the polyhedral fixtures.
@@ -23,7 +23,7 @@ use apart::exact::{Exact, Sign};
 use apart::exact::{RowSet, linalg};
 use apart::geom2::{Assembly2, Family, SplitMix64, interior_witness, random_assembly, wall};
 use apart::geom3::Assembly3;
-use apart::plan::{MotionKind, TranslationNdbg2, TranslationNdbg3, partition_all};
+use apart::plan::{TranslationNdbg2, TranslationNdbg3, partition_all};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use proptest::prelude::*;
@@ -232,24 +232,11 @@ fn planar_case(asm: &Assembly2, seed: u64) {
     let raw = planar_contacts(asm);
     let simple = simplify(&raw);
     let rows = simple.rows();
-    // simplification keeps the allowed twists of every pair, hence the locally free splits;
-    // a kind may change only from separating to sliding: a corner contact inside a face
-    // contact (an implied `any_of`, dropped) may break while the face slides, which the
-    // simplified model rightly calls sliding (the parts still touch along the face)
+    // simplification keeps, for every twist, whether it is allowed and whether it separates:
+    // the locally free splits and their kinds are the same
     let before = splits_of(&search::<Exact>(&raw.rows()).unwrap());
     let after = splits_of(&search::<Exact>(&rows).unwrap());
-    assert_eq!(
-        before.keys().collect::<Vec<_>>(),
-        after.keys().collect::<Vec<_>>()
-    );
-    for (k, kind) in &after {
-        assert!(
-            before[k] == *kind
-                || (before[k] == MotionKind::Separating && *kind == MotionKind::Sliding),
-            "{k:?}: {:?} before simplification, {kind:?} after",
-            before[k]
-        );
-    }
+    assert_eq!(before, after, "simplification changed an answer");
     translations_are_local_motions2(asm, &rows);
     let mut rng = SplitMix64::new(seed);
     let n = asm.parts.len();

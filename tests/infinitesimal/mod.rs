@@ -4,8 +4,10 @@
 
 mod cli;
 mod common;
+mod cuts3;
 mod fixtures;
 mod float_rates;
 mod geometry;
 mod models;
 mod props;
+mod slots;
