@@ -325,3 +325,150 @@ fn normals_of(rows: &[Vec<BigInt>], planes: &[(usize, Sign)]) -> Vec<Vec<BigInt>
     out.dedup();
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: &[i64]) -> Vec<BigInt> {
+        x.iter().map(|&c| BigInt::from(c)).collect()
+    }
+
+    fn cone(gens: &[&[i64]]) -> BlockedCone {
+        BlockedCone::new(gens.iter().map(|g| v(g)).collect()).unwrap()
+    }
+
+    fn origin(d: usize) -> Vector {
+        vec![BigRational::from_integer(0.into()); d]
+    }
+
+    /// The normals of the point contacts, and of each any_of's alternatives, sorted.
+    fn shape(c: &[Contact]) -> (Vec<Vec<BigInt>>, Vec<Vec<Vec<BigInt>>>) {
+        let ints = |n: &Vector| n.iter().map(|x| x.to_integer()).collect::<Vec<_>>();
+        let mut points = Vec::new();
+        let mut anys = Vec::new();
+        for x in c {
+            match x {
+                Contact::Point { normal, .. } => points.push(ints(normal)),
+                Contact::AnyOf(alts) => {
+                    let mut a: Vec<Vec<BigInt>> = alts
+                        .iter()
+                        .map(|y| match y {
+                            Contact::Point { normal, .. } => ints(normal),
+                            other => panic!("{other:?}"),
+                        })
+                        .collect();
+                    a.sort();
+                    anys.push(a);
+                }
+                other => panic!("{other:?}"),
+            }
+        }
+        points.sort();
+        anys.sort();
+        (points, anys)
+    }
+
+    /// A vertex of `A` in a right-angled notch of `B` whose two pieces meet at the notch:
+    /// each piece pair is a half-plane, the parts' allowed cone the quadrant: two facets.
+    #[test]
+    fn vertex_in_a_notch_is_convex() {
+        // B's pieces: x ≤ 0 and y ≤ 0 (blocked half-planes for A's corner in the quadrant)
+        let left = cone(&[&[0, 1], &[0, -1], &[-1, 0]]);
+        let below = cone(&[&[1, 0], &[-1, 0], &[0, -1]]);
+        // a cross pair whose cone is pointed (a sliver of B against A's corner)
+        let sliver = cone(&[&[-1, 0], &[0, -1], &[-1, -1]]);
+        let c = point_contacts([0, 1], &origin(2), &[&left, &below, &sliver]);
+        assert_eq!(shape(&c), (vec![v(&[0, 1]), v(&[1, 0])], vec![]));
+    }
+
+    /// Vertex against vertex with both corners cut into pieces: the piece cones are pointed,
+    /// none contains another, and their interiors overlap (a pair across a seam covers it),
+    /// so their union is the parts' open pointed cone: one any_of of its two facets.
+    #[test]
+    fn vertex_against_vertex_split_is_one_any_of() {
+        // the parts' blocked cone: the third quadrant (A's corner in the first quadrant, B's
+        // in the third); cut into overlapping pointed sub-cones
+        let a = cone(&[&[0, -1], &[-1, -1]]);
+        let b = cone(&[&[-1, -2], &[-2, -1]]);
+        let c = cone(&[&[-1, -1], &[-1, 0]]);
+        let out = point_contacts([0, 1], &origin(2), &[&a, &b, &c]);
+        assert_eq!(shape(&out), (vec![], vec![vec![v(&[0, 1]), v(&[1, 0])]]));
+        // cones that only share their boundary rays leave the seams allowed: not convex
+        let a = cone(&[&[0, -1], &[-1, -1]]);
+        let b = cone(&[&[-1, -1], &[-1, 0]]);
+        let out = point_contacts([0, 1], &origin(2), &[&a, &b]);
+        assert_eq!(shape(&out).1.len(), 2);
+    }
+
+    /// A part touching itself at the point (two blocked cones on opposite sides): neither the
+    /// allowed nor the blocked cone is convex; the maximal cones are kept as they are.
+    #[test]
+    fn neither_convex_keeps_the_maximal_cones() {
+        let a = cone(&[&[1, 0], &[1, 1]]);
+        let b = cone(&[&[-1, 0], &[-1, -1]]);
+        let inner = cone(&[&[2, 1], &[1, 1]]);
+        let out = point_contacts([0, 1], &origin(2), &[&a, &b, &inner]);
+        let (points, anys) = shape(&out);
+        assert!(points.is_empty());
+        assert_eq!(anys.len(), 2);
+    }
+
+    /// In space: a box corner (A) in a concave corner of B made of three slabs; every piece
+    /// pair is a half-space, and pointed cross pairs are contained in them: three facets.
+    #[test]
+    fn corner_in_a_concave_corner_of_three_pieces() {
+        let hx = cone(&[
+            &[-1, 0, 0],
+            &[0, 1, 0],
+            &[0, -1, 0],
+            &[0, 0, 1],
+            &[0, 0, -1],
+        ]);
+        let hy = cone(&[
+            &[0, -1, 0],
+            &[1, 0, 0],
+            &[-1, 0, 0],
+            &[0, 0, 1],
+            &[0, 0, -1],
+        ]);
+        let hz = cone(&[
+            &[0, 0, -1],
+            &[1, 0, 0],
+            &[-1, 0, 0],
+            &[0, 1, 0],
+            &[0, -1, 0],
+        ]);
+        let sliver = cone(&[&[-1, 0, 0], &[0, -1, 0], &[0, 0, -1]]);
+        let out = point_contacts([0, 1], &origin(3), &[&hx, &hy, &hz, &sliver]);
+        assert_eq!(
+            shape(&out),
+            (vec![v(&[0, 0, 1]), v(&[0, 1, 0]), v(&[1, 0, 0])], vec![])
+        );
+    }
+
+    /// In space: two convex edges crossing, each edge's part cut by a plane through the
+    /// contact point; the sub-wedges' cones are wedges whose union is the parts' half-space.
+    #[test]
+    fn crossing_edges_cut_through_the_point() {
+        // the parts' blocked half-space z ≤ 0 (edges along x and y), as two wedges that
+        // overlap in a pointed cone plus that pointed cone itself
+        let w1 = cone(&[
+            &[1, 0, 0],
+            &[-1, 0, 0],
+            &[0, 1, 0],
+            &[0, -1, -1],
+            &[0, 0, -1],
+        ]);
+        let w2 = cone(&[
+            &[1, 0, 0],
+            &[-1, 0, 0],
+            &[0, -1, 0],
+            &[0, 1, -1],
+            &[0, 0, -1],
+        ]);
+        let p = cone(&[&[1, 0, -1], &[-1, 0, -1], &[0, 1, -1], &[0, -1, -1]]);
+        let out = point_contacts([0, 1], &origin(3), &[&w1, &w2, &p]);
+        assert_eq!(shape(&out), (vec![v(&[0, 0, 1])], vec![]));
+    }
+}
