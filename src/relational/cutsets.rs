@@ -13,6 +13,7 @@
 
 use super::bits::Bits;
 use super::connections::Connections;
+use std::ops::ControlFlow;
 
 /// Calls `f(x, y)` for every decomposition `{X, Y}` of the subassembly `s`,
 /// once each: `y` is the side containing the first part of `s`, `x` the other
@@ -33,32 +34,66 @@ use super::connections::Connections;
 /// assert_eq!(cuts, vec![(0b110, 0b001), (0b100, 0b011)]);
 /// ```
 pub fn for_each_decomposition<B: Bits>(g: &Connections<B>, s: &B, mut f: impl FnMut(&B, &B)) {
+    let _ = try_for_each_decomposition(g, s, |x, y| {
+        f(x, y);
+        ControlFlow::Continue(())
+    });
+}
+
+/// [`for_each_decomposition`] that stops as soon as `f` returns [`ControlFlow::Break`]
+/// (returned then): a caller with a budget stops the enumeration at once instead of
+/// letting it run through the `O(2^N)` remaining cut-sets.
+///
+/// ```
+/// use apart::relational::{Connections, complete_model, try_for_each_decomposition};
+/// use std::ops::ControlFlow;
+/// let m = complete_model(20);
+/// let g = Connections::<u64>::of(&m);
+/// let mut seen = 0;
+/// let r = try_for_each_decomposition(&g, &((1u64 << 20) - 1), |_, _| {
+///     seen += 1;
+///     if seen == 5 { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+/// });
+/// assert!(r.is_break() && seen == 5);
+/// ```
+pub fn try_for_each_decomposition<B: Bits>(
+    g: &Connections<B>,
+    s: &B,
+    mut f: impl FnMut(&B, &B) -> ControlFlow<()>,
+) -> ControlFlow<()> {
     let Some(r) = s.first() else {
-        return;
+        return ControlFlow::Continue(());
     };
     let y = B::singleton(g.parts, r);
     let cand = g.adjacency[r].intersection(s);
-    grow(g, s, y, cand, B::empty(g.parts), &mut f);
+    grow(g, s, y, cand, B::empty(g.parts), &mut f)
 }
 
-fn grow<B: Bits>(g: &Connections<B>, s: &B, y: B, cand: B, forb: B, f: &mut impl FnMut(&B, &B)) {
+fn grow<B: Bits>(
+    g: &Connections<B>,
+    s: &B,
+    y: B,
+    cand: B,
+    forb: B,
+    f: &mut impl FnMut(&B, &B) -> ControlFlow<()>,
+) -> ControlFlow<()> {
     let rest = s.difference(&y);
     if rest.is_empty() {
-        return;
+        return ControlFlow::Continue(());
     }
     match forb.first() {
         Some(v) => {
             let comp = g.component(&rest, v);
             if !forb.is_subset(&comp) {
-                return;
+                return ControlFlow::Continue(());
             }
             if comp.len() == rest.len() {
-                f(&rest, &y);
+                f(&rest, &y)?;
             }
         }
         None => {
             if g.is_subassembly(&rest) {
-                f(&rest, &y);
+                f(&rest, &y)?;
             }
         }
     }
@@ -71,9 +106,10 @@ fn grow<B: Bits>(g: &Connections<B>, s: &B, y: B, cand: B, forb: B, f: &mut impl
             .intersection(s)
             .difference(&y2)
             .difference(&forb_local);
-        grow(g, s, y2, cand2, forb_local.clone(), f);
+        grow(g, s, y2, cand2, forb_local.clone(), f)?;
         forb_local.insert(v);
     }
+    ControlFlow::Continue(())
 }
 
 /// All decompositions of `s` as `(moving, fixed)` pairs, in the order of [`for_each_decomposition`].

@@ -22,12 +22,13 @@
 
 use super::bits::Bits;
 use super::connections::Connections;
-use super::cutsets::for_each_decomposition;
+use super::cutsets::try_for_each_decomposition;
 use super::feasibility::{Decomposition, FeasibilityError, FeasibilityTest, Verdict};
 use super::model::Model;
 use crate::plan::AndOrGraph;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
+use std::ops::ControlFlow;
 
 /// How a hyperarc's feasibility was established.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -167,17 +168,14 @@ pub fn generate_and_or_graph_with<B: Bits>(
             continue;
         }
         let larger_pending = open_sizes[s.len() + 1..].iter().any(|&c| c > 0);
-        for_each_decomposition(&g, &s, |x, y| {
-            if error.is_some() {
-                return;
-            }
+        let _ = try_for_each_decomposition(&g, &s, |x, y| {
             let seen = out.analysed + out.inferred_feasible + out.inferred_infeasible;
             if seen >= opts.max_decompositions {
                 error = Some(FeasibilityError(format!(
                     "more than {} decompositions: stopped (raise --max-decompositions)",
                     opts.max_decompositions
                 )));
-                return;
+                return ControlFlow::Break(());
             }
             let mut verdict = None;
             if opts.prune {
@@ -217,7 +215,7 @@ pub fn generate_and_or_graph_with<B: Bits>(
                         Ok(t) => (t, false),
                         Err(e) => {
                             error = Some(e);
-                            return;
+                            return ControlFlow::Break(());
                         }
                     }
                 }
@@ -264,6 +262,7 @@ pub fn generate_and_or_graph_with<B: Bits>(
                     }
                 }
             }
+            ControlFlow::Continue(())
         });
     }
     if let Some(e) = error {

@@ -32,7 +32,7 @@ pub use bits::Bits;
 pub use builder::{ModelBuilder, chain_model, complete_model};
 pub use choose::{fewest_reorientations, hyperarc_motions, reorientations, share_direction};
 pub use connections::Connections;
-pub use cutsets::{decompositions, for_each_decomposition};
+pub use cutsets::{decompositions, for_each_decomposition, try_for_each_decomposition};
 pub use feasibility::{
     Decomposition, DecompositionPredicate, FeasibilityError, FeasibilityTest, FnPredicate, Reason,
     SubassemblyPredicate, TestCounts, Verdict,
