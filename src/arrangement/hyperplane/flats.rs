@@ -83,9 +83,14 @@ pub(crate) struct Lattice {
     pub flat_counts: Vec<u64>,
     /// All flats with their upper covers (only when requested), the bottom one last.
     pub flats: Vec<Flat>,
-    /// False when the search stopped at its bound on the number of rays (the other fields
-    /// then describe a part of the lattice only).
+    /// False when the search stopped at its bound on the number of rays, or (with the flats)
+    /// on the number of faces (the other fields then describe a part of the lattice only).
     pub complete: bool,
+    /// A lower bound on the number of faces, from the flats visited: a flat in which `c ≥ 1`
+    /// distinct hyperplanes are left contains at least `2c` faces of its own dimension (the
+    /// regions of a central arrangement of `c` hyperplanes), and distinct flats have distinct
+    /// faces; the bottom flat is one more face.
+    pub faces_lower_bound: u64,
 }
 
 /// The search as a [`RowTask`].
@@ -96,6 +101,9 @@ pub(crate) struct LatticeTask {
     pub want_flats: bool,
     /// Stop after this many ray flats (at least one is always found).
     pub max_rays: usize,
+    /// With `want_flats`: stop as soon as the flats visited prove that the arrangement has
+    /// more faces than this (see [`Lattice::complete`]).
+    pub max_faces: usize,
 }
 
 impl RowTask for LatticeTask {
@@ -107,7 +115,13 @@ impl RowTask for LatticeTask {
         2 * minor_bits(&norms_sq(rows), self.dimension - 1) + 1
     }
     fn run<N: RowNum>(self, rows: Vec<Vec<N>>, _scales: &[BigRational]) -> Lattice {
-        lattice(rows, self.dimension, self.want_flats, self.max_rays)
+        lattice(
+            rows,
+            self.dimension,
+            self.want_flats,
+            self.max_rays,
+            self.max_faces,
+        )
     }
 }
 
@@ -115,6 +129,10 @@ struct Search {
     m: usize,
     want_flats: bool,
     max_rays: usize,
+    /// Stop when `faces` exceeds it (only when the flats are kept: face enumeration).
+    max_faces: u64,
+    /// The lower bound of [`Lattice::faces_lower_bound`] so far.
+    faces: u64,
     aborted: bool,
     rays: Vec<RayFlat>,
     chains: Vec<usize>,
@@ -139,12 +157,15 @@ impl<N> Node<N> {
 }
 
 /// Runs the search on rows of type `N` (any scaling; zero rows allowed), stopping after
-/// `max_rays` ray flats ([`Lattice::complete`] is then false).
+/// `max_rays` ray flats, or (with the flats) as soon as the flats visited prove more than
+/// `max_faces` faces ([`Lattice::complete`] is then false): the work is then
+/// `O(max_faces · m · d)` whatever the arrangement.
 pub(crate) fn lattice<N: RowNum>(
     mut rows: Vec<Vec<N>>,
     d: usize,
     want_flats: bool,
     max_rays: usize,
+    max_faces: usize,
 ) -> Lattice {
     let mut nonzero = Vec::new();
     for (i, r) in rows.iter_mut().enumerate() {
@@ -164,6 +185,12 @@ pub(crate) fn lattice<N: RowNum>(
         m,
         want_flats,
         max_rays: max_rays.max(1),
+        max_faces: if want_flats {
+            max_faces as u64
+        } else {
+            u64::MAX
+        },
+        faces: 1,
         aborted: false,
         rays: Vec::new(),
         chains: Vec::new(),
@@ -183,7 +210,22 @@ pub(crate) fn lattice<N: RowNum>(
     // zero sets are kept only with the flats (an empty set otherwise: no allocation)
     let zero = BitSet::new(if want_flats { m } else { 0 });
     search.visit(zero, None, &mut Vec::new(), root);
-    let (bottom_zero, lineality) = search.bottom.take().expect("the search reaches the bottom");
+    let Some((bottom_zero, lineality)) = search.bottom.take() else {
+        // stopped by a bound before the first ray flat: an incomplete lattice
+        debug_assert!(search.aborted);
+        return Lattice {
+            number_type: N::NAME,
+            row_map,
+            hyperplane_rep,
+            lineality: 0,
+            rays: Vec::new(),
+            chains: Vec::new(),
+            flat_counts: search.counts,
+            flats: Vec::new(),
+            complete: false,
+            faces_lower_bound: search.faces,
+        };
+    };
     let mut flats = std::mem::take(&mut search.flats);
     if want_flats {
         if lineality < d {
@@ -218,10 +260,19 @@ pub(crate) fn lattice<N: RowNum>(
         flat_counts: search.counts,
         flats,
         complete: !search.aborted,
+        faces_lower_bound: search.faces,
     }
 }
 
 impl Search {
+    /// Counts `k` more faces in the lower bound; stops the search beyond `max_faces`.
+    fn count_faces(&mut self, k: u64) {
+        self.faces = self.faces.saturating_add(k);
+        if self.faces > self.max_faces {
+            self.aborted = true;
+        }
+    }
+
     fn flat_id(&mut self, zero: &BitSet, dim: usize) -> Option<usize> {
         if !self.want_flats {
             return None;
@@ -241,6 +292,8 @@ impl Search {
             self.aborted = true;
             return;
         }
+        // the flat holds its two rays (the regions of the one hyperplane left in it)
+        self.count_faces(2);
         self.counts[dim] += 1;
         if self.bottom.is_none() {
             self.counts[dim - 1] += 1;
@@ -309,6 +362,11 @@ impl Search {
             self.ray_flat(&zero, chain, signs, dim);
             return;
         }
+        // `nc ≥ 2` distinct hyperplanes of this flat cut it into at least `2·nc` regions
+        self.count_faces(2 * classes.len() as u64);
+        if self.aborted {
+            return;
+        }
         self.counts[dim] += 1;
         let id = self.flat_id(&zero, dim);
         // the rows of each class, contiguous
@@ -327,6 +385,9 @@ impl Search {
             fill[c] += 1;
         }
         for c in 0..nc {
+            if self.aborted {
+                return;
+            }
             let members = &by_class[start[c]..start[c + 1]];
             let rep = classes.reps[c];
             let rep_j = node.ids[rep];
@@ -428,7 +489,7 @@ mod tests {
             vec![0, 0, 2],
             vec![0, 0, -1],
         ];
-        let l = lattice(rows, 3, true, usize::MAX);
+        let l = lattice(rows, 3, true, usize::MAX, usize::MAX);
         assert_eq!(l.hyperplane_rep, vec![0, 1, 2]);
         assert_eq!(l.row_map[3], Some((2, Sign::Negative)));
         assert_eq!(l.lineality, 0);
@@ -440,15 +501,45 @@ mod tests {
     }
 
     #[test]
+    fn the_face_bound_stops_the_search_early() {
+        // the coordinate hyperplanes of R^20: 2^20 flats, 3^20 faces
+        let d = 20;
+        let rows: Vec<Vec<i64>> = (0..d)
+            .map(|i| (0..d).map(|j| i64::from(i == j)).collect())
+            .collect();
+        let l = lattice(rows.clone(), d, true, usize::MAX, 1000);
+        assert!(!l.complete);
+        assert!(l.flats.len() < 200, "{} flats visited", l.flats.len());
+        // the bound is a lower bound: 3^4 = 81 faces in R^4, bound ≤ 81
+        let r4: Vec<Vec<i64>> = (0..4)
+            .map(|i| (0..4).map(|j| i64::from(i == j)).collect())
+            .collect();
+        let l = lattice(r4.clone(), 4, true, usize::MAX, 81);
+        assert!(
+            l.complete && l.faces_lower_bound <= 81,
+            "{}",
+            l.faces_lower_bound
+        );
+        // rays only: the face bound does not apply
+        assert!(lattice(r4, 4, false, usize::MAX, 1).complete);
+        // stopped before any ray: no panic, an incomplete lattice
+        let r200: Vec<Vec<i64>> = (0..200)
+            .map(|i| (0..200).map(|j| i64::from(i == j)).collect())
+            .collect();
+        let l = lattice(r200, 200, true, usize::MAX, 1000);
+        assert!(!l.complete && l.rays.is_empty());
+    }
+
+    #[test]
     fn lineality_of_a_rank_deficient_set() {
         // three planes through the z-axis in R^3
         let rows = vec![vec![1i128, 0, 0], vec![0, 1, 0], vec![1, 1, 0]];
-        let l = lattice(rows, 3, false, usize::MAX);
+        let l = lattice(rows, 3, false, usize::MAX, usize::MAX);
         assert_eq!(l.lineality, 1);
         assert_eq!(l.rays.len(), 3);
         assert_eq!(l.flat_counts, vec![0, 1, 3, 1]);
         let empty: Vec<Vec<i64>> = vec![vec![0, 0]];
-        let l = lattice(empty, 2, true, usize::MAX);
+        let l = lattice(empty, 2, true, usize::MAX, usize::MAX);
         assert_eq!((l.lineality, l.rays.len(), l.flats.len()), (2, 0, 1));
     }
 }

@@ -39,7 +39,10 @@ pub struct Options {
     /// Compute a direction vector for every ray (one null space per ray).
     pub directions: bool,
     /// Refuse to enumerate more faces than this ([`ArrangementError::TooManyFaces`]); also
-    /// bounds the number of rays, so the search stops early and memory stays bounded.
+    /// bounds the number of rays, and with [`Options::faces`] the flat search stops as soon
+    /// as the flats it visited prove more faces (a flat left with `c` hyperplanes holds at
+    /// least `2c` faces), so the work before a refusal is `O(max_faces · m · d)` and memory
+    /// stays bounded.
     pub max_faces: usize,
 }
 
@@ -166,6 +169,7 @@ impl Arrangement {
                 dimension: d,
                 want_flats: options.faces,
                 max_rays: options.max_faces,
+                max_faces: options.max_faces,
             },
         )?;
         if !lattice.complete {
@@ -212,6 +216,10 @@ impl Arrangement {
         let faces = if options.faces {
             let raw = faces::enumerate(&lattice, options.max_faces)
                 .map_err(|limit| ArrangementError::TooManyFaces { limit })?;
+            debug_assert!(
+                !K::EXACT || raw.len() as u64 >= lattice.faces_lower_bound,
+                "the flats' lower bound on the faces holds"
+            );
             Some(
                 raw.iter()
                     .map(|f| Face {
