@@ -8,6 +8,9 @@
 //! exact integers ([`wide`]), fraction-free linear algebra ([`linalg`]), the exact LP with
 //! certificates ([`lp`]) and its independent checker ([`certificate`]), all generic over
 //! the kernel extension [`RowKernel`] ([`row_kernel`]).
+//!
+//! [`text`]: user text in messages, quoted, escaped and truncated (every error that echoes
+//! input text uses it), and the byte-order mark every reader strips.
 
 pub mod certificate;
 mod grid;
@@ -20,16 +23,20 @@ mod parse;
 pub mod row_kernel;
 mod rows;
 mod sign;
+pub mod text;
 pub mod wide;
 
-pub use grid::{Grid, bits};
+pub use grid::{DEFAULT_MAX_GRID_BITS, Grid, GridTooLarge, bits, max_grid_bits, set_max_grid_bits};
 pub use intvec::IntVec3;
 pub use kernel::{
     EXACT_I64_BITS, Exact, ExactBig, F64_MAX_MAGNITUDE, Kernel, KernelError, NAIVE_EPS, NaiveF64,
     RobustF64, primitive,
 };
 pub use kernel3::{Kernel3, exact_dot_sign};
-pub use parse::{MAX_EXPONENT, NumberError, format_rational, parse_rational};
+pub use parse::{
+    DEFAULT_MAX_DIGITS, MAX_EXPONENT, NumberError, format_rational, max_digits, parse_rational,
+    set_max_digits,
+};
 pub use row_kernel::{RowKernel, RowNum, RowTask};
 pub use rows::{RowError, RowSet};
 pub use sign::Sign;

@@ -5,15 +5,41 @@
 //! read as the exact rational it denotes: `"0.1"` is 1/10, never the nearest
 //! `f64`. JSON numbers are read through their source text (serde_json's
 //! `arbitrary_precision`), so `0.1` written as a JSON number is 1/10 as well.
+//!
+//! Limits, checked on the text before any big number is built: at most [`max_digits`]
+//! digits in an integer, a numerator, a denominator or a decimal's mantissa (default
+//! [`DEFAULT_MAX_DIGITS`], raised with the command line's `--max-digits`), and a decimal
+//! exponent within ±[`MAX_EXPONENT`]. Converting decimal text to a big integer costs time
+//! quadratic in its length, and every predicate on the number costs at least linear time,
+//! so a file of a few hundred kilobytes could otherwise keep the tool busy for minutes.
 
+use super::text::quote_with;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 use std::fmt;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Largest decimal exponent accepted (`1e400` is fine, `1e100000` is refused:
 /// it would allocate a number with a hundred thousand digits).
 pub const MAX_EXPONENT: i64 = 4000;
+
+/// Default of [`max_digits`]: 4000 decimal digits (about 13,000 bits), far beyond any
+/// coordinate a model needs, and small enough that parsing and arithmetic stay fast.
+pub const DEFAULT_MAX_DIGITS: usize = 4000;
+
+static MAX_DIGITS: AtomicUsize = AtomicUsize::new(DEFAULT_MAX_DIGITS);
+
+/// The largest number of digits [`parse_rational`] accepts in one integer (a numerator, a
+/// denominator, or a decimal's digits before and after the point together).
+pub fn max_digits() -> usize {
+    MAX_DIGITS.load(Ordering::Relaxed)
+}
+
+/// Sets [`max_digits`] for the whole process (the command line's `--max-digits`; at least 1).
+pub fn set_max_digits(digits: usize) {
+    MAX_DIGITS.store(digits.max(1), Ordering::Relaxed);
+}
 
 /// Why a string is not an exact number.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -26,20 +52,48 @@ pub enum NumberError {
     ZeroDenominator(String),
     /// The exponent is beyond [`MAX_EXPONENT`].
     ExponentTooLarge(String),
+    /// Not a number at all (in JSON: an array, an object, a boolean or null; its kind kept).
+    WrongType(&'static str),
+    /// More digits than [`max_digits`] in one integer of the number.
+    TooManyDigits {
+        /// The number's text (truncated when shown).
+        text: String,
+        /// Digits found.
+        digits: usize,
+        /// The limit.
+        limit: usize,
+    },
 }
 
 impl fmt::Display for NumberError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let q = |s: &str| quote_with(s, '\'');
         match self {
             NumberError::Empty => write!(f, "empty number"),
             NumberError::Malformed(s) => write!(
                 f,
-                "'{s}' is not a number (expected an integer, p/q, a decimal or 1.5e-3 notation)"
+                "{} is not a number (expected an integer, p/q, a decimal or 1.5e-3 notation)",
+                q(s)
             ),
-            NumberError::ZeroDenominator(s) => write!(f, "'{s}' has a zero denominator"),
-            NumberError::ExponentTooLarge(s) => {
-                write!(f, "'{s}' has an exponent beyond ±{MAX_EXPONENT}")
+            NumberError::WrongType(kind) => {
+                write!(
+                    f,
+                    "expected a number (or a string holding one), found {kind}"
+                )
             }
+            NumberError::ZeroDenominator(s) => write!(f, "{} has a zero denominator", q(s)),
+            NumberError::ExponentTooLarge(s) => {
+                write!(f, "{} has an exponent beyond ±{MAX_EXPONENT}", q(s))
+            }
+            NumberError::TooManyDigits {
+                text,
+                digits,
+                limit,
+            } => write!(
+                f,
+                "{} has {digits} digits, more than the limit of {limit} (raise it with --max-digits)",
+                q(text)
+            ),
         }
     }
 }
@@ -66,6 +120,7 @@ pub fn parse_rational(text: &str) -> Result<BigRational, NumberError> {
     if s.is_empty() {
         return Err(NumberError::Empty);
     }
+    check_digits(s)?;
     if let Some((p, q)) = s.split_once('/') {
         let num = parse_integer(p.trim()).ok_or_else(|| NumberError::Malformed(s.to_string()))?;
         let den = parse_integer(q.trim()).ok_or_else(|| NumberError::Malformed(s.to_string()))?;
@@ -75,6 +130,32 @@ pub fn parse_rational(text: &str) -> Result<BigRational, NumberError> {
         return Ok(BigRational::new(num, den));
     }
     parse_decimal(s)
+}
+
+/// Refuses a number with a run of more than [`max_digits`] digits (counted on the text,
+/// before anything is allocated; the digits before and after a decimal point count together).
+fn check_digits(s: &str) -> Result<(), NumberError> {
+    let limit = max_digits();
+    if s.len() <= limit {
+        return Ok(());
+    }
+    let mantissa = match s.find(['e', 'E']) {
+        Some(i) => &s[..i],
+        None => s,
+    };
+    let digits = mantissa
+        .split('/')
+        .map(|part| part.bytes().filter(u8::is_ascii_digit).count())
+        .max()
+        .unwrap_or(0);
+    if digits > limit {
+        return Err(NumberError::TooManyDigits {
+            text: s.to_string(),
+            digits,
+            limit,
+        });
+    }
+    Ok(())
 }
 
 /// An optionally signed run of ASCII digits.
@@ -219,6 +300,37 @@ mod tests {
             parse_rational("1e99999999999999"),
             Err(NumberError::ExponentTooLarge(_))
         ));
+    }
+
+    #[test]
+    fn digit_counts_are_capped() {
+        let n = DEFAULT_MAX_DIGITS;
+        let ok = "7".repeat(n);
+        assert!(parse_rational(&ok).is_ok());
+        assert!(parse_rational(&format!("1/{ok}")).is_ok());
+        assert!(parse_rational(&format!("{}.{}", &ok[..n / 2], &ok[n / 2..])).is_ok());
+        for bad in [
+            "7".repeat(n + 1),
+            format!("1/{ok}7"),
+            format!("-{ok}7/3"),
+            format!("{ok}.5"),
+            format!("0.{ok}e-3"),
+        ] {
+            match parse_rational(&bad) {
+                Err(NumberError::TooManyDigits { digits, limit, .. }) => {
+                    assert_eq!((digits, limit), (n + 1, n), "{}", &bad[..20]);
+                }
+                other => panic!("{other:?}"),
+            }
+        }
+        // the message stays short and names the flag
+        let e = parse_rational(&"9".repeat(200_000))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.len() < 200 && e.contains("200000 digits") && e.contains("--max-digits"),
+            "{e}"
+        );
     }
 
     #[test]

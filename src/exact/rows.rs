@@ -27,6 +27,16 @@ pub enum RowError {
         /// The dimension.
         expected: usize,
     },
+    /// A row's primitive integer multiple, or the lcm of its denominators, needs more bits
+    /// than allowed ([`RowSet::new_bounded`]).
+    TooManyBits {
+        /// Index of the row (0-based).
+        row: usize,
+        /// Bits found (of the lcm when the limit was crossed, or of the largest entry).
+        bits: u64,
+        /// The limit.
+        limit: u64,
+    },
 }
 
 impl fmt::Display for RowError {
@@ -40,6 +50,10 @@ impl fmt::Display for RowError {
             } => write!(
                 f,
                 "rows[{row}] has {found} entries, expected {expected} (the dimension)"
+            ),
+            RowError::TooManyBits { row, bits, limit } => write!(
+                f,
+                "rows[{row}] needs {bits} bits as an integer row (for the lcm of its denominators or an entry of its primitive multiple), more than the limit of {limit} (raise it with --max-row-bits)"
             ),
         }
     }
@@ -94,6 +108,59 @@ impl RowSet {
             integers,
             scales,
         })
+    }
+
+    /// [`RowSet::new`], refusing a row whose primitive integer multiple, or the lcm of its
+    /// denominators, needs more than `max_bits` bits; the lcm is checked after every step,
+    /// so no number much beyond the limit is ever built.
+    ///
+    /// ```
+    /// use apart::exact::{RowError, RowSet, parse_rational};
+    /// let r = |s: &str| parse_rational(s).unwrap();
+    /// assert!(RowSet::new_bounded(2, vec![vec![r("1/3"), r("1/5")]], 8).is_ok());
+    /// assert!(matches!(
+    ///     RowSet::new_bounded(2, vec![vec![r("1e-40"), r("1")]], 64),
+    ///     Err(RowError::TooManyBits { row: 0, .. })
+    /// ));
+    /// ```
+    pub fn new_bounded(
+        dimension: usize,
+        rows: Vec<Vec<BigRational>>,
+        max_bits: u64,
+    ) -> Result<RowSet, RowError> {
+        if dimension == 0 {
+            return Err(RowError::ZeroDimension);
+        }
+        if let Some((row, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != dimension) {
+            return Err(RowError::WrongLength {
+                row,
+                found: r.len(),
+                expected: dimension,
+            });
+        }
+        for (i, r) in rows.iter().enumerate() {
+            if let Some(bits) = primitive_bits_beyond(r, max_bits) {
+                return Err(RowError::TooManyBits {
+                    row: i,
+                    bits,
+                    limit: max_bits,
+                });
+            }
+        }
+        RowSet::new(dimension, rows)
+    }
+
+    /// Bits of the numbers the exact flat search and eliminations on these rows may handle:
+    /// `2·h + 1`, `h` Hadamard's bound on the `(d−1)`-minors of the integer rows (as
+    /// [`crate::exact::RowTask::required_bits`] of the arrangement's search), and at least the
+    /// bits of the largest entry.
+    pub fn arithmetic_bits(&self) -> u64 {
+        let entries = self.max_bits();
+        if self.dimension < 2 {
+            return entries;
+        }
+        let h = super::wide::minor_bits(&super::wide::norms_sq(&self.integers), self.dimension - 1);
+        entries.max(2 * h + 1)
     }
 
     /// Rows from machine integers (a convenience for tests, fixtures and benches).
@@ -188,6 +255,35 @@ impl RowSet {
             .max()
             .unwrap_or(0)
     }
+}
+
+/// `Some(bits)` when the lcm of the denominators of `r` (checked after every step) or an
+/// entry of its primitive integer multiple needs more than `max_bits` bits, `None` when
+/// both fit.
+fn primitive_bits_beyond(r: &[BigRational], max_bits: u64) -> Option<u64> {
+    let mut den = BigInt::one();
+    for x in r {
+        let q = x.denom();
+        if q.is_one() || (&den % q).is_zero() {
+            continue;
+        }
+        den = den.lcm(q);
+        if den.bits() > max_bits {
+            return Some(den.bits());
+        }
+    }
+    let mut ints: Vec<BigInt> = r.iter().map(|x| x.numer() * (&den / x.denom())).collect();
+    let mut g = BigInt::zero();
+    for x in &ints {
+        g = g.gcd(x);
+    }
+    if !g.is_zero() {
+        for x in &mut ints {
+            *x /= &g;
+        }
+    }
+    let bits = ints.iter().map(|x| x.bits()).max().unwrap_or(0);
+    (bits > max_bits).then_some(bits)
 }
 
 /// The primitive integer multiple of a rational row and the positive factor used.

@@ -1,0 +1,219 @@
+//! User text in messages: quoted, escaped and truncated, so that an error stays one short
+//! line whatever the input holds; and the UTF-8 byte-order mark of text files.
+//!
+//! Every error that echoes text taken from an input file (a part name, a contact type, a
+//! key, a number, an OBJ statement, a relation name, …) passes it through [`quote`] (or
+//! [`quote_with`] where the message style uses single quotes): control characters, line and
+//! paragraph separators, bidirectional overrides and zero-width characters are written as
+//! escapes (`\n`, `\t`, `\u{1b}`), the quote character and the backslash are escaped, and
+//! text longer than [`QUOTE_MAX_CHARS`] characters is cut with an ellipsis and followed by
+//! its length. The command line's last line of defence, [`one_line`], does the same to a
+//! whole message (without quoting it).
+//!
+//! These helpers live at the bottom of the crate (in `exact`, which everything may use) so
+//! that the geometry, contact and relational modules can quote names in their own errors.
+
+use std::fmt::Write as _;
+
+/// Longest user text echoed in a message, in characters (longer text is cut, with an
+/// ellipsis and its length in characters).
+pub const QUOTE_MAX_CHARS: usize = 60;
+
+/// Longest message the command line prints, in characters ([`one_line`]).
+pub const LINE_MAX_CHARS: usize = 2000;
+
+/// Whether a character must be escaped to keep a message on one visible line: control
+/// characters (C0 and C1), line and paragraph separators, zero-width characters,
+/// bidirectional embeddings, overrides and isolates, and the byte-order mark.
+fn needs_escape(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{2028}'
+                | '\u{2029}'
+                | '\u{200b}'..='\u{200f}'
+                | '\u{202a}'..='\u{202e}'
+                | '\u{2066}'..='\u{2069}'
+                | '\u{feff}'
+        )
+}
+
+fn push_escaped(out: &mut String, c: char, quote: Option<char>) {
+    match c {
+        '\n' => out.push_str("\\n"),
+        '\r' => out.push_str("\\r"),
+        '\t' => out.push_str("\\t"),
+        '\\' if quote.is_some() => out.push_str("\\\\"),
+        c if Some(c) == quote => {
+            out.push('\\');
+            out.push(c);
+        }
+        c if needs_escape(c) => {
+            let _ = write!(out, "\\u{{{:x}}}", c as u32);
+        }
+        c => out.push(c),
+    }
+}
+
+/// `text` between double quotes, escaped and truncated (see the module docs).
+///
+/// ```
+/// use apart::exact::text::quote;
+/// assert_eq!(quote("lid"), "\"lid\"");
+/// assert_eq!(quote("a\nb \"c\""), r#""a\nb \"c\"""#);
+/// let long = "x".repeat(1000);
+/// let q = quote(&long);
+/// assert!(q.starts_with("\"xxxx") && q.ends_with("…\" (1000 characters)"));
+/// assert!(q.chars().count() < 90);
+/// ```
+pub fn quote(text: &str) -> String {
+    quote_with(text, '"')
+}
+
+/// `text` between two `q` characters, escaped (`q` and `\` included) and truncated to
+/// [`QUOTE_MAX_CHARS`] characters, with its length in characters when cut.
+///
+/// ```
+/// use apart::exact::text::quote_with;
+/// assert_eq!(quote_with("C1", '\''), "'C1'");
+/// assert_eq!(quote_with("it's", '\''), r"'it\'s'");
+/// ```
+pub fn quote_with(text: &str, q: char) -> String {
+    let mut out = String::with_capacity(text.len().min(4 * QUOTE_MAX_CHARS) + 2);
+    out.push(q);
+    let mut cut = false;
+    for (k, c) in text.chars().enumerate() {
+        if k == QUOTE_MAX_CHARS {
+            cut = true;
+            break;
+        }
+        push_escaped(&mut out, c, Some(q));
+    }
+    if cut {
+        out.push('…');
+        out.push(q);
+        let _ = write!(out, " ({} characters)", text.chars().count());
+    } else {
+        out.push(q);
+    }
+    out
+}
+
+/// [`quote_with`] without the enclosing quotes, for messages whose format already puts
+/// them around the text (the quote character `q` is still escaped inside).
+///
+/// ```
+/// use apart::exact::text::quote_inner;
+/// assert_eq!(quote_inner("a\"b\n", '"'), r#"a\"b\n"#);
+/// ```
+pub fn quote_inner(text: &str, q: char) -> String {
+    let quoted = quote_with(text, q);
+    let (head, tail) = match quoted.rfind(q) {
+        Some(end) => (&quoted[q.len_utf8()..end], &quoted[end + q.len_utf8()..]),
+        None => (&quoted[..], ""),
+    };
+    format!("{head}{tail}")
+}
+
+/// Longest list of user texts echoed in a message ([`quote_list`]).
+pub const LIST_MAX_ITEMS: usize = 8;
+
+/// Items quoted with [`quote_with`] and joined by `", "`; beyond [`LIST_MAX_ITEMS`] items
+/// the list is cut and ends with `… (N in all)`.
+///
+/// ```
+/// use apart::exact::text::quote_list;
+/// assert_eq!(quote_list(["a", "b"], '\''), "'a', 'b'");
+/// let many: Vec<String> = (0..100).map(|i| i.to_string()).collect();
+/// assert!(quote_list(many.iter().map(|s| s.as_str()), '"').ends_with("… (100 in all)"));
+/// ```
+pub fn quote_list<'a>(items: impl IntoIterator<Item = &'a str>, q: char) -> String {
+    list_with(items, |item| quote_with(item, q))
+}
+
+/// [`quote_list`] without the quotes around each item (escaped as by [`quote_inner`]): for
+/// messages that list names bare, `(R1, R2)`.
+///
+/// ```
+/// use apart::exact::text::bare_list;
+/// assert_eq!(bare_list(["R1", "R\n2"]), r"R1, R\n2");
+/// ```
+pub fn bare_list<'a>(items: impl IntoIterator<Item = &'a str>) -> String {
+    list_with(items, |item| quote_inner(item, '\''))
+}
+
+fn list_with<'a>(items: impl IntoIterator<Item = &'a str>, f: impl Fn(&str) -> String) -> String {
+    let mut out = String::new();
+    let mut n = 0usize;
+    for item in items {
+        if n < LIST_MAX_ITEMS {
+            if n > 0 {
+                out.push_str(", ");
+            }
+            out.push_str(&f(item));
+        }
+        n += 1;
+    }
+    if n > LIST_MAX_ITEMS {
+        let _ = write!(out, ", … ({n} in all)");
+    }
+    out
+}
+
+/// A whole message made safe to print as one line: characters that would break the line
+/// are escaped, and beyond [`LINE_MAX_CHARS`] characters the message is cut with the
+/// number of characters left out. The command line prints every error through it.
+///
+/// ```
+/// use apart::exact::text::one_line;
+/// assert_eq!(one_line("f.json: part \"a\nb\""), "f.json: part \"a\\nb\"");
+/// let long = "y".repeat(5000);
+/// assert!(one_line(&long).ends_with("… (3000 more characters)"));
+/// ```
+pub fn one_line(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(4 * LINE_MAX_CHARS));
+    for (k, c) in message.chars().enumerate() {
+        if k == LINE_MAX_CHARS {
+            let rest = message.chars().count() - LINE_MAX_CHARS;
+            let _ = write!(out, "… ({rest} more characters)");
+            return out;
+        }
+        push_escaped(&mut out, c, None);
+    }
+    out
+}
+
+/// The text without a leading UTF-8 byte-order mark (`U+FEFF`), which some editors write at
+/// the start of text files; every reader of the crate strips it.
+///
+/// ```
+/// use apart::exact::text::strip_bom;
+/// assert_eq!(strip_bom("\u{feff}o A"), "o A");
+/// assert_eq!(strip_bom("o A"), "o A");
+/// ```
+pub fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escapes_and_truncation() {
+        assert_eq!(quote(""), "\"\"");
+        assert_eq!(quote("a\\b"), r#""a\\b""#);
+        assert_eq!(quote("\u{1b}[31m"), r#""\u{1b}[31m""#);
+        assert_eq!(quote("\u{2028}\u{202e}"), r#""\u{2028}\u{202e}""#);
+        assert_eq!(quote("é✓"), "\"é✓\"");
+        let s: String = "é".repeat(QUOTE_MAX_CHARS);
+        assert_eq!(quote(&s), format!("\"{s}\""));
+        let t = format!("{s}z");
+        assert_eq!(
+            quote(&t),
+            format!("\"{s}…\" ({} characters)", QUOTE_MAX_CHARS + 1)
+        );
+        assert!(!one_line("a\r\nb\u{85}c").contains(['\n', '\r', '\u{85}']));
+        assert_eq!(one_line("\"x\""), "\"x\"");
+    }
+}
