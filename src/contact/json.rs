@@ -17,10 +17,13 @@
 //! flattened). `"cylinder"`: a full cylindrical contact (in the plane a pin, `{"point": p}`
 //! only). `"thread"`: the screw motion, `pitch` = advance per radian. Numbers are exact: JSON
 //! numbers are read through their text (`0.1` is 1/10), strings may be `"3/4"`, `"-0.125"`,
-//! `"1.5e-3"`. Unknown keys are ignored. Errors name the contact (by index), its parts and
-//! the problem.
+//! `"1.5e-3"`. Unknown keys are ignored. Errors name the contact (by index), its parts
+//! (quoted, escaped and truncated: [`crate::exact::text`]) and the problem. Limits: digits
+//! per number ([`crate::exact::max_digits`]), and the common grid of all the model's numbers
+//! ([`crate::exact::max_grid_bits`]), which bounds the bit size of every contact row.
 
 use super::model::{Contact, ContactError, ContactModel, Vector};
+use crate::exact::text::{quote, quote_inner};
 use crate::exact::{format_rational, parse_rational};
 use num_rational::BigRational;
 use num_traits::{One, ToPrimitive};
@@ -35,6 +38,21 @@ fn number(v: &Value) -> Result<BigRational, String> {
         other => return Err(format!("expected a number, found {}", kind(other))),
     };
     r.map_err(|e| e.to_string())
+}
+
+/// Every number of a contact (for the grid check).
+fn numbers(c: &Contact) -> Vec<&BigRational> {
+    match c {
+        Contact::Point { point, normal, .. } => point.iter().chain(normal).collect(),
+        Contact::Polygon { points, normal, .. } => points.iter().flatten().chain(normal).collect(),
+        Contact::AnyOf(alts) => alts.iter().flat_map(numbers).collect(),
+        Contact::Cylinder { point, axis, .. } => {
+            point.iter().chain(axis.iter().flatten()).collect()
+        }
+        Contact::Thread {
+            point, axis, pitch, ..
+        } => point.iter().chain(axis).chain([pitch]).collect(),
+    }
 }
 
 fn vector(v: &Value, what: &str) -> Result<Vector, String> {
@@ -92,10 +110,16 @@ fn parse_contact(
         idx[s] = names
             .iter()
             .position(|n| n == name)
-            .ok_or_else(|| at(format!("unknown part \"{name}\"")))?;
+            .ok_or_else(|| at(format!("unknown part {}", quote(name))))?;
+    }
+    if idx[0] == idx[1] {
+        return Err(at(format!("both parts are {}", quote(&names[idx[0]]))));
     }
     let pair = || {
-        ContactError::at(k, String::new()).with_parts(names[idx[0]].clone(), names[idx[1]].clone())
+        ContactError::at(k, String::new()).with_parts(
+            quote_inner(&names[idx[0]], '"'),
+            quote_inner(&names[idx[1]], '"'),
+        )
     };
     let fail = |m: String| {
         let mut e = pair();
@@ -242,6 +266,19 @@ pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactError
             ))),
         })
         .collect::<Result<_, _>>()?;
+    // names checked here, quoted in the messages, before the model's own validation
+    let mut seen = std::collections::HashSet::new();
+    for (i, n) in names.iter().enumerate() {
+        if n.is_empty() {
+            return Err(ContactError::model(format!("part {i} has an empty name")));
+        }
+        if !seen.insert(n.as_str()) {
+            return Err(ContactError::model(format!(
+                "two parts are named {}",
+                quote(n)
+            )));
+        }
+    }
     let contacts = obj
         .get("contacts")
         .ok_or_else(|| ContactError::model("missing \"contacts\""))?;
@@ -256,6 +293,8 @@ pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactError
         .enumerate()
         .map(|(k, c)| parse_contact(c, k, &names, 0))
         .collect::<Result<Vec<_>, _>>()?;
+    crate::io::json::check_grid(parsed.iter().flat_map(numbers))
+        .map_err(|e| ContactError::model(e.to_string()))?;
     ContactModel::new(name, dimension, names, parsed)
 }
 

@@ -61,21 +61,24 @@ pub enum AssemblyError {
 impl fmt::Display for AssemblyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use crate::exact::format_rational as r;
+        use crate::exact::text::quote as q;
         match self {
             AssemblyError::TooFewParts(n) => {
                 write!(f, "an assembly needs at least 2 parts, this one has {n}")
             }
-            AssemblyError::DuplicateName(n) => write!(f, "two parts are named \"{n}\""),
+            AssemblyError::DuplicateName(n) => write!(f, "two parts are named {}", q(n)),
             AssemblyError::EmptyName(i) => write!(f, "part {i} has an empty name"),
-            AssemblyError::NoPolygon(n) => write!(f, "part \"{n}\" has no polygon"),
+            AssemblyError::NoPolygon(n) => write!(f, "part {} has no polygon", q(n)),
             AssemblyError::Polygon {
                 part,
                 polygon,
                 error,
-            } => write!(f, "part \"{part}\": polygon {polygon} {error}"),
+            } => write!(f, "part {}: polygon {polygon} {error}", q(part)),
             AssemblyError::Overlap { a, b, witness } => write!(
                 f,
-                "parts \"{a}\" and \"{b}\" overlap: the point ({}, {}) is inside both",
+                "parts {} and {} overlap: the point ({}, {}) is inside both",
+                q(a),
+                q(b),
                 r(&witness[0]),
                 r(&witness[1])
             ),

@@ -82,17 +82,20 @@ pub enum Assembly3Error {
 
 impl fmt::Display for Assembly3Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use crate::exact::text::quote as q;
         match self {
             Assembly3Error::TooFewParts(n) => {
                 write!(f, "an assembly needs at least 2 parts, this one has {n}")
             }
-            Assembly3Error::DuplicateName(n) => write!(f, "two parts are named \"{n}\""),
+            Assembly3Error::DuplicateName(n) => write!(f, "two parts are named {}", q(n)),
             Assembly3Error::EmptyName(i) => write!(f, "part {i} has an empty name"),
-            Assembly3Error::NoPiece(n) => write!(f, "part \"{n}\" has no convex piece"),
+            Assembly3Error::NoPiece(n) => write!(f, "part {} has no convex piece", q(n)),
             Assembly3Error::Flat { part, piece } => {
                 write!(
                     f,
-                    "part \"{part}\": piece \"{piece}\" is flat (its vertices are coplanar or fewer than four)"
+                    "part {}: piece {} is flat (its vertices are coplanar or fewer than four)",
+                    q(part),
+                    q(piece)
                 )
             }
             Assembly3Error::NotConvex {
@@ -102,12 +105,16 @@ impl fmt::Display for Assembly3Error {
             } => {
                 write!(
                     f,
-                    "part \"{part}\": piece \"{piece}\" is not convex as declared: {detail}"
+                    "part {}: piece {} is not convex as declared: {detail}",
+                    q(part),
+                    q(piece)
                 )
             }
             Assembly3Error::Overlap { a, b, witness } => write!(
                 f,
-                "parts \"{a}\" and \"{b}\" overlap: the point ({}, {}, {}) is inside both",
+                "parts {} and {} overlap: the point ({}, {}, {}) is inside both",
+                q(a),
+                q(b),
                 format_rational(&witness[0]),
                 format_rational(&witness[1]),
                 format_rational(&witness[2])

@@ -8,9 +8,13 @@
 //!
 //! A coordinate is a JSON number or a string (`"3/4"`, `"-0.125"`, `"1.5e-3"`), read
 //! exactly. A part has `"polygon"` (one vertex ring) or `"polygons"` (several). Unknown
-//! keys are ignored. Errors name the part, the polygon and the vertex.
+//! keys are ignored. Errors name the part (quoted and truncated,
+//! [`crate::exact::text::quote`]), the polygon and the vertex. A leading UTF-8 byte-order
+//! mark is skipped. Limits: digits per number ([`crate::exact::max_digits`]) and the size
+//! of the common grid ([`crate::exact::max_grid_bits`]).
 
-use super::json::{json_kind, number_from_json};
+use super::json::{check_grid, json_kind, number_from_json};
+use crate::exact::text::{quote, strip_bom};
 use crate::geom2::{Assembly2, AssemblyError, PartInput, RatPoint};
 use serde_json::Value;
 use std::fmt;
@@ -44,9 +48,10 @@ fn err(message: impl Into<String>) -> InputError {
     }
 }
 
-/// Parses JSON text, with the line and column of a syntax error.
+/// Parses JSON text (a leading byte-order mark skipped), with the line and column of a
+/// syntax error.
 pub fn parse_json(text: &str) -> Result<Value, InputError> {
-    serde_json::from_str(text).map_err(|e| err(format!("invalid JSON: {e}")))
+    serde_json::from_str(strip_bom(text)).map_err(|e| err(format!("invalid JSON: {e}")))
 }
 
 fn point(v: &Value, at: &dyn Fn() -> String) -> Result<RatPoint, InputError> {
@@ -71,13 +76,18 @@ fn point(v: &Value, at: &dyn Fn() -> String) -> Result<RatPoint, InputError> {
 fn ring(v: &Value, part: &str, k: usize) -> Result<Vec<RatPoint>, InputError> {
     let a = v.as_array().ok_or_else(|| {
         err(format!(
-            "part \"{part}\": polygon {k} must be an array of vertices, found {}",
+            "part {}: polygon {k} must be an array of vertices, found {}",
+            quote(part),
             json_kind(v)
         ))
     })?;
     a.iter()
         .enumerate()
-        .map(|(i, p)| point(p, &|| format!("part \"{part}\": polygon {k} vertex {i}")))
+        .map(|(i, p)| {
+            point(p, &|| {
+                format!("part {}: polygon {k} vertex {i}", quote(part))
+            })
+        })
         .collect()
 }
 
@@ -129,7 +139,8 @@ pub fn parts_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput>), 
             (None, Some(rs)) => {
                 let rs = rs.as_array().ok_or_else(|| {
                     err(format!(
-                        "part \"{pname}\": \"polygons\" must be an array of polygons, found {}",
+                        "part {}: \"polygons\" must be an array of polygons, found {}",
+                        quote(&pname),
                         json_kind(rs)
                     ))
                 })?;
@@ -140,12 +151,14 @@ pub fn parts_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput>), 
             }
             (Some(_), Some(_)) => {
                 return Err(err(format!(
-                    "part \"{pname}\" has both \"polygon\" and \"polygons\""
+                    "part {} has both \"polygon\" and \"polygons\"",
+                    quote(&pname)
                 )));
             }
             (None, None) => {
                 return Err(err(format!(
-                    "part \"{pname}\" has neither \"polygon\" nor \"polygons\""
+                    "part {} has neither \"polygon\" nor \"polygons\"",
+                    quote(&pname)
                 )));
             }
         };
@@ -172,9 +185,16 @@ pub fn read_assembly2(text: &str) -> Result<Assembly2, InputError> {
     assembly2_from_json(&doc)
 }
 
-/// Validates a planar assembly from a parsed JSON document.
+/// Validates a planar assembly from a parsed JSON document (refusing a common grid beyond
+/// [`crate::exact::max_grid_bits`] before any geometry is computed).
 pub fn assembly2_from_json(doc: &Value) -> Result<Assembly2, InputError> {
     let (name, parts) = parts_from_json(doc)?;
+    check_grid(
+        parts
+            .iter()
+            .flat_map(|p| p.polygons.iter().flatten().flatten()),
+    )
+    .map_err(|e| err(e.to_string()))?;
     Ok(Assembly2::new(name, parts)?)
 }
 

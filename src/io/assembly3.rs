@@ -5,15 +5,33 @@
 //! numbers or strings `"3/4"`, `"0.1"`, `"1e-3"`).
 //!
 //! OBJ: `o NAME` starts a part, `g NAME` a convex piece of it; `v x y z` vertices (decimals
-//! read exactly: `6.6` is 66/10); `f i j k …` faces (1-based, `i/t/n` forms and negative
-//! indices accepted), each piece made of the vertices its faces use (or, without faces,
-//! of the vertices listed after its `g`). The declared faces are checked: planar, and
-//! supporting planes of the piece. Without any `o` line, each `g` is a part of one piece.
-//! Other statements (`vn`, `vt`, `s`, `usemtl`, `mtllib`, …) are ignored.
+//! read exactly: `6.6` is 66/10; an optional fourth number, the weight, must be 1; six
+//! numbers are a position and a colour, the colour ignored); `f i j k …` faces (at least
+//! three vertices; 1-based, `i/t/n` forms and negative indices accepted), each piece made
+//! of the vertices its faces use (or, without faces, of the vertices listed after its
+//! `g`). The declared faces are checked: planar, and supporting planes of the piece.
+//! Without any `o` line, each `g` is a part of one piece. `#` starts a comment; a leading
+//! UTF-8 byte-order mark is skipped.
+//!
+//! Every other statement is decided explicitly, never skipped silently:
+//! - ignored, because they do not change the solids read here ([`OBJ_IGNORED`]): texture
+//!   and normal vertices `vt`, `vn`, parameter-space vertices `vp`; smoothing and merging
+//!   groups `s`, `mg`; materials and display `usemtl`, `mtllib`, `usemap`, `maplib`, `lod`,
+//!   `bevel`, `c_interp`, `d_interp`, `shadow_obj`, `trace_obj`, `ctech`, `stech`; and the
+//!   elements that are not faces, `l` (polylines) and `p` (points): a piece is the convex
+//!   hull of the vertices its faces use (or of all vertices listed after its `g`), so they
+//!   add nothing to it;
+//! - refused, because they define geometry this reader cannot build ([`OBJ_FREE_FORM`]):
+//!   free-form curves and surfaces (`cstype`, `deg`, `bmat`, `step`, `curv`, `curv2`,
+//!   `surf`, `parm`, `trim`, `hole`, `scrv`, `sp`, `end`, `con`);
+//! - any other statement is an error naming the line and the statement (quoted and
+//!   truncated): a misspelt `o` or a stray byte would otherwise change the assembly
+//!   without a word.
 
 use super::assembly2::InputError;
-use super::json::{json_kind, number_from_json};
+use super::json::{check_grid, json_kind, number_from_json};
 use crate::exact::parse_rational;
+use crate::exact::text::{quote, strip_bom};
 use crate::geom3::{Assembly3, PartInput3, PieceInput, RatPoint3};
 use serde_json::Value;
 
@@ -48,7 +66,8 @@ pub fn parts3_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>)
             .to_string();
         let pieces = p.get("pieces").and_then(|x| x.as_array()).ok_or_else(|| {
             err(format!(
-                "part \"{pname}\": \"pieces\" must be an array of pieces"
+                "part {}: \"pieces\" must be an array of pieces",
+                quote(&pname)
             ))
         })?;
         let mut pp = Vec::new();
@@ -58,12 +77,13 @@ pub fn parts3_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>)
                 .and_then(|x| x.as_array())
                 .ok_or_else(|| {
                     err(format!(
-                        "part \"{pname}\": piece {k} has no \"vertices\" array"
+                        "part {}: piece {k} has no \"vertices\" array",
+                        quote(&pname)
                     ))
                 })?;
             let mut vs = Vec::new();
             for (vi, v) in verts.iter().enumerate() {
-                let at = || format!("part \"{pname}\": piece {k} vertex {vi}");
+                let at = || format!("part {}: piece {k} vertex {vi}", quote(&pname));
                 let a = v.as_array().ok_or_else(|| {
                     err(format!(
                         "{}: a vertex must be [x, y, z], found {}",
@@ -118,15 +138,56 @@ struct ObjPiece {
 /// ```
 pub fn read_obj(text: &str) -> Result<Assembly3, InputError> {
     let (name, parts) = parts3_from_obj(text)?;
+    validate3(name, parts)
+}
+
+/// The grid check, then the validation of [`Assembly3::new`].
+fn validate3(name: Option<String>, parts: Vec<PartInput3>) -> Result<Assembly3, InputError> {
+    check_grid(
+        parts
+            .iter()
+            .flat_map(|p| p.pieces.iter().flat_map(|k| k.vertices.iter().flatten())),
+    )
+    .map_err(|e| err(e.to_string()))?;
     Assembly3::new(name, parts).map_err(|e| err(e.to_string()))
 }
+
+/// OBJ statements that are read and ignored: they do not change the solids (see the module
+/// docs).
+pub const OBJ_IGNORED: &[&str] = &[
+    "vt",
+    "vn",
+    "vp",
+    "s",
+    "mg",
+    "usemtl",
+    "mtllib",
+    "usemap",
+    "maplib",
+    "lod",
+    "bevel",
+    "c_interp",
+    "d_interp",
+    "shadow_obj",
+    "trace_obj",
+    "ctech",
+    "stech",
+    "l",
+    "p",
+];
+
+/// OBJ statements of free-form geometry, refused (see the module docs).
+pub const OBJ_FREE_FORM: &[&str] = &[
+    "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp",
+    "end", "con",
+];
 
 /// Reads the parts of an OBJ file (see the module docs).
 pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), InputError> {
     let mut verts: Vec<RatPoint3> = Vec::new();
     let mut parts: Vec<(String, Vec<ObjPiece>)> = Vec::new();
     let mut saw_o = false;
-    for (ln, raw) in text.lines().enumerate() {
+    for (ln, raw) in strip_bom(text).lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("").trim();
         let at = || format!("line {}", ln + 1);
         let mut it = line.split_whitespace();
@@ -171,8 +232,12 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             }
             "v" => {
                 let c: Vec<&str> = it.collect();
-                if c.len() < 3 {
-                    return Err(err(format!("{}: a vertex needs 3 coordinates", at())));
+                if !matches!(c.len(), 3 | 4 | 6) {
+                    return Err(err(format!(
+                        "{}: a vertex is 'v x y z', 'v x y z w' or 'v x y z r g b', found {} numbers",
+                        at(),
+                        c.len()
+                    )));
                 }
                 let num = |s: &str| parse_rational(s).map_err(|e| err(format!("{}: {e}", at())));
                 let p = [num(c[0])?, num(c[1])?, num(c[2])?];
@@ -209,12 +274,19 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                     let first = tok.split('/').next().unwrap_or("");
                     let i: i64 = first
                         .parse()
-                        .map_err(|_| err(format!("{}: bad face index '{tok}'", at())))?;
+                        .map_err(|_| err(format!("{}: bad face index {}", at(), quote(tok))))?;
                     let idx = if i > 0 { i - 1 } else { verts.len() as i64 + i };
                     if idx < 0 || idx as usize >= verts.len() {
                         return Err(err(format!("{}: face index {i} refers to no vertex", at())));
                     }
                     face.push(idx as usize);
+                }
+                if face.len() < 3 {
+                    return Err(err(format!(
+                        "{}: a face needs at least 3 vertices, found {}",
+                        at(),
+                        face.len()
+                    )));
                 }
                 if parts.is_empty() {
                     parts.push(("part0".to_string(), Vec::new()));
@@ -229,7 +301,22 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 }
                 part.1.last_mut().expect("a piece").faces.push(face);
             }
-            _ => {}
+            kw if OBJ_IGNORED.contains(&kw) => {}
+            kw if OBJ_FREE_FORM.contains(&kw) => {
+                return Err(err(format!(
+                    "{}: free-form geometry ({}) is not supported: give the pieces as vertices and faces",
+                    at(),
+                    quote(kw)
+                )));
+            }
+            _ => {
+                return Err(err(format!(
+                    "{}: unknown OBJ statement {} (expected o, g, v, f, or one that is ignored: {})",
+                    at(),
+                    quote(line),
+                    OBJ_IGNORED.join(" ")
+                )));
+            }
         }
     }
     let mut out = Vec::new();
@@ -258,7 +345,7 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             });
         }
         if pp.is_empty() {
-            return Err(err(format!("part \"{pname}\" has no vertices")));
+            return Err(err(format!("part {} has no vertices", quote(&pname))));
         }
         out.push(PartInput3 {
             name: pname,
@@ -271,7 +358,7 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
 /// Validates a polyhedral assembly from a parsed JSON document.
 pub fn assembly3_from_json(doc: &Value) -> Result<Assembly3, InputError> {
     let (name, parts) = parts3_from_json(doc)?;
-    Assembly3::new(name, parts).map_err(|e| err(e.to_string()))
+    validate3(name, parts)
 }
 
 /// Whether a JSON document is a polyhedral assembly (its parts have `"pieces"`).
@@ -300,5 +387,45 @@ mod tests {
         assert!(parts3_from_obj("o A\nv 0 0 0 2\n").is_err());
         let e = parts3_from_obj("o A\no B\nv 0 0 0\n").unwrap_err();
         assert!(e.to_string().contains("part \"A\" has no vertices"), "{e}");
+    }
+
+    #[test]
+    fn obj_statements_are_read_ignored_or_refused_never_skipped() {
+        let tet = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+        // a byte-order mark is skipped: the first statement is still `o`
+        let (_, parts) = parts3_from_obj(&format!("\u{feff}o A\ng A_0\n{tet}")).unwrap();
+        assert_eq!(parts.len(), 1);
+        assert_eq!(parts[0].name, "A");
+        // the ignored statements change nothing
+        let noisy = format!(
+            "mtllib m.mtl\no A\ng A_0\nusemtl red\ns off\nvt 0 0\nvn 0 0 1\n{tet}l 1 2\np 3\n"
+        );
+        assert_eq!(
+            parts3_from_obj(&noisy).unwrap(),
+            parts3_from_obj(&format!("o A\ng A_0\n{tet}")).unwrap()
+        );
+        // unknown: the line and the statement, quoted
+        let e = parts3_from_obj(&format!("o A\n{tet}0 PIECE\n"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("line 10: unknown OBJ statement \"0 PIECE\""),
+            "{e}"
+        );
+        // a byte-order mark in the middle (two files concatenated) is not a statement
+        let e = parts3_from_obj("o A\n\u{feff}o B\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 2") && e.contains("\\u{feff}o B"), "{e}");
+        // free-form geometry is refused, a long statement truncated
+        let e = parts3_from_obj("cstype bspline\n").unwrap_err().to_string();
+        assert!(e.contains("line 1") && e.contains("free-form"), "{e}");
+        let e = parts3_from_obj(&"x".repeat(100_000))
+            .unwrap_err()
+            .to_string();
+        assert!(e.len() < 400 && e.contains("(100000 characters)"), "{e}");
+        // vertex arity, short faces
+        assert!(parts3_from_obj("o A\nv 0 0 0 1 1\n").is_err());
+        assert!(parts3_from_obj("o A\nv 0 0 0\nv 1 0 0\nf 1 2\n").is_err());
     }
 }

@@ -5,7 +5,7 @@
 //! number (read through its source text, so `0.1` is 1/10) or a string in any
 //! form [`crate::exact::parse_rational`] accepts.
 
-use crate::exact::{NumberError, format_rational, parse_rational};
+use crate::exact::{Grid, NumberError, format_rational, max_grid_bits, parse_rational};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, ToPrimitive};
@@ -43,8 +43,19 @@ pub fn number_from_json(v: &Value) -> Result<BigRational, NumberError> {
     match v {
         Value::Number(n) => parse_rational(&n.to_string()),
         Value::String(s) => parse_rational(s),
-        other => Err(NumberError::Malformed(other.to_string())),
+        other => Err(NumberError::WrongType(json_kind(other))),
     }
+}
+
+/// Checks that the common grid of a model's numbers stays within
+/// [`crate::exact::max_grid_bits`] ([`Grid::common_bounded`]); the readers call it before
+/// validating a model, so no predicate ever runs on an exploding grid.
+pub fn check_grid<'a, I>(values: I) -> Result<(), crate::exact::GridTooLarge>
+where
+    I: IntoIterator<Item = &'a BigRational>,
+    I::IntoIter: Clone,
+{
+    Grid::common_bounded(values, max_grid_bits()).map(|_| ())
 }
 
 /// A short description of a JSON value's type, for error messages.

@@ -43,11 +43,15 @@
 //! target-attachment and one agent-attachment relationship; `back` and `forward`
 //! are the contact's two part-contact relationships; normals and axis
 //! directions are nonzero; the graph of connections is connected. Each
-//! violation is a [`ModelError`] naming the entity.
+//! violation is a [`ModelError`] naming the entity (names quoted, escaped and truncated).
+//! A leading UTF-8 byte-order mark is skipped; numbers have at most
+//! [`crate::exact::max_digits`] digits, and the placed polygons a common grid within
+//! [`crate::exact::max_grid_bits`].
 
 use super::model::*;
 use crate::cone::primitive_rational;
-use crate::io::json::{json_kind, number_from_json};
+use crate::exact::text::{bare_list, quote_list, quote_with};
+use crate::io::json::{check_grid, json_kind, number_from_json};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 use serde_json::{Map, Value};
@@ -108,8 +112,14 @@ impl Kind {
     }
 }
 
+/// User text in the relational modules' messages: single-quoted, escaped and truncated
+/// ([`quote_with`]).
+pub(crate) fn q(text: &str) -> String {
+    quote_with(text, '\'')
+}
+
 fn ent(kind: Kind, name: &str) -> String {
-    format!("{} '{}'", kind.word(), name)
+    format!("{} {}", kind.word(), q(name))
 }
 
 fn object<'a>(v: &'a Value, what: &str) -> Result<&'a Map<String, Value>, ModelError> {
@@ -127,7 +137,8 @@ fn check_keys(o: &Map<String, Value>, allowed: &[&str], who: &str) -> Result<(),
             return Err(ModelError::at(
                 who,
                 format!(
-                    "unknown field '{k}' (expected one of: {})",
+                    "unknown field {} (expected one of: {})",
+                    q(k),
                     allowed.join(", ")
                 ),
             ));
@@ -210,8 +221,8 @@ struct RawRel {
 
 /// Reads and validates a relational model from JSON text.
 pub fn parse_model(text: &str) -> Result<Model, ModelError> {
-    let v: Value =
-        serde_json::from_str(text).map_err(|e| ModelError::top(format!("not valid JSON: {e}")))?;
+    let v: Value = serde_json::from_str(crate::exact::text::strip_bom(text))
+        .map_err(|e| ModelError::top(format!("not valid JSON: {e}")))?;
     model_from_json(&v)
 }
 
@@ -337,7 +348,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 return Err(ModelError::at(
                     &who,
                     format!(
-                        "unknown contact type '{other}' (expected planar, cylindrical, slot, threaded-cylindrical)"
+                        "unknown contact type {} (expected planar, cylindrical, slot, threaded-cylindrical)",
+                        q(other)
                     ),
                 ));
             }
@@ -449,8 +461,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 return Err(ModelError::at(
                     &who,
                     &format!(
-                        "a contact joins two different parts, not '{}' with itself",
-                        ps[0]
+                        "a contact joins two different parts, not {} with itself",
+                        q(&ps[0])
                     ),
                 ));
             }
@@ -510,7 +522,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 return Err(ModelError::at(
                     &who,
                     format!(
-                        "unknown attachment type '{other}' (expected clip, pressure, screw, glue)"
+                        "unknown attachment type {} (expected clip, pressure, screw, glue)",
+                        q(other)
                     ),
                 ));
             }
@@ -599,8 +612,9 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 Some(&(k, _)) => Err(ModelError::at(
                     who,
                     format!(
-                        "'{field}' names {} '{n}', expected a {}",
+                        "'{field}' names {} {}, expected a {}",
                         k.word(),
+                        q(n),
                         want.iter()
                             .map(|k| k.word())
                             .collect::<Vec<_>>()
@@ -609,7 +623,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 )),
                 None => Err(ModelError::at(
                     who,
-                    format!("'{field}' names '{n}', which is not defined"),
+                    format!("'{field}' names {}, which is not defined", q(n)),
                 )),
             }
         };
@@ -679,7 +693,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 return Err(ModelError::at(
                     &who,
                     format!(
-                        "unknown relationship type '{other}' (expected part-contact, target-attachment, agent-attachment, blocking-part-attachment)"
+                        "unknown relationship type {} (expected part-contact, target-attachment, agent-attachment, blocking-part-attachment)",
+                        q(other)
                     ),
                 ));
             }
@@ -695,7 +710,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
         if let Some(j) = rels.iter().position(|x: &Relationship| x.kind == kind) {
             return Err(ModelError::at(
                 &who,
-                format!("duplicates relationship '{}'", rels[j].name),
+                format!("duplicates relationship {}", q(&rels[j].name)),
             ));
         }
         rels.push(Relationship {
@@ -712,17 +727,13 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             .filter(|&r| matches!(rels[r].kind, RelationshipKind::PartContact { contact, .. } if contact == ci))
             .collect();
         if pcs.len() != 2 {
-            let list: Vec<&str> = pcs.iter().map(|&r| rels[r].name.as_str()).collect();
+            let list = bare_list(pcs.iter().map(|&r| rels[r].name.as_str()));
             return Err(ModelError::at(
                 &who,
                 format!(
                     "has {} part-contact relationships ({}), expected exactly two",
                     pcs.len(),
-                    if list.is_empty() {
-                        "none".to_string()
-                    } else {
-                        list.join(", ")
-                    }
+                    if list.is_empty() { "none" } else { &list }
                 ),
             ));
         }
@@ -735,8 +746,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             return Err(ModelError::at(
                 &who,
                 format!(
-                    "both part-contact relationships relate it to part '{}'",
-                    parts[p0].name
+                    "both part-contact relationships relate it to part {}",
+                    q(&parts[p0].name)
                 ),
             ));
         }
@@ -750,18 +761,32 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                         return Err(ModelError::at(
                             &who,
                             format!(
-                                "'{role}' names relationship '{n}', which is not one of its part-contact relationships"
+                                "'{role}' names relationship {}, which is not one of its part-contact relationships",
+                                q(n)
                             ),
                         ));
                     }
                     if let Some(&(Kind::Part, p)) = names.get(n) {
-                        return pcs.iter().copied().find(|&r| part_of(r) == p).ok_or_else(|| {
-                            ModelError::at(&who, format!("'{role}' names part '{n}', which is not one of its two parts"))
-                        });
+                        return pcs
+                            .iter()
+                            .copied()
+                            .find(|&r| part_of(r) == p)
+                            .ok_or_else(|| {
+                                ModelError::at(
+                                    &who,
+                                    format!(
+                                        "'{role}' names part {}, which is not one of its two parts",
+                                        q(n)
+                                    ),
+                                )
+                            });
                     }
                     Err(ModelError::at(
                         &who,
-                        format!("'{role}' names '{n}', which is neither a part nor a relationship"),
+                        format!(
+                            "'{role}' names {}, which is neither a part nor a relationship",
+                            q(n)
+                        ),
                     ))
                 };
                 let back = resolve(rc.back.as_deref().unwrap_or(""), "back")?;
@@ -904,7 +929,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
         if let Some(g) = given {
             let g: BTreeSet<String> = g.iter().cloned().collect();
             if g != want {
-                let fmt = |s: &BTreeSet<String>| s.iter().cloned().collect::<Vec<_>>().join(", ");
+                let fmt = |s: &BTreeSet<String>| bare_list(s.iter().map(|x| x.as_str()));
                 return Err(ModelError::at(
                     who,
                     format!(
@@ -1001,20 +1026,25 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     // The whole assembly must be a subassembly: its graph of connections connected.
     let reach = super::connections::reachable_from(&model, 0);
     if reach.len() < model.parts.len() {
-        let missing: Vec<String> = (0..model.parts.len())
-            .filter(|p| !reach.contains(p))
-            .map(|p| model.parts[p].name.clone())
-            .collect();
+        let missing = quote_list(
+            (0..model.parts.len())
+                .filter(|p| !reach.contains(p))
+                .map(|p| model.parts[p].name.as_str()),
+            '\'',
+        );
         return Err(ModelError::top(format!(
-            "the graph of connections is not connected: no contact path from part '{}' to {}",
-            model.parts[0].name,
+            "the graph of connections is not connected: no contact path from part {} to {}",
+            q(&model.parts[0].name),
             missing
-                .iter()
-                .map(|m| format!("'{m}'"))
-                .collect::<Vec<_>>()
-                .join(", ")
         )));
     }
+    // The placed polygons are the planar assembly of the global planner: their common grid
+    // must stay within the limit, as for every assembly read.
+    let placed: Vec<Vec<[BigRational; 2]>> = (0..model.parts.len())
+        .filter_map(|p| model.placed_polygon(p))
+        .collect();
+    check_grid(placed.iter().flatten().flatten())
+        .map_err(|e| ModelError::top(format!("the parts' polygons: {e}")))?;
     Ok(model)
 }
 

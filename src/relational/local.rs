@@ -21,6 +21,7 @@
 
 use super::bits::Bits;
 use super::feasibility::{Decomposition, DecompositionPredicate, FeasibilityError};
+use super::format::q;
 use super::model::{ContactGeometry, ContactKind, Model};
 use crate::cone::{Cone, Scalar, V3, convert, fits_small, neg, parallel, perp_basis, solve_in};
 use num_bigint::BigInt;
@@ -151,14 +152,14 @@ impl<T: Scalar> LocalAnalysis<T> {
                     Some(t) => {
                         if t.line != ax.line {
                             return LocalMotion::Jammed(format!(
-                                "threaded contact '{}' is not on the axis of the other thread",
-                                model.contacts[c].name
+                                "threaded contact {} is not on the axis of the other thread",
+                                q(&model.contacts[c].name)
                             ));
                         }
                         if t.pitch.is_none() || t.pitch != ax.pitch {
                             return LocalMotion::Jammed(format!(
-                                "threaded contact '{}' would turn with another thread of unknown or different pitch",
-                                model.contacts[c].name
+                                "threaded contact {} would turn with another thread of unknown or different pitch",
+                                q(&model.contacts[c].name)
                             ));
                         }
                     }
@@ -176,8 +177,8 @@ impl<T: Scalar> LocalAnalysis<T> {
                         && !parallel(n, &t.u)
                     {
                         return LocalMotion::Jammed(format!(
-                            "planar contact '{}' is not perpendicular to the screw axis",
-                            contact.name
+                            "planar contact {} is not perpendicular to the screw axis",
+                            q(&contact.name)
                         ));
                     }
                     // parts[1] is the forward part.
@@ -192,14 +193,14 @@ impl<T: Scalar> LocalAnalysis<T> {
                     if let Some(t) = thread {
                         if contact.kind == ContactKind::Slot {
                             return LocalMotion::Jammed(format!(
-                                "slot contact '{}' forbids the rotation of the screw motion",
-                                contact.name
+                                "slot contact {} forbids the rotation of the screw motion",
+                                q(&contact.name)
                             ));
                         }
                         if ax.line != t.line {
                             return LocalMotion::Jammed(format!(
-                                "contact '{}' is not coaxial with the thread",
-                                contact.name
+                                "contact {} is not coaxial with the thread",
+                                q(&contact.name)
                             ));
                         }
                     }

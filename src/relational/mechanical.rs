@@ -21,6 +21,7 @@
 
 use super::bits::Bits;
 use super::feasibility::{Decomposition, DecompositionPredicate, FeasibilityError};
+use super::format::q;
 use super::model::{Agent, Model};
 
 /// Why an attachment keeps a decomposition from being done, if it does.
@@ -48,8 +49,9 @@ pub fn mechanical_obstacle<B: Bits>(d: &Decomposition<'_, B>) -> Option<String> 
             }
             if let Some(&p) = att.blocking.iter().find(|&&p| s.contains(p)) {
                 return Some(format!(
-                    "access to attachment '{}' is blocked by part '{}'",
-                    att.name, m.parts[p].name
+                    "access to attachment {} is blocked by part {}",
+                    q(&att.name),
+                    q(&m.parts[p].name)
                 ));
             }
             for g in att.agents.iter().filter(|g| present(g)) {
@@ -59,16 +61,19 @@ pub fn mechanical_obstacle<B: Bits>(d: &Decomposition<'_, B>) -> Option<String> 
                             cut.binary_search(t).is_ok() && !m.contacts[**t].parts.contains(&p)
                         }) {
                             return Some(format!(
-                                "contact '{}' stays fastened by attachment '{}' while its agent '{}' is present",
-                                m.contacts[t].name, att.name, m.parts[p].name
+                                "contact {} stays fastened by attachment {} while its agent {} is present",
+                                q(&m.contacts[t].name),
+                                q(&att.name),
+                                q(&m.parts[p].name)
                             ));
                         }
                     }
                     Agent::Contact(k) => {
                         if cut.binary_search(&k).is_err() {
                             return Some(format!(
-                                "the agent contact '{}' of attachment '{}' is kept inside a subassembly",
-                                m.contacts[k].name, att.name
+                                "the agent contact {} of attachment {} is kept inside a subassembly",
+                                q(&m.contacts[k].name),
+                                q(&att.name)
                             ));
                         }
                     }

@@ -13,6 +13,7 @@ use super::feasibility::{
     Decomposition, DecompositionPredicate, FeasibilityError, SubassemblyPredicate,
 };
 use super::format::ModelError;
+use super::format::q;
 use super::model::Model;
 use serde_json::Value;
 use std::collections::HashMap;
@@ -57,16 +58,19 @@ fn names_to_parts(model: &Model, v: &Value, who: &str) -> Result<Vec<usize>, Mod
     for x in a {
         let name = x.as_str().ok_or_else(|| ModelError {
             entity: Some(who.into()),
-            message: format!("a part name must be a string, found {x}"),
+            message: format!(
+                "a part name must be a string, found {}",
+                crate::io::json::json_kind(x)
+            ),
         })?;
         let p = model.part_index(name).ok_or_else(|| ModelError {
             entity: Some(who.into()),
-            message: format!("'{name}' is not a part of the model"),
+            message: format!("{} is not a part of the model", q(name)),
         })?;
         if out.contains(&p) {
             return Err(ModelError {
                 entity: Some(who.into()),
-                message: format!("part '{name}' is listed twice"),
+                message: format!("part {} is listed twice", q(name)),
             });
         }
         out.push(p);
@@ -102,7 +106,7 @@ fn table_fields<'a>(
     {
         return Err(err(
             who,
-            &format!("unknown field '{k}' (expected default, {list})"),
+            &format!("unknown field {} (expected default, {list})", q(k)),
         ));
     }
     let default = match o.get("default") {
@@ -145,10 +149,11 @@ fn decomposition_table(model: &Model, v: &Value, key: &str) -> Result<OracleTabl
 
 /// Reads an oracle file for a model.
 pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, ModelError> {
-    let v: Value = serde_json::from_str(text).map_err(|e| ModelError {
-        entity: None,
-        message: format!("not valid JSON: {e}"),
-    })?;
+    let v: Value =
+        serde_json::from_str(crate::exact::text::strip_bom(text)).map_err(|e| ModelError {
+            entity: None,
+            message: format!("not valid JSON: {e}"),
+        })?;
     let o = v
         .as_object()
         .ok_or_else(|| err("the oracle file", "must be an object"))?;
@@ -165,7 +170,8 @@ pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, ModelE
             return Err(err(
                 "the oracle file",
                 &format!(
-                    "unknown field '{k}' (expected geometric, mechanical, stability, feasibility)"
+                    "unknown field {} (expected geometric, mechanical, stability, feasibility)",
+                    q(k)
                 ),
             ));
         }

@@ -5,10 +5,70 @@
 //! a line may hold several clauses). A line `%` ends the formula (SATLIB files end with
 //! `%` and `0`). Every deviation is an error naming the line: a missing or malformed
 //! header, a literal that is not an integer or names a variable beyond `N`, a clause count
-//! different from `M`, a last clause without its `0`.
+//! different from `M`, a last clause without its `0`. A leading UTF-8 byte-order mark is
+//! skipped.
+//!
+//! [`parse_dimacs_bounded`] also refuses, at the header (before anything is allocated for
+//! them) or as soon as the count is passed, formulas beyond [`DimacsLimits`]: what a caller
+//! allocates per variable or per clause is then bounded by its limits, not by a number
+//! written in a 19-byte file.
 
 use super::Cnf;
+use crate::exact::text::quote;
 use std::fmt;
+
+/// What a [`DimacsLimits`] bound is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DimacsLimit {
+    /// The number of variables (the header's `N`).
+    Variables,
+    /// The number of clauses (the header's `M`, or the clauses read).
+    Clauses,
+    /// The number of literals read (all clauses together).
+    Literals,
+}
+
+impl DimacsLimit {
+    /// `"variables"`, `"clauses"` or `"literals"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            DimacsLimit::Variables => "variables",
+            DimacsLimit::Clauses => "clauses",
+            DimacsLimit::Literals => "literals",
+        }
+    }
+}
+
+/// Bounds for [`parse_dimacs_bounded`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DimacsLimits {
+    /// Most variables (`N` of the header).
+    pub max_variables: usize,
+    /// Most clauses (`M` of the header).
+    pub max_clauses: usize,
+    /// Most literals in all clauses together.
+    pub max_literals: usize,
+}
+
+impl DimacsLimits {
+    /// No bound beyond the format's (`N ≤ i32::MAX`).
+    pub fn unbounded() -> DimacsLimits {
+        DimacsLimits {
+            max_variables: i32::MAX as usize,
+            max_clauses: usize::MAX,
+            max_literals: usize::MAX,
+        }
+    }
+
+    /// The bound of one kind.
+    pub fn get(&self, what: DimacsLimit) -> usize {
+        match what {
+            DimacsLimit::Variables => self.max_variables,
+            DimacsLimit::Clauses => self.max_clauses,
+            DimacsLimit::Literals => self.max_literals,
+        }
+    }
+}
 
 /// What is wrong with a DIMACS text.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -39,6 +99,15 @@ pub enum DimacsErrorKind {
     },
     /// The last clause is not terminated by `0`.
     Unterminated,
+    /// Beyond a bound of [`DimacsLimits`].
+    TooLarge {
+        /// Which bound.
+        what: DimacsLimit,
+        /// The number declared (or read so far).
+        found: u64,
+        /// The bound.
+        limit: u64,
+    },
 }
 
 /// A DIMACS error with the (1-based) line where it was found.
@@ -56,11 +125,11 @@ impl fmt::Display for DimacsError {
         match &self.kind {
             DimacsErrorKind::NoHeader => write!(f, "no \"p cnf N M\" header"),
             DimacsErrorKind::BadHeader(h) => {
-                write!(f, "malformed header {h:?} (expected \"p cnf N M\")")
+                write!(f, "malformed header {} (expected \"p cnf N M\")", quote(h))
             }
             DimacsErrorKind::DuplicateHeader => write!(f, "a second \"p\" header"),
             DimacsErrorKind::ClauseBeforeHeader => write!(f, "a clause before the header"),
-            DimacsErrorKind::BadLiteral(t) => write!(f, "{t:?} is not an integer literal"),
+            DimacsErrorKind::BadLiteral(t) => write!(f, "{} is not an integer literal", quote(t)),
             DimacsErrorKind::VariableOutOfRange { literal, num_vars } => write!(
                 f,
                 "literal {literal} names a variable beyond the {num_vars} of the header"
@@ -70,6 +139,11 @@ impl fmt::Display for DimacsError {
                 "the header announces {expected} clauses, the file has {found}"
             ),
             DimacsErrorKind::Unterminated => write!(f, "the last clause is not terminated by 0"),
+            DimacsErrorKind::TooLarge { what, found, limit } => write!(
+                f,
+                "{found} {} is more than the limit of {limit}",
+                what.name()
+            ),
         }
     }
 }
@@ -89,7 +163,25 @@ impl std::error::Error for DimacsError {}
 /// assert!(matches!(e.kind, DimacsErrorKind::VariableOutOfRange { literal: 3, num_vars: 2 }));
 /// ```
 pub fn parse_dimacs(text: &str) -> Result<Cnf, DimacsError> {
+    parse_dimacs_bounded(text, &DimacsLimits::unbounded())
+}
+
+/// [`parse_dimacs`] within `limits`: a header declaring more variables or clauses than
+/// allowed is refused at its line, before any clause is read; more literals than allowed
+/// are refused as soon as they are read.
+///
+/// ```
+/// use apart::hardness::cnf::{parse_dimacs_bounded, DimacsErrorKind, DimacsLimit, DimacsLimits};
+/// let limits = DimacsLimits { max_variables: 100, max_clauses: 10, max_literals: 30 };
+/// let e = parse_dimacs_bounded("p cnf 1000000000 0\n", &limits).unwrap_err();
+/// assert_eq!(e.line, 1);
+/// assert!(matches!(e.kind, DimacsErrorKind::TooLarge { what: DimacsLimit::Variables, .. }));
+/// assert!(parse_dimacs_bounded("p cnf 3 1\n1 -2 3 0\n", &limits).is_ok());
+/// ```
+pub fn parse_dimacs_bounded(text: &str, limits: &DimacsLimits) -> Result<Cnf, DimacsError> {
+    let text = crate::exact::text::strip_bom(text);
     let mut header: Option<(usize, usize)> = None;
+    let mut literals = 0usize;
     let mut clauses: Vec<Vec<i32>> = Vec::new();
     let mut current: Vec<i32> = Vec::new();
     let mut last_line = 1usize;
@@ -121,6 +213,15 @@ pub fn parse_dimacs(text: &str) -> Result<Cnf, DimacsError> {
             if n > i32::MAX as usize {
                 return Err(bad());
             }
+            for (what, found) in [(DimacsLimit::Variables, n), (DimacsLimit::Clauses, m)] {
+                if found > limits.get(what) {
+                    return Err(err(DimacsErrorKind::TooLarge {
+                        what,
+                        found: found as u64,
+                        limit: limits.get(what) as u64,
+                    }));
+                }
+            }
             header = Some((n, m));
             continue;
         }
@@ -139,6 +240,14 @@ pub fn parse_dimacs(text: &str) -> Result<Cnf, DimacsError> {
                 return Err(err(DimacsErrorKind::VariableOutOfRange {
                     literal: lit,
                     num_vars: n,
+                }));
+            }
+            literals += 1;
+            if literals > limits.max_literals {
+                return Err(err(DimacsErrorKind::TooLarge {
+                    what: DimacsLimit::Literals,
+                    found: literals as u64,
+                    limit: limits.max_literals as u64,
                 }));
             }
             current.push(lit as i32);
@@ -213,6 +322,41 @@ mod tests {
             e.to_string(),
             "line 3: literal -5 names a variable beyond the 2 of the header"
         );
+    }
+
+    #[test]
+    fn limits_are_checked_at_the_header() {
+        let small = DimacsLimits {
+            max_variables: 10,
+            max_clauses: 2,
+            max_literals: 4,
+        };
+        for (text, what, line) in [
+            ("c x\np cnf 11 1\n1 0\n", DimacsLimit::Variables, 2),
+            ("p cnf 2 3\n1 0\n", DimacsLimit::Clauses, 1),
+            ("p cnf 3 2\n1 2 3\n-1 -2 0\n", DimacsLimit::Literals, 3),
+        ] {
+            let e = parse_dimacs_bounded(text, &small).unwrap_err();
+            assert_eq!(e.line, line, "{text:?}");
+            assert!(matches!(e.kind, DimacsErrorKind::TooLarge { what: w, .. } if w == what));
+        }
+        let e = parse_dimacs_bounded("p cnf 1000000000 0\n", &small).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "line 1: 1000000000 variables is more than the limit of 10"
+        );
+        // a byte-order mark is skipped; the unbounded parser still reads large headers
+        assert_eq!(
+            parse_dimacs("\u{feff}p cnf 1 1\n1 0\n").unwrap().num_vars,
+            1
+        );
+        assert_eq!(
+            parse_dimacs("p cnf 1000000 0\n").unwrap().num_vars,
+            1_000_000
+        );
+        // messages quote and truncate what they echo
+        let e = parse_dimacs(&format!("p cnf 1 1\n{}\n", "x".repeat(10_000))).unwrap_err();
+        assert!(e.to_string().len() < 150, "{e}");
     }
 
     #[test]

@@ -2,13 +2,15 @@
 //! [`Cnf::to_dimacs`]), a seeded random k-SAT generator ([`random_ksat`]) and a complete
 //! SAT solver with an exact model counter ([`solve`], [`count_models`]).
 //!
-//! Depends on nothing else in the crate.
+//! Depends on nothing else in the crate but `exact::text` (quoting in messages).
 
 mod dimacs;
 mod dpll;
 mod random;
 
-pub use dimacs::{DimacsError, DimacsErrorKind, parse_dimacs};
+pub use dimacs::{
+    DimacsError, DimacsErrorKind, DimacsLimit, DimacsLimits, parse_dimacs, parse_dimacs_bounded,
+};
 pub use dpll::{
     SolveStats, brute_force_count, count_models, count_models_bounded, evaluate, solve,
     solve_with_stats,
