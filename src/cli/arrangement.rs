@@ -6,8 +6,14 @@
 //! are ignored. The JSON answer has at least `dimension`, `f_vector`, `rays` (the number of
 //! one-dimensional faces in R^d) and `cells` (full-dimensional faces); these names are a
 //! contract.
+//!
+//! Limits, each refused with exit 2 and a message naming the file, the limit and the flag:
+//! the dimension (`--max-dimension`), the bit size of the exact arithmetic the rows need
+//! (`--max-row-bits`, Hadamard's bound as the flat search uses it), and the number of
+//! faces (`--max-faces`, checked inside the flat search: the flats visited prove a lower
+//! bound on the faces, so the refusal comes after `O(max_faces · m · d)` work).
 
-use crate::arrangement::hyperplane::{Arrangement, DEFAULT_MAX_FACES, Options, SignVector};
+use crate::arrangement::hyperplane::{Arrangement, Options, SignVector};
 use crate::cli::{Error, KernelChoice, Outcome, read_input};
 use crate::exact::{Exact, NaiveF64, RobustF64, RowKernel, RowSet, format_rational};
 use crate::io::json::{json_kind, number_from_json, rational_json};
@@ -15,9 +21,17 @@ use serde_json::{Map, Value, json};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-/// Largest dimension the command accepts (the f-vector and the lineality basis have `d + 1`
-/// and up to `d²` entries).
-pub const MAX_DIMENSION: u64 = 256;
+/// Default of `--max-dimension` (the f-vector and the lineality basis have `d + 1` and up to
+/// `d²` entries, the flat search keeps `O(m·d)` numbers per level of a chain of `d` flats).
+pub const MAX_DIMENSION: u64 = 64;
+
+/// Default of `--max-faces`: about a million faces enumerate in seconds and a few hundred
+/// megabytes (3^12 = 531,441 faces of the coordinate hyperplanes of R^12: 2.4 s, 90 MB).
+pub const CLI_MAX_FACES: usize = 1_000_000;
+
+/// Default of `--max-row-bits`: the flat search computes with numbers of up to this many
+/// bits (gcds on 16,384-bit numbers cost tens of microseconds).
+pub const MAX_ROW_BITS: u64 = 16_384;
 
 /// Arguments of `apart arrangement`.
 #[derive(clap::Args, Debug)]
@@ -33,13 +47,36 @@ pub struct ArrangementArgs {
     /// The kernel.
     #[arg(long, value_enum, default_value_t)]
     pub kernel: KernelChoice,
-    /// Refuse arrangements with more faces than this.
-    #[arg(long, default_value_t = DEFAULT_MAX_FACES)]
+    /// Refuse arrangements with more faces than this (checked during the search: the
+    /// refusal comes early).
+    #[arg(long, default_value_t = CLI_MAX_FACES)]
     pub max_faces: usize,
+    /// Refuse rows of a higher dimension.
+    #[arg(long, default_value_t = MAX_DIMENSION)]
+    pub max_dimension: u64,
+    /// Refuse rows whose exact computation needs numbers of more bits than this (Hadamard's
+    /// bound on the minors of the integer rows; checked before any computation).
+    #[arg(long, default_value_t = MAX_ROW_BITS)]
+    pub max_row_bits: u64,
 }
 
-/// Reads a ROWS file's text into exact rows; errors name the file and the row.
+/// Reads a ROWS file's text into exact rows with the default limits; errors name the file
+/// and the row.
 pub fn parse_rows(path: &Path, text: &str) -> Result<RowSet, Error> {
+    parse_rows_bounded(path, text, MAX_DIMENSION, MAX_ROW_BITS)
+}
+
+/// Reads a ROWS file's text into exact rows (a leading byte-order mark skipped), refusing a
+/// dimension beyond `max_dimension` and rows whose exact computation needs more than
+/// `max_row_bits` bits ([`RowSet::new_bounded`], then [`RowSet::arithmetic_bits`]); errors
+/// name the file, the row, the limit and its flag.
+pub fn parse_rows_bounded(
+    path: &Path,
+    text: &str,
+    max_dimension: u64,
+    max_row_bits: u64,
+) -> Result<RowSet, Error> {
+    let text = crate::exact::text::strip_bom(text);
     let v: Value =
         serde_json::from_str(text).map_err(|e| Error::file(path, format!("not JSON: {e}")))?;
     let Value::Object(obj) = &v else {
@@ -55,15 +92,21 @@ pub fn parse_rows(path: &Path, text: &str) -> Result<RowSet, Error> {
         .get("dimension")
         .ok_or_else(|| Error::file(path, "missing field \"dimension\""))?;
     let d = dim.as_u64().filter(|&d| d >= 1).ok_or_else(|| {
+        let found = match dim {
+            Value::Number(n) => crate::exact::text::quote(&n.to_string()),
+            other => json_kind(other).to_string(),
+        };
         Error::file(
             path,
-            format!("\"dimension\" must be a positive integer, found {dim}"),
+            format!("\"dimension\" must be a positive integer, found {found}"),
         )
     })?;
-    if d > MAX_DIMENSION {
+    if d > max_dimension {
         return Err(Error::file(
             path,
-            format!("\"dimension\" {d} is beyond the supported maximum {MAX_DIMENSION}"),
+            format!(
+                "\"dimension\" {d} is beyond the supported maximum of {max_dimension} (raise it with --max-dimension)"
+            ),
         ));
     }
     let d = d as usize;
@@ -76,7 +119,7 @@ pub fn parse_rows(path: &Path, text: &str) -> Result<RowSet, Error> {
             format!("\"rows\" must be an array, found {}", json_kind(rows)),
         ));
     };
-    let mut exact = Vec::with_capacity(rows.len());
+    let mut exact = Vec::with_capacity(rows.len().min(1 << 16));
     for (i, row) in rows.iter().enumerate() {
         let Value::Array(entries) = row else {
             return Err(Error::file(
@@ -93,13 +136,23 @@ pub fn parse_rows(path: &Path, text: &str) -> Result<RowSet, Error> {
         }
         exact.push(r);
     }
-    RowSet::new(d, exact).map_err(|e| Error::file(path, e))
+    let rows = RowSet::new_bounded(d, exact, max_row_bits).map_err(|e| Error::file(path, e))?;
+    let bits = rows.arithmetic_bits();
+    if bits > max_row_bits {
+        return Err(Error::file(
+            path,
+            format!(
+                "the exact computation on these rows needs numbers of up to {bits} bits (Hadamard's bound on their minors), more than the limit of {max_row_bits} (raise it with --max-row-bits)"
+            ),
+        ));
+    }
+    Ok(rows)
 }
 
 /// Runs the subcommand.
 pub fn run(args: &ArrangementArgs) -> Result<Outcome, Error> {
     let text = read_input(&args.rows)?;
-    let rows = parse_rows(&args.rows, &text)?;
+    let rows = parse_rows_bounded(&args.rows, &text, args.max_dimension, args.max_row_bits)?;
     let arrangement = match args.kernel {
         KernelChoice::Exact => build::<Exact>(&args.rows, &rows, args),
         KernelChoice::Robust => build::<RobustF64>(&args.rows, &rows, args),

@@ -11,8 +11,7 @@ use std::path::Path;
 
 /// Reads and validates a planar assembly file; errors are prefixed with the file name.
 pub fn load_assembly2(path: &Path) -> Result<Assembly2, Error> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    let text = super::read_input(path)?;
     let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
     assembly2_from_json(&doc).map_err(|e| Error::file(path, e))
 }
@@ -154,10 +153,11 @@ impl Model {
 }
 
 /// Reads and validates an assembly file of either dimension: `.obj` files are polyhedral,
-/// JSON files are polyhedral when their parts have `"pieces"`, planar otherwise.
+/// JSON files are polyhedral when their parts have `"pieces"`, planar otherwise (a contact
+/// model, with `"contacts"`, is refused: it has no geometry). The file is read within the
+/// input limits ([`super::read_input`]).
 pub fn load_model(path: &Path) -> Result<Model, Error> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    let text = super::read_input(path)?;
     let is_obj = path
         .extension()
         .and_then(|e| e.to_str())
@@ -168,6 +168,12 @@ pub fn load_model(path: &Path) -> Result<Model, Error> {
             .map_err(|e| Error::file(path, e));
     }
     let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
+    if crate::contact::is_contact_model_json(&doc) {
+        return Err(Error::file(
+            path,
+            "a contact model has no geometry for translations to infinity: use partition --motion infinitesimal",
+        ));
+    }
     if crate::io::is_assembly3_json(&doc) {
         crate::io::assembly3_from_json(&doc)
             .map(Model::Polyhedral)

@@ -26,23 +26,26 @@ pub struct ConeArgs {
 
 /// Parses "x y z" into an exact vector, scaled to a primitive integer vector.
 pub fn parse_vector(text: &str, what: &str) -> Result<V3<BigInt>, Error> {
+    let qt = |t: &str| crate::exact::text::quote_with(t, '\'');
     let parts: Vec<&str> = text
         .split(|c: char| c.is_whitespace() || c == ',')
         .filter(|s| !s.is_empty())
         .collect();
     if parts.len() != 3 {
         return Err(Error::new(format!(
-            "{what} '{text}': expected three numbers \"x y z\""
+            "{what} {}: expected three numbers \"x y z\"",
+            qt(text)
         )));
     }
     let mut v: [num_rational::BigRational; 3] = Default::default();
     for (i, p) in parts.iter().enumerate() {
-        v[i] = parse_rational(p).map_err(|e| Error::new(format!("{what} '{text}': {e}")))?;
+        v[i] = parse_rational(p).map_err(|e| Error::new(format!("{what} {}: {e}", qt(text))))?;
     }
     let v = primitive_rational(&v);
     if v.iter().all(|x| x.sign() == num_bigint::Sign::NoSign) {
         return Err(Error::new(format!(
-            "{what} '{text}': a normal must not be the zero vector"
+            "{what} {}: a normal must not be the zero vector",
+            qt(text)
         )));
     }
     Ok(v)

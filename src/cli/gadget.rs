@@ -11,10 +11,20 @@
 //!
 //! Timings and fitted exponents are measurements (`f64` seconds, least squares on
 //! logarithms) and pictures are pictures; nothing geometric here is computed in floats.
+//!
+//! Limits ([`FormulaLimits`]), checked before anything is built, each refusal naming the
+//! limit and its flag: the variables (`--max-variables`, at the DIMACS header), the
+//! clauses (`--max-clauses`), and the gadget's size estimated from the formula
+//! (`--max-rectangles`, [`estimated_rectangles`]): building a gadget costs time and memory
+//! growing faster than its size, and verifying it much more (the Lemma check alone is
+//! `O(n⁴)`), so generation and verification have different defaults.
 
 use super::common::Progress;
 use super::{Error, Outcome, print_out, write_output};
-use crate::hardness::cnf::{Cnf, parse_dimacs, random_ksat, solve_with_stats};
+use crate::hardness::cnf::{
+    Cnf, DimacsErrorKind, DimacsLimit, DimacsLimits, parse_dimacs_bounded, random_ksat,
+    solve_with_stats,
+};
 use crate::hardness::gadget::{
     Gadget, Rect, RegionKind, Role, VerifyOptions, brute_force_partition, verify,
 };
@@ -39,6 +49,92 @@ pub struct Source {
     /// A random 3-SAT formula: N variables, M clauses, the seed (e.g. `4,10,1`).
     #[arg(long, value_name = "N,M,SEED")]
     pub random: Option<String>,
+}
+
+/// Defaults of the formula limits, for generation (`apart gadget`, `sizes`, `experiment`)
+/// and for verification (`apart gadget verify`): (variables, clauses, rectangles).
+/// Generation: 20,000 variables take about 8 s; 100,000 estimated rectangles about 3 s and
+/// 300 MB (3 variables and 10,000 clauses, 180,000 rectangles: 5 s, 480 MB).
+/// Verification: the Lemma check is `O(n⁴)` (100 variables: 10⁸ steps), and the exact
+/// planners on the gadget grow fast with its size: 3,000 estimated rectangles take 3 to 20 s
+/// (`--random 60,150,1`, 2,890 rectangles: 11 s, 530 MB; `100,250,1`, 4,800 rectangles:
+/// 57 s, 1.4 GB, needs `--max-rectangles 5000`).
+pub const GENERATE_LIMITS: (usize, usize, usize) = (20_000, 1_000_000, 100_000);
+/// See [`GENERATE_LIMITS`].
+pub const VERIFY_LIMITS: (usize, usize, usize) = (100, 1_000_000, 3_000);
+
+/// Bounds on the formula, checked before the gadget is built (defaults: [`GENERATE_LIMITS`]
+/// when generating, [`VERIFY_LIMITS`] when verifying).
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct FormulaLimits {
+    /// Refuse formulas with more variables (checked at the DIMACS header; default 20000,
+    /// 100 for verify).
+    #[arg(long, value_name = "N")]
+    pub max_variables: Option<usize>,
+    /// Refuse formulas with more clauses (default 1000000).
+    #[arg(long, value_name = "M")]
+    pub max_clauses: Option<usize>,
+    /// Refuse formulas whose gadget would have more rectangles than this, estimated from
+    /// the formula before building (default 100000, 3000 for verify).
+    #[arg(long, value_name = "R")]
+    pub max_rectangles: Option<usize>,
+}
+
+impl FormulaLimits {
+    /// The limits with the defaults `(variables, clauses, rectangles)` filled in.
+    fn resolve(&self, defaults: (usize, usize, usize)) -> (usize, usize, usize) {
+        (
+            self.max_variables.unwrap_or(defaults.0),
+            self.max_clauses.unwrap_or(defaults.1),
+            self.max_rectangles.unwrap_or(defaults.2),
+        )
+    }
+}
+
+/// The number of rectangles the layout of [`Gadget::with_sequence`] places for a formula of
+/// `n` variables whose clauses have the given lengths: the open space (the key's crossing
+/// and arm, `n + 2` channel pieces and the exit slot of the assignment mechanism; per
+/// clause two rooms, a connector and five rectangles per literal; the return path) and the
+/// `2n + 1` movable parts. The frame is the bounding box minus these, made of about as many
+/// rectangles again. Computed from the formula alone, before anything is built.
+///
+/// ```
+/// use apart::cli::gadget::estimated_rectangles;
+/// assert_eq!(estimated_rectangles(3, [3usize; 10]), 3 + 5 + 1 + 10 * 18 + 3 + 7);
+/// ```
+pub fn estimated_rectangles(n: usize, clause_lengths: impl IntoIterator<Item = usize>) -> u128 {
+    let per_clause: u128 = clause_lengths.into_iter().map(|k| 3 + 5 * k as u128).sum();
+    3 + (n as u128 + 2) + 1 + per_clause + 3 + (2 * n as u128 + 1)
+}
+
+/// Refuses a formula beyond `limits` (variables, clauses, rectangles), naming the limit and
+/// its flag.
+fn check_formula(
+    label: &str,
+    n: usize,
+    m: usize,
+    rectangles: u128,
+    limits: (usize, usize, usize),
+) -> Result<(), Error> {
+    if n > limits.0 {
+        return Err(Error::new(format!(
+            "{label}: {n} variables is more than the limit of {} (raise it with --max-variables)",
+            limits.0
+        )));
+    }
+    if m > limits.1 {
+        return Err(Error::new(format!(
+            "{label}: {m} clauses is more than the limit of {} (raise it with --max-clauses)",
+            limits.1
+        )));
+    }
+    if rectangles > limits.2 as u128 {
+        return Err(Error::new(format!(
+            "{label}: the gadget of {n} variables and {m} clauses would have about {rectangles} rectangles besides its frame, more than the limit of {} (raise it with --max-rectangles)",
+            limits.2
+        )));
+    }
+    Ok(())
 }
 
 /// The Sidon construction of the positions.
@@ -80,6 +176,8 @@ pub struct GenerateArgs {
     /// The Sidon sequence of the positions x_i = 8·a_i.
     #[arg(long, value_enum, default_value_t = SequenceChoice::ErdosTuran)]
     pub sequence: SequenceChoice,
+    #[command(flatten)]
+    pub limits: FormulaLimits,
 }
 
 /// Arguments of `apart gadget verify`.
@@ -87,6 +185,8 @@ pub struct GenerateArgs {
 pub struct VerifyArgs {
     #[command(flatten)]
     pub source: Source,
+    #[command(flatten)]
+    pub limits: FormulaLimits,
     /// The Sidon sequence of the positions.
     #[arg(long, value_enum, default_value_t = SequenceChoice::ErdosTuran)]
     pub sequence: SequenceChoice,
@@ -119,6 +219,10 @@ pub struct SizesArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+    /// Refuse sweeps whose largest gadget would have more rectangles than this (estimated
+    /// before building).
+    #[arg(long, default_value_t = GENERATE_LIMITS.2)]
+    pub max_rectangles: usize,
 }
 
 /// Arguments of `apart gadget experiment`.
@@ -154,6 +258,10 @@ pub struct ExperimentArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Refuse experiments whose largest gadget would have more rectangles than this
+    /// (estimated before building).
+    #[arg(long, default_value_t = GENERATE_LIMITS.2)]
+    pub max_rectangles: usize,
 }
 
 /// The sub-subcommands.
@@ -179,11 +287,21 @@ pub struct GadgetArgs {
     pub generate: GenerateArgs,
 }
 
-/// Parses `N,M,SEED`.
+/// Parses `N,M,SEED` (at most 20,000 variables and 1,000,000 clauses).
 pub fn parse_random(spec: &str) -> Result<(usize, usize, u64), Error> {
+    parse_random_within(spec, GENERATE_LIMITS)
+}
+
+/// Parses `N,M,SEED` within `limits` (variables, clauses, rectangles): a formula beyond them
+/// is refused before it is generated.
+fn parse_random_within(
+    spec: &str,
+    limits: (usize, usize, usize),
+) -> Result<(usize, usize, u64), Error> {
     let bad = || {
         Error::new(format!(
-            "--random: expected N,M,SEED (three non-negative integers, N ≥ 1, e.g. 4,10,1), found {spec:?}"
+            "--random: expected N,M,SEED (three non-negative integers, N ≥ 1, e.g. 4,10,1), found {}",
+            crate::exact::text::quote(spec)
         ))
     };
     let t: Vec<&str> = spec.split(',').map(str::trim).collect();
@@ -197,21 +315,47 @@ pub fn parse_random(spec: &str) -> Result<(usize, usize, u64), Error> {
         return Err(bad());
     }
     // generation time grows quadratically in n (about 8 s at n = 20000 on 2 cores)
-    if n > 20_000 || m > 1_000_000 {
-        return Err(Error::new(format!(
-            "--random: {n} variables and {m} clauses is beyond the supported size (20000 variables, 1000000 clauses)"
-        )));
-    }
+    check_formula("--random", n, m, random_rectangles(n, m), limits)?;
     Ok((n, m, seed))
 }
 
-fn load_source(src: &Source) -> Result<(Cnf, String), Error> {
+/// The formula of a source, within `limits` (variables, clauses, rectangles): a DIMACS file
+/// beyond them is refused at its header or as soon as the count is passed, a random formula
+/// before it is generated, and the gadget's estimated size before it is built.
+fn load_source(src: &Source, limits: (usize, usize, usize)) -> Result<(Cnf, String), Error> {
     if let Some(path) = &src.cnf {
         let text = super::read_input(path)?;
-        let cnf = parse_dimacs(&text).map_err(|e| Error::file(path, e))?;
-        Ok((cnf, path.display().to_string()))
+        // every literal is at least one rectangle: the literal bound follows from the size's
+        let dimacs = DimacsLimits {
+            max_variables: limits.0,
+            max_clauses: limits.1,
+            max_literals: limits.2,
+        };
+        let cnf = parse_dimacs_bounded(&text, &dimacs).map_err(|e| match e.kind {
+            DimacsErrorKind::TooLarge { what, .. } => Error::file(
+                path,
+                format!(
+                    "{e} (raise it with {})",
+                    match what {
+                        DimacsLimit::Variables => "--max-variables",
+                        DimacsLimit::Clauses => "--max-clauses",
+                        DimacsLimit::Literals => "--max-rectangles",
+                    }
+                ),
+            ),
+            _ => Error::file(path, e),
+        })?;
+        let label = path.display().to_string();
+        check_formula(
+            &label,
+            cnf.num_vars,
+            cnf.clauses.len(),
+            estimated_rectangles(cnf.num_vars, cnf.clauses.iter().map(Vec::len)),
+            limits,
+        )?;
+        Ok((cnf, label))
     } else if let Some(spec) = &src.random {
-        let (n, m, seed) = parse_random(spec)?;
+        let (n, m, seed) = parse_random_within(spec, limits)?;
         Ok((random_ksat(n, m, 3, seed), format!("--random {spec}")))
     } else {
         Err(Error::new(
@@ -273,7 +417,7 @@ fn generate(args: &GenerateArgs) -> Result<Outcome, Error> {
         .source
         .as_ref()
         .ok_or_else(|| Error::new("give the formula: --cnf F.cnf or --random N,M,SEED"))?;
-    let (cnf, label) = load_source(src)?;
+    let (cnf, label) = load_source(src, args.limits.resolve(GENERATE_LIMITS))?;
     let g = build(&cnf, &label, args.sequence)?;
     let asm = g
         .assembly()
@@ -307,7 +451,7 @@ fn generate(args: &GenerateArgs) -> Result<Outcome, Error> {
 }
 
 fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
-    let (cnf, label) = load_source(&args.source)?;
+    let (cnf, label) = load_source(&args.source, args.limits.resolve(VERIFY_LIMITS))?;
     let g = build(&cnf, &label, args.sequence)?;
     let opts = VerifyOptions {
         exhaustive_up_to: args.exhaustive_up_to,
@@ -466,17 +610,16 @@ fn stats_json(s: &crate::plan::FreeSpaceStats) -> Value {
 
 /// `round(ratio · n)` exactly, for a ratio given as an exact decimal or fraction.
 fn clauses_for(ratio: &str, n: usize) -> Result<usize, Error> {
-    let r = crate::exact::parse_rational(ratio)
-        .map_err(|e| Error::new(format!("--ratio {ratio:?}: {e}")))?;
+    let q = crate::exact::text::quote(ratio);
+    let r =
+        crate::exact::parse_rational(ratio).map_err(|e| Error::new(format!("--ratio {q}: {e}")))?;
     if r < num_rational::BigRational::from_integer(0.into()) {
-        return Err(Error::new(format!(
-            "--ratio {ratio:?}: must not be negative"
-        )));
+        return Err(Error::new(format!("--ratio {q}: must not be negative")));
     }
     let m = (r * num_rational::BigRational::from_integer(n.into())).round();
     m.to_integer()
         .to_usize()
-        .ok_or_else(|| Error::new(format!("--ratio {ratio:?}: too large")))
+        .ok_or_else(|| Error::new(format!("--ratio {q}: too large")))
 }
 
 /// Least-squares slope of `ln y` against `ln x`.
@@ -501,7 +644,50 @@ fn slope(p: &[(f64, f64)]) -> Option<f64> {
     (sxx > 0.0).then(|| sxy / sxx)
 }
 
+/// The estimated rectangles of the gadget of a random 3-SAT formula (`n` variables, `m`
+/// clauses).
+fn random_rectangles(n: usize, m: usize) -> u128 {
+    estimated_rectangles(n, std::iter::repeat_n(n.min(3), m))
+}
+
+/// Refuses a sweep whose gadgets (`(n, m)` for each random formula, `m` clauses of three
+/// literals) would have more than `max_rectangles` rectangles in all, before anything is
+/// generated.
+fn check_sweep(
+    what: &str,
+    sizes: impl IntoIterator<Item = (usize, usize)>,
+    max_rectangles: usize,
+) -> Result<(), Error> {
+    let mut total = 0u128;
+    let mut largest = (0, 0);
+    for (n, m) in sizes {
+        total += random_rectangles(n, m);
+        largest = largest.max((n, m));
+    }
+    if total > max_rectangles as u128 {
+        return Err(Error::new(format!(
+            "{what}: the sweep's gadgets (up to {} variables and {} clauses) would have about {total} rectangles in all besides their frames, more than the limit of {max_rectangles} (raise it with --max-rectangles)",
+            largest.0, largest.1
+        )));
+    }
+    Ok(())
+}
+
 fn run_sizes(args: &SizesArgs) -> Result<Outcome, Error> {
+    let versus_n = (1..=args.n_max)
+        .map(|n| Ok((n, clauses_for(&args.ratio, n)?)))
+        .collect::<Result<Vec<_>, Error>>()?;
+    // both constructions are built for every n
+    check_sweep(
+        "gadget sizes --n-max",
+        versus_n.iter().flat_map(|&p| [p, p]),
+        args.max_rectangles,
+    )?;
+    check_sweep(
+        "gadget sizes --fixed-n",
+        (0..8u32).map(|k| (args.fixed_n.max(1), 4usize << k)),
+        args.max_rectangles,
+    )?;
     let mut rows = Vec::new();
     let mut text = String::new();
     let _ = writeln!(
@@ -671,6 +857,15 @@ fn run_experiment(args: &ExperimentArgs) -> Result<Outcome, Error> {
             args.n_min, args.n_max
         )));
     }
+    let mut sweep = Vec::new();
+    for n in args.n_min..=args.n_max {
+        let m = clauses_for(&args.ratio, n)?;
+        sweep.extend(std::iter::repeat_n(
+            (n, m),
+            args.seeds.min(1 << 20) as usize,
+        ));
+    }
+    check_sweep("gadget experiment", sweep, args.max_rectangles)?;
     let mut inst: Vec<Instance> = Vec::new();
     for n in args.n_min..=args.n_max {
         let m = clauses_for(&args.ratio, n)?;

@@ -68,7 +68,7 @@ pub fn run(args: &GenerateArgs) -> Result<Outcome, Error> {
             let fam = Family::ALL
                 .into_iter()
                 .find(|f| f.name() == family)
-                .ok_or_else(|| Error::new(format!("generate random: unknown family '{family}' (rectangles, polyominoes, triangles, mixed)")))?;
+                .ok_or_else(|| Error::new(format!("generate random: unknown family {} (rectangles, polyominoes, triangles, mixed)", crate::exact::text::quote_with(family, '\''))))?;
             if *parts < 2 || *parts > 100_000 {
                 return Err(Error::new(format!(
                     "generate random: --parts must be between 2 and 100000 (got {parts})"

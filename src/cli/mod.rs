@@ -24,7 +24,7 @@ pub mod arrangement;
 pub mod common;
 mod compare;
 pub mod cone;
-mod gadget;
+pub mod gadget;
 mod generate;
 mod partition;
 pub mod partition_infinitesimal;
@@ -38,7 +38,7 @@ mod sequence;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// What a subcommand answered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,6 +64,11 @@ impl Outcome {
 }
 
 /// An error reported to the user on one line, exit code 2.
+///
+/// Its `Display` is always one line of at most [`crate::exact::text::LINE_MAX_CHARS`]
+/// characters ([`crate::exact::text::one_line`]: characters that would break the line are
+/// escaped), whatever the message holds; the messages themselves quote and truncate the
+/// user text they echo ([`crate::exact::text::quote`]).
 #[derive(Debug)]
 pub struct Error {
     /// The whole message (names the file, the part and the problem).
@@ -87,7 +92,7 @@ impl Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
+        f.write_str(&crate::exact::text::one_line(&self.message))
     }
 }
 
@@ -110,6 +115,41 @@ pub enum KernelChoice {
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    #[command(flatten)]
+    limits: InputLimits,
+}
+
+/// Default of `--max-input-bytes`: 64 MiB (the largest fixture is under 1 MB; a JSON model
+/// takes about ten times its size in memory once parsed).
+pub const DEFAULT_MAX_INPUT_BYTES: u64 = 64 << 20;
+
+static MAX_INPUT_BYTES: std::sync::atomic::AtomicU64 =
+    std::sync::atomic::AtomicU64::new(DEFAULT_MAX_INPUT_BYTES);
+
+/// Bounds on what the readers accept, for every subcommand (given before or after it).
+/// Each refusal is an error naming the file, the limit and the flag.
+#[derive(clap::Args, Debug)]
+struct InputLimits {
+    /// Refuse input files larger than this many bytes (read no further).
+    #[arg(long, global = true, value_name = "BYTES", default_value_t = DEFAULT_MAX_INPUT_BYTES)]
+    max_input_bytes: u64,
+    /// Refuse exact numbers with more decimal digits than this (in a numerator, a
+    /// denominator or a decimal's digits).
+    #[arg(long, global = true, value_name = "DIGITS", default_value_t = crate::exact::DEFAULT_MAX_DIGITS, value_parser = common::positive_usize)]
+    max_digits: usize,
+    /// Refuse models whose common grid (the lcm of the coordinates' denominators, and each
+    /// coordinate times it) needs more bits than this.
+    #[arg(long, global = true, value_name = "BITS", default_value_t = crate::exact::DEFAULT_MAX_GRID_BITS)]
+    max_grid_bits: u64,
+}
+
+impl InputLimits {
+    /// Makes the limits the process's (the readers consult them).
+    fn install(&self) {
+        MAX_INPUT_BYTES.store(self.max_input_bytes, std::sync::atomic::Ordering::Relaxed);
+        crate::exact::set_max_digits(self.max_digits);
+        crate::exact::set_max_grid_bits(self.max_grid_bits.max(1));
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -153,9 +193,10 @@ where
                 print_out(&e.to_string())?;
                 return Ok(Outcome::Yes);
             }
-            return Err(Error::new(e.to_string().trim_end().to_string()));
+            return Err(Error::new(clap_one_line(&e.to_string())));
         }
     };
+    cli.limits.install();
     match cli.command {
         Command::Partition(a) => partition::run(&a),
         Command::Sequence(a) => sequence::run(&a),
@@ -191,7 +232,56 @@ pub fn write_output(path: &Path, text: &str) -> Result<(), Error> {
     }
 }
 
-/// Reads a whole input file.
-pub fn read_input(path: &PathBuf) -> Result<String, Error> {
-    std::fs::read_to_string(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))
+/// A clap error (several lines: the problem, the usage, a hint) as one line.
+fn clap_one_line(text: &str) -> String {
+    let lines: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    lines.join("; ")
+}
+
+/// Reads a whole input file as UTF-8 text, without its byte-order mark; refuses (naming the
+/// file, the limit and `--max-input-bytes`) a file larger than the limit, reading no more
+/// than the limit (a device or a pipe that never ends is refused too).
+pub fn read_input(path: &Path) -> Result<String, Error> {
+    use std::io::Read;
+    let limit = MAX_INPUT_BYTES.load(std::sync::atomic::Ordering::Relaxed);
+    let too_large = || {
+        Error::file(
+            path,
+            format!(
+                "the file is larger than the limit of {limit} bytes (raise it with --max-input-bytes)"
+            ),
+        )
+    };
+    let file =
+        std::fs::File::open(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    if file
+        .metadata()
+        .is_ok_and(|m| m.is_file() && m.len() > limit)
+    {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::new();
+    file.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large());
+    }
+    let mut text = String::from_utf8(bytes).map_err(|e| {
+        Error::file(
+            path,
+            format!(
+                "cannot read: not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
 }

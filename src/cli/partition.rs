@@ -183,12 +183,7 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
     if args.motion == Motion::Infinitesimal {
         return super::partition_infinitesimal::run(args);
     }
-    if super::partition_infinitesimal::is_contact_model_file(&args.file) {
-        return Err(Error::file(
-            &args.file,
-            "a contact model has no geometry for translations to infinity: use --motion infinitesimal",
-        ));
-    }
+    // a contact model is refused by `load_model`, after a bounded read
     let model = load_model(&args.file)?;
     let answer = match &model {
         Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,

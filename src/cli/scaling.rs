@@ -85,7 +85,12 @@ fn planar(args: &ScalingArgs) -> Result<Vec<Value>, Error> {
             let fam = Family::ALL
                 .into_iter()
                 .find(|f| f.name() == args.family)
-                .ok_or_else(|| Error::new(format!("scaling: unknown family '{}'", args.family)))?;
+                .ok_or_else(|| {
+                    Error::new(format!(
+                        "scaling: unknown family {}",
+                        crate::exact::text::quote_with(&args.family, '\'')
+                    ))
+                })?;
             random_assembly(fam, target, 1)
         };
         let asm = g

@@ -60,7 +60,8 @@ fn family(name: &str) -> Result<Vec<Vec<PartInput3>>, Error> {
             .collect(),
         other => {
             return Err(Error::new(format!(
-                "scaling --dim 3: unknown family '{other}' (stack, slab, wall, boxes, boxes-rotated, convex)"
+                "scaling --dim 3: unknown family {} (stack, slab, wall, boxes, boxes-rotated, convex)",
+                crate::exact::text::quote_with(other, '\'')
             )));
         }
     })

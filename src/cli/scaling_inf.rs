@@ -51,7 +51,8 @@ pub fn model(name: &str, c: usize, seed: u64) -> Result<ContactModel, Error> {
         }
         other => {
             return Err(Error::new(format!(
-                "scaling --motion infinitesimal: unknown family '{other}' ({})",
+                "scaling --motion infinitesimal: unknown family {} ({})",
+                crate::exact::text::quote_with(other, '\''),
                 FAMILIES.join(", ")
             )));
         }
