@@ -1,6 +1,6 @@
 //! Limits checked before allocating, and bounds that stop the work early.
 
-use super::{apart_within, refused, temp, write};
+use super::{apart_within, discard, refused, temp, write};
 use serde_json::json;
 
 fn identity_rows(d: usize) -> String {
@@ -54,6 +54,7 @@ fn dimacs_headers_beyond_the_limits_are_refused_before_allocating() {
         Some("clauses.cnf"),
         &["literals", "--max-rectangles"],
     );
+    discard(&f);
 }
 
 /// `gadget --random 3,1000000,1` passed validation and aborted at 2.4 GB; flags asking for
@@ -185,6 +186,7 @@ fn small_inputs_with_huge_numbers_are_refused() {
         Some("digits.json"),
         &["200000 digits", "limit of 4000", "--max-digits"],
     );
+    discard(&f);
     // 15 unit squares, each vertex shifted by 1/q, q a distinct 400-digit number
     let mut q = num_bigint::BigInt::from(10u32).pow(399);
     let mut parts = Vec::new();

@@ -1,6 +1,6 @@
 //! One-line errors: user text quoted, escaped and truncated; the file always named.
 
-use super::{apart_within, refused, write};
+use super::{apart_within, discard, refused, write};
 use serde_json::json;
 
 fn square(x: i64) -> serde_json::Value {
@@ -38,6 +38,7 @@ fn errors_quote_and_truncate_user_text() {
         Some("huge_name.json"),
         &["(5000000 characters)"],
     );
+    discard(&f);
     let f = write(
         "escape_name.json",
         &json!({"parts": [{"name": "\u{1b}[2J", "polygon": [[0, 0], [1, 1], [2, 2]]},
@@ -74,6 +75,7 @@ fn errors_quote_and_truncate_user_text() {
         Some("relational_huge.json"),
         &["(5000000 characters)", "name already used"],
     );
+    discard(&f);
     // contact model: an unknown part with a newline
     let f = write(
         "contact_model.json",

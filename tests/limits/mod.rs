@@ -69,6 +69,12 @@ fn refused(args: &[&str], secs: u64, file: Option<&str>, expect: &[&str]) {
     }
 }
 
+/// Removes a generated file once a test is done with it (the large ones would pile up in
+/// the temporary directory).
+fn discard(path: &str) {
+    let _ = std::fs::remove_file(path);
+}
+
 fn temp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("apart-limits-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
