@@ -9,11 +9,54 @@ use num_bigint::BigInt;
 use serde_json::{Value, json};
 use std::path::Path;
 
+/// Default of `--max-piece-pairs` for planar assemblies: the planar NDBG computes one blocked
+/// arc set per pair of convex pieces of different parts, about 5 µs and 150 bytes each
+/// (2,000 separate squares: 2·10⁶ pairs, 9 s, 310 MB; 10,000 would need 8 GB).
+pub const MAX_PIECE_PAIRS_2D: u64 = 2_000_000;
+
+/// Default of `--max-piece-pairs` for polyhedral assemblies: the arrangement on S² grows
+/// faster than the pairs (100 separate cubes, 4,950 pairs: 6 s; 200 cubes: over a minute);
+/// the largest fixture, the stick maze, has 1,377.
+pub const MAX_PIECE_PAIRS_3D: u64 = 10_000;
+
+/// Pairs of pieces of different parts, for parts with the given numbers of pieces.
+fn piece_pairs(pieces: impl Iterator<Item = usize>) -> u128 {
+    let (mut sum, mut squares) = (0u128, 0u128);
+    for p in pieces {
+        sum += p as u128;
+        squares += (p as u128) * (p as u128);
+    }
+    (sum * sum - squares) / 2
+}
+
+/// Refuses (naming the file, the limit and `--max-piece-pairs`) an assembly with more
+/// pairs of pieces of different parts than [`super::max_piece_pairs`] allows.
+fn check_piece_pairs(
+    path: &Path,
+    pieces: impl Iterator<Item = usize>,
+    planar: bool,
+) -> Result<(), Error> {
+    let pairs = piece_pairs(pieces);
+    let limit = super::max_piece_pairs(planar);
+    if pairs > limit as u128 {
+        return Err(Error::file(
+            path,
+            format!(
+                "the assembly has {pairs} pairs of convex pieces of different parts, more than the limit of {limit} for {} assemblies (raise it with --max-piece-pairs)",
+                if planar { "planar" } else { "polyhedral" }
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Reads and validates a planar assembly file; errors are prefixed with the file name.
 pub fn load_assembly2(path: &Path) -> Result<Assembly2, Error> {
     let text = super::read_input(path)?;
     let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
-    assembly2_from_json(&doc).map_err(|e| Error::file(path, e))
+    let a = assembly2_from_json(&doc).map_err(|e| Error::file(path, e))?;
+    check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)?;
+    Ok(a)
 }
 
 /// Runs a generic function on the kernel chosen (exact picks the machine-integer kernel when
@@ -155,8 +198,20 @@ impl Model {
 /// Reads and validates an assembly file of either dimension: `.obj` files are polyhedral,
 /// JSON files are polyhedral when their parts have `"pieces"`, planar otherwise (a contact
 /// model, with `"contacts"`, is refused: it has no geometry). The file is read within the
-/// input limits ([`super::read_input`]).
+/// input limits ([`super::read_input`]); an assembly with more pairs of pieces than
+/// `--max-piece-pairs` is refused before any planner runs.
 pub fn load_model(path: &Path) -> Result<Model, Error> {
+    let model = load_model_unchecked(path)?;
+    match &model {
+        Model::Planar(a) => check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)?,
+        Model::Polyhedral(a) => {
+            check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), false)?
+        }
+    }
+    Ok(model)
+}
+
+fn load_model_unchecked(path: &Path) -> Result<Model, Error> {
     let text = super::read_input(path)?;
     let is_obj = path
         .extension()

@@ -141,6 +141,22 @@ struct InputLimits {
     /// coordinate times it) needs more bits than this.
     #[arg(long, global = true, value_name = "BITS", default_value_t = crate::exact::DEFAULT_MAX_GRID_BITS)]
     max_grid_bits: u64,
+    /// Refuse assemblies with more pairs of convex pieces of different parts than this (the
+    /// planners compute one blocked set per pair; default 2000000 planar, 10000 polyhedral).
+    #[arg(long, global = true, value_name = "PAIRS")]
+    max_piece_pairs: Option<u64>,
+}
+
+static MAX_PIECE_PAIRS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// The `--max-piece-pairs` limit for an assembly of the given dimension (its default,
+/// [`common::MAX_PIECE_PAIRS_2D`] or [`common::MAX_PIECE_PAIRS_3D`], when not given).
+pub fn max_piece_pairs(planar: bool) -> u64 {
+    match MAX_PIECE_PAIRS.load(std::sync::atomic::Ordering::Relaxed) {
+        0 if planar => common::MAX_PIECE_PAIRS_2D,
+        0 => common::MAX_PIECE_PAIRS_3D,
+        n => n,
+    }
 }
 
 impl InputLimits {
@@ -149,6 +165,10 @@ impl InputLimits {
         MAX_INPUT_BYTES.store(self.max_input_bytes, std::sync::atomic::Ordering::Relaxed);
         crate::exact::set_max_digits(self.max_digits);
         crate::exact::set_max_grid_bits(self.max_grid_bits.max(1));
+        MAX_PIECE_PAIRS.store(
+            self.max_piece_pairs.map_or(0, |n| n.max(1)),
+            std::sync::atomic::Ordering::Relaxed,
+        );
     }
 }
 

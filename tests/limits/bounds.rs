@@ -389,3 +389,70 @@ fn caps_on_answers_stop_promptly() {
     );
     assert_eq!(code, Some(0), "{err}");
 }
+
+/// A 220 KB file of 3,000 separate squares asked the planar planner for 4.5·10⁶ blocked
+/// arc sets (10,000 squares: about 8 GB); 150 separate cubes ran for minutes. The pairs of
+/// pieces are counted before any planner runs.
+#[test]
+fn planners_refuse_too_many_piece_pairs_up_front() {
+    let squares: Vec<_> = (0..3000)
+        .map(|i| {
+            let (x, y) = (3 * (i % 60), 3 * (i / 60));
+            json!({"name": format!("s{i}"), "polygon": [[x, y], [x + 1, y], [x + 1, y + 1], [x, y + 1]]})
+        })
+        .collect();
+    let f = write("squares3000.json", &json!({"parts": squares}).to_string());
+    for cmd in [
+        &["partition"][..],
+        &["sequence"][..],
+        &["partition", "--motion", "infinitesimal"][..],
+    ] {
+        let mut a = cmd.to_vec();
+        a.push(&f);
+        refused(
+            &a,
+            10,
+            Some("squares3000.json"),
+            &["4498500 pairs", "limit of 2000000", "--max-piece-pairs"],
+        );
+    }
+    discard(&f);
+    let cubes: Vec<_> = (0..150)
+        .map(|i| {
+            let (x, y) = (3 * (i % 10), 3 * (i / 10));
+            let mut v = Vec::new();
+            for a in 0..2 {
+                for b in 0..2 {
+                    for c in 0..2 {
+                        v.push(json!([x + a, y + b, c]));
+                    }
+                }
+            }
+            json!({"name": format!("c{i}"), "pieces": [{"vertices": v}]})
+        })
+        .collect();
+    let f = write("cubes150.json", &json!({"parts": cubes}).to_string());
+    refused(
+        &["partition", &f],
+        10,
+        Some("cubes150.json"),
+        &[
+            "11175 pairs",
+            "limit of 10000",
+            "polyhedral",
+            "--max-piece-pairs",
+        ],
+    );
+    // the flag lowers (or raises) the limit
+    refused(
+        &[
+            "partition",
+            "fixtures/3d/sgal/stick_maze_4_separable.obj",
+            "--max-piece-pairs",
+            "100",
+        ],
+        10,
+        Some("stick_maze_4_separable.obj"),
+        &["1326 pairs", "limit of 100"],
+    );
+}
