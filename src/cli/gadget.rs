@@ -193,6 +193,9 @@ pub struct VerifyArgs {
     /// Check all 2^n assignments when n is at most this (0 to 30).
     #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(0..=30))]
     pub exhaustive_up_to: usize,
+    /// Branching decisions allowed to the SAT solver before giving up (exit 2).
+    #[arg(long, default_value_t = crate::hardness::gadget::DEFAULT_SOLVE_BUDGET, value_parser = super::common::positive_u64)]
+    pub max_decisions: u64,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -455,6 +458,7 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
     let g = build(&cnf, &label, args.sequence)?;
     let opts = VerifyOptions {
         exhaustive_up_to: args.exhaustive_up_to,
+        solve_budget: args.max_decisions,
         ..Default::default()
     };
     let mut bars: Vec<(&'static str, Progress)> = Vec::new();
@@ -469,7 +473,8 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
         if let Some((_, b)) = bars.last() {
             b.update(d, t);
         }
-    });
+    })
+    .map_err(|e| Error::new(format!("{label}: {e} (--max-decisions raises the limit)")))?;
     if let Some((_, b)) = bars.last() {
         b.finish();
     }

@@ -20,6 +20,7 @@
 //! (R³ or R⁶) and one [`PairConstraint`] per contact, oriented from the lower part index to
 //! the higher. Complexity: `O(total points · d)` rational operations.
 
+use crate::exact::text::quote;
 use crate::exact::{Exact, RowSet, Sign, linalg};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -137,7 +138,13 @@ impl fmt::Display for ContactError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match (self.contact, &self.parts) {
             (Some(k), Some([a, b])) => {
-                write!(f, "contact {k} (\"{a}\", \"{b}\"): {}", self.message)
+                write!(
+                    f,
+                    "contact {k} ({}, {}): {}",
+                    quote(a),
+                    quote(b),
+                    self.message
+                )
             }
             (Some(k), None) => write!(f, "contact {k}: {}", self.message),
             (None, _) => f.write_str(&self.message),
@@ -307,7 +314,10 @@ impl ContactModel {
                 return Err(ContactError::model(format!("part {i} has an empty name")));
             }
             if !seen.insert(p.as_str()) {
-                return Err(ContactError::model(format!("two parts are named \"{p}\"")));
+                return Err(ContactError::model(format!(
+                    "two parts are named {}",
+                    quote(p)
+                )));
             }
         }
         let model = ContactModel {
@@ -330,9 +340,9 @@ impl ContactModel {
 
     fn pair_text(&self, parts: [usize; 2]) -> String {
         format!(
-            "(\"{}\", \"{}\")",
-            self.part_name(parts[0]),
-            self.part_name(parts[1])
+            "({}, {})",
+            quote(&self.part_name(parts[0])),
+            quote(&self.part_name(parts[1]))
         )
     }
 
@@ -346,7 +356,7 @@ impl ContactModel {
             if parts[0] == parts[1] {
                 return Err(ContactError::at(
                     k,
-                    format!("both parts are \"{}\"", self.parts[parts[0]]),
+                    format!("both parts are {}", quote(&self.parts[parts[0]])),
                 ));
             }
             Ok(())

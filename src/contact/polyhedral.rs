@@ -41,6 +41,7 @@
 use super::cone::blocked_generators;
 use super::local::{BlockedCone, point_contacts};
 use super::model::{Contact, ContactModel};
+use crate::exact::text::quote;
 use crate::exact::{ExactBig, Kernel3};
 use crate::geom3::{Assembly3, Hull};
 use num_bigint::BigInt;
@@ -367,9 +368,9 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
         for (k, v) in part.pieces.iter().enumerate() {
             ps.push(Piece::new(v).ok_or_else(|| PolyhedralContactError {
                 message: format!(
-                    "part \"{}\": piece \"{}\" is flat",
-                    part.name,
-                    part.piece_names.get(k).cloned().unwrap_or_default()
+                    "part {}: piece {} is flat",
+                    quote(&part.name),
+                    quote(&part.piece_names.get(k).cloned().unwrap_or_default())
                 ),
             })?);
         }
@@ -402,11 +403,11 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
                     let Some(first) = pts.first() else { continue };
                     let overlap = || PolyhedralContactError {
                         message: format!(
-                            "parts \"{}\" and \"{}\" overlap (pieces \"{}\" and \"{}\")",
-                            asm.parts[i].name,
-                            asm.parts[j].name,
-                            asm.parts[i].piece_names.get(a).cloned().unwrap_or_default(),
-                            asm.parts[j].piece_names.get(b).cloned().unwrap_or_default()
+                            "parts {} and {} overlap (pieces {} and {})",
+                            quote(&asm.parts[i].name),
+                            quote(&asm.parts[j].name),
+                            quote(&asm.parts[i].piece_names.get(a).cloned().unwrap_or_default()),
+                            quote(&asm.parts[j].piece_names.get(b).cloned().unwrap_or_default())
                         ),
                     };
                     let moving: Vec<Vec<BigInt>> = p.verts.iter().map(|v| v.to_vec()).collect();

@@ -256,3 +256,54 @@ fn sizes_and_experiment_run() {
             .contains("brute force over subsets")
     );
 }
+
+/// Regression (issue 10): `gadget verify` ran an unbounded SAT search; a pigeonhole formula
+/// within the variable and clause caps is now refused at `--max-decisions` with one line.
+#[test]
+fn verify_bounds_the_sat_solver() {
+    // five pigeons, four holes: unsatisfiable, and DPLL needs many decisions to see it
+    let (p, h) = (5, 4);
+    let var = |a: usize, b: usize| a * h + b + 1;
+    let mut text = String::new();
+    let mut clauses = 0;
+    for a in 0..p {
+        let c: Vec<String> = (0..h).map(|b| var(a, b).to_string()).collect();
+        text += &format!("{} 0\n", c.join(" "));
+        clauses += 1;
+    }
+    for b in 0..h {
+        for a in 0..p {
+            for a2 in a + 1..p {
+                text += &format!("-{} -{} 0\n", var(a, b), var(a2, b));
+                clauses += 1;
+            }
+        }
+    }
+    let path = temp("pigeons_5_4.cnf");
+    std::fs::write(&path, format!("p cnf {} {clauses}\n{text}", p * h)).unwrap();
+    let file = path.to_str().unwrap();
+    let o = apart(&[
+        "gadget",
+        "verify",
+        "--cnf",
+        file,
+        "--max-decisions",
+        "3",
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("--max-decisions") && err.contains("pigeons_5_4"),
+        "{err}"
+    );
+    let o = apart(&["gadget", "verify", "--cnf", file, "--json", "--quiet"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert_eq!(json_of(&o)["satisfiable"], false);
+}

@@ -24,7 +24,7 @@ use proptest::prelude::*;
 
 fn check_formula(f: &Cnf) -> Result<(), TestCaseError> {
     let g = Gadget::new(f).unwrap();
-    let v = verify(&g, &VerifyOptions::default(), &mut |_, _, _| {});
+    let v = verify(&g, &VerifyOptions::default(), &mut |_, _, _| {}).unwrap();
     prop_assert!(v.valid, "{:?}", v.invalid);
     prop_assert!(v.sidon && v.lemma);
     prop_assert_eq!(v.single_translation_split, Some(false));

@@ -61,7 +61,7 @@ pub fn brute_force_count(cnf: &Cnf) -> Option<u64> {
 
 struct Search<'a> {
     cnf: &'a Cnf,
-    /// Remaining branching decisions before giving up (counting only).
+    /// Remaining branching decisions before giving up.
     budget: u64,
     /// 0 unassigned, 1 true, -1 false; index = variable.
     value: Vec<i8>,
@@ -190,23 +190,29 @@ impl<'a> Search<'a> {
         }
     }
 
-    fn sat(&mut self) -> bool {
+    /// Whether the formula is satisfiable under the current assignment; `None` when the
+    /// decision budget ran out first.
+    fn sat(&mut self) -> Option<bool> {
         match self.propagate() {
-            Status::Conflict => return false,
-            Status::AllSatisfied => return true,
+            Status::Conflict => return Some(false),
+            Status::AllSatisfied => return Some(true),
             Status::Open => {}
         }
         let l = self.choose();
         for lit in [l, -l] {
+            if self.budget == 0 {
+                return None;
+            }
+            self.budget -= 1;
             let mark = self.trail.len();
             self.stats.decisions += 1;
             self.set(lit);
-            if self.sat() {
-                return true;
+            if self.sat()? {
+                return Some(true);
             }
             self.undo_to(mark);
         }
-        false
+        Some(false)
     }
 
     fn count(&mut self) -> Option<BigUint> {
@@ -262,10 +268,32 @@ pub fn solve(cnf: &Cnf) -> Option<Vec<bool>> {
 
 /// [`solve`], with the search counters.
 pub fn solve_with_stats(cnf: &Cnf) -> (Option<Vec<bool>>, SolveStats) {
+    let (model, stats) = solve_bounded(cnf, u64::MAX);
+    (model.expect("no budget"), stats)
+}
+
+/// [`solve`] giving up (`None`) after `max_decisions` branching decisions, with the search
+/// counters: the search is exponential in the worst case (a pigeonhole formula of 90
+/// variables), the budget keeps callers such as `gadget verify` bounded.
+///
+/// ```
+/// use apart::hardness::cnf::{parse_dimacs, solve_bounded};
+/// let f = parse_dimacs("p cnf 2 3\n1 2 0\n-1 2 0\n1 -2 0\n").unwrap();
+/// assert_eq!(solve_bounded(&f, 10).0, Some(Some(vec![true, true])));
+/// // four pigeons, three holes: unsatisfiable, and not decided in 2 decisions
+/// let mut text = String::from("p cnf 12 22\n");
+/// for p in 0..4 { text += &format!("{} {} {} 0\n", 3 * p + 1, 3 * p + 2, 3 * p + 3); }
+/// for h in 1..=3 { for a in 0..4 { for b in a + 1..4 { text += &format!("-{} -{} 0\n", 3 * a + h, 3 * b + h); } } }
+/// let php = parse_dimacs(&text).unwrap();
+/// assert_eq!(solve_bounded(&php, 2).0, None);
+/// assert_eq!(solve_bounded(&php, 1_000_000).0, Some(None));
+/// ```
+pub fn solve_bounded(cnf: &Cnf, max_decisions: u64) -> (Option<Option<Vec<bool>>>, SolveStats) {
     let mut s = Search::new(cnf);
+    s.budget = max_decisions;
     let found = s.sat();
-    let model: Option<Vec<bool>> = found.then(|| s.value[1..].iter().map(|&v| v == 1).collect());
-    if let Some(m) = &model {
+    let model = found.map(|f| f.then(|| s.value[1..].iter().map(|&v| v == 1).collect::<Vec<_>>()));
+    if let Some(Some(m)) = &model {
         debug_assert!(evaluate(cnf, m));
     }
     (model, s.stats)

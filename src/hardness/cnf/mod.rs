@@ -13,7 +13,7 @@ pub use dimacs::{
 };
 pub use dpll::{
     SolveStats, brute_force_count, count_models, count_models_bounded, evaluate, solve,
-    solve_with_stats,
+    solve_bounded, solve_with_stats,
 };
 pub use random::{SplitMix64, random_ksat};
 

@@ -21,6 +21,6 @@ pub use experiment::{BruteForce, Removal, brute_force_partition, removable};
 pub use layout::{Gadget, GadgetError, GadgetPart, OrGate, Region, RegionKind, Role, tile_index};
 pub use rects::{Rect, box_minus};
 pub use verify::{
-    AssignmentCheck, RemovalCertificate, Verification, VerifyOptions, check_assignment,
-    lemma_violation, removal_certificate, verify,
+    AssignmentCheck, DEFAULT_SOLVE_BUDGET, RemovalCertificate, Verification, VerifyError,
+    VerifyOptions, check_assignment, lemma_violation, removal_certificate, verify,
 };

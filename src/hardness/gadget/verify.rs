@@ -30,7 +30,7 @@ use super::layout::{Gadget, Role};
 use crate::blocking::PartSet;
 use crate::exact::Exact;
 use crate::geom2::Assembly2;
-use crate::hardness::cnf::{count_models_bounded, evaluate, solve};
+use crate::hardness::cnf::{count_models_bounded, evaluate, solve_bounded};
 use crate::hardness::sidon::sidon_violation;
 use crate::plan::{
     FreeSpace2, FreeSpaceStats, RatPoint2, TranslationNdbg2, check_rotation_clearance,
@@ -49,9 +49,39 @@ pub struct VerifyOptions {
     pub single_translation: bool,
     /// Check the removal certificate of a satisfying assignment.
     pub certificate: bool,
-    /// Branching decisions allowed to the model counter.
+    /// Branching decisions allowed to the model counter (past them the count is unknown).
     pub count_budget: u64,
+    /// Branching decisions allowed to the SAT solver (past them [`verify`] fails with
+    /// [`VerifyError::SolverBudget`]: satisfiability decides what the gadget must do).
+    pub solve_budget: u64,
 }
+
+/// Why [`verify`] could not decide.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum VerifyError {
+    /// The SAT solver did not decide the formula within the budget.
+    SolverBudget {
+        /// The budget, in branching decisions.
+        decisions: u64,
+    },
+}
+
+impl std::fmt::Display for VerifyError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            VerifyError::SolverBudget { decisions } => write!(
+                f,
+                "the SAT solver did not decide the formula within {decisions} branching decisions"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for VerifyError {}
+
+/// Default [`VerifyOptions::solve_budget`]: a million branching decisions (seconds on the
+/// formulas `gadget verify` accepts).
+pub const DEFAULT_SOLVE_BUDGET: u64 = 1_000_000;
 
 impl Default for VerifyOptions {
     fn default() -> VerifyOptions {
@@ -60,6 +90,7 @@ impl Default for VerifyOptions {
             single_translation: true,
             certificate: true,
             count_budget: 1 << 24,
+            solve_budget: DEFAULT_SOLVE_BUDGET,
         }
     }
 }
@@ -361,16 +392,21 @@ fn positions_match(g: &Gadget, asm: &Assembly2) -> bool {
 
 /// Runs the verification; `progress(stage, done, total)` reports long stages
 /// (`"single translation"`, `"certificate"`, `"assignments"`, and the free-space stages).
+/// Fails only when the SAT solver exceeds [`VerifyOptions::solve_budget`].
 pub fn verify(
     g: &Gadget,
     opts: &VerifyOptions,
     progress: &mut dyn FnMut(&'static str, usize, usize),
-) -> Verification {
+) -> Result<Verification, VerifyError> {
     let n = g.cnf.num_vars;
     let sidon = sidon_violation(&g.sequence.terms).is_none();
     let lemma_v = lemma_violation(&g.x, n + 1);
     let satisfying_assignments = count_models_bounded(&g.cnf, opts.count_budget);
-    let model = solve(&g.cnf);
+    let model = solve_bounded(&g.cnf, opts.solve_budget)
+        .0
+        .ok_or(VerifyError::SolverBudget {
+            decisions: opts.solve_budget,
+        })?;
     let mut v = Verification {
         valid: false,
         invalid: None,
@@ -388,7 +424,7 @@ pub fn verify(
         Ok(a) => a,
         Err(e) => {
             v.invalid = Some(e.to_string());
-            return v;
+            return Ok(v);
         }
     };
     v.valid = positions_match(g, &asm);
@@ -417,5 +453,5 @@ pub fn verify(
         }
         progress("assignments", total, total);
     }
-    v
+    Ok(v)
 }
