@@ -6,6 +6,7 @@ mod fixtures3d;
 mod hardness;
 mod hyperplane;
 mod infinitesimal;
+mod metamorphic;
 mod props2d;
 mod props3d;
 mod relational;
