@@ -9,8 +9,9 @@
 //! models moved by a similarity — the arrangement on S⁵ of Wilson et al.'s Section 6 must
 //! not see the motion.
 
+use super::contact_transforms::rebuild;
 use super::families::{shuffled, variants_model};
-use super::transforms::{Q, q, rebuild};
+use super::transforms::{Q, q};
 use super::{Check, Mode, Tally, fixture_files, run_prop, short};
 use apart::arrangement::hyperplane::{Arrangement, Options};
 use apart::contact::Contact;

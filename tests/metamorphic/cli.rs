@@ -1,8 +1,8 @@
 //! The JSON contract under transforms, through the binary: files transformed exactly and
 //! written out, the answers read back from `--json` and compared as the library tests do.
 //!
-//! - `partition FILE --all --json` (planar and polyhedral, single translations): the same
-//!   moving sets (up to the side convention) with their directions mapped;
+//! - `partition FILE --all --json` (single translations): the same moving sets (up to the
+//!   side convention) with their directions mapped, planar and on S² (free faces by number);
 //! - `partition FILE --motion infinitesimal --all --json`: the same splits and kinds, every
 //!   witness `twist` mapped and allowed on the transformed file's contacts;
 //! - `sequence FILE --count --json`: the same `assembly_trees`;
@@ -10,12 +10,14 @@
 //! - `gadget verify --cnf F --json`: the same verdicts;
 //! - `arrangement ROWS --json`: the same f-vector.
 
+use super::answers::Free3;
 use super::families::{Rename, assemble2, cells_of, variants2};
 use super::planar::planar_parts;
 use super::spatial::polyhedral_parts;
-use super::transforms::{Sim2, json2, json3, obj3};
+use super::transforms::{Sim2, Sim3, json2, json3, obj3, q, qf, sim_parts3};
 use super::{Check, Tally, fail, root};
 use apart::geom2::SplitMix64;
+use apart::plan::FreeCell3;
 use num_bigint::BigInt;
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
@@ -139,6 +141,48 @@ fn map_entries(
         .collect()
 }
 
+/// `partition --json` splits of a polyhedral assembly (sides as the planner names them: the
+/// files compared keep the order of the parts) with their free cells.
+fn free3_of(v: &Value) -> BTreeMap<Key, Free3> {
+    let v3 = |x: &Value| -> [BigInt; 3] {
+        let a = ints(x);
+        [a[0].clone(), a[1].clone(), a[2].clone()]
+    };
+    v["splits"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|sp| {
+            let moving: Key = sp["moving"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_str().unwrap().to_string())
+                .collect();
+            let cells = sp["directions"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|d| match d["kind"].as_str().unwrap() {
+                    "vertex" => FreeCell3::At(v3(&d["at"])),
+                    "arc" => FreeCell3::Arc {
+                        from: v3(&d["from"]),
+                        to: v3(&d["to"]),
+                        normal: v3(&d["normal"]),
+                    },
+                    "circle" => FreeCell3::Circle {
+                        normal: v3(&d["normal"]),
+                    },
+                    _ => FreeCell3::Face {
+                        interior: v3(&d["interior"]),
+                    },
+                })
+                .collect();
+            (moving, Free3::new(cells, Vec::new()))
+        })
+        .collect()
+}
+
 fn planar_cli_case(tally: &Tally, file: &str) {
     let path = root().join(file);
     let parts = planar_parts(&path);
@@ -197,10 +241,47 @@ fn cli_json_contract_under_transforms() {
         tally.input();
         planar_cli_case(&tally, f);
     }
-    // polyhedral: JSON → OBJ, the same trees
+    // polyhedral: the free cells on S² of `partition --all --json`, rotated and reflected
+    // (faces by their number: the JSON gives no blocking regions to test a direction with)
     tally.input();
     let path = root().join("fixtures/3d/box_in_open_box.json");
     let parts = polyhedral_parts(&path);
+    let (_, want) = apart(&["partition", s(&path), "--all", "--json"]);
+    for (rel, sim) in [
+        (
+            "rotation and translation",
+            Sim3::quaternion([2, -1, 3, 1]).then(&Sim3::translation([qf(1, 3), q(0), qf(-5, 7)])),
+        ),
+        ("reflection", Sim3::reflection([1, 2, -2])),
+    ] {
+        let f = write(
+            "box-moved.json",
+            &json3("moved", &sim_parts3(&parts, &sim)).to_string(),
+        );
+        let (_, got) = apart(&["partition", s(&f), "--all", "--json"]);
+        let mapped: BTreeMap<Key, Free3> = free3_of(&want)
+            .into_iter()
+            .map(|(k, v)| (k, v.mapped(&sim)))
+            .collect();
+        let got = free3_of(&got);
+        let check = if mapped.keys().eq(got.keys()) {
+            mapped
+                .iter()
+                .try_for_each(|(k, f)| f.compare(&got[k]).map_err(|e| fail(format!("{k:?}: {e}"))))
+        } else {
+            Err(fail(format!(
+                "splits {:?} became {:?}",
+                mapped.keys().collect::<Vec<_>>(),
+                got.keys().collect::<Vec<_>>()
+            )))
+        };
+        tally.record(
+            "fixtures/3d/box_in_open_box.json",
+            &format!("partition --all --json (S²): {rel}"),
+            check,
+        );
+    }
+    // polyhedral: JSON → OBJ, the same trees
     let (_, want) = apart(&["sequence", s(&path), "--count", "--json"]);
     let obj = write("box.obj", &obj3(&parts));
     let js = write("box.json", &json3("box", &parts).to_string());

@@ -18,12 +18,13 @@
 use super::answers::{
     Local, MANY_PARTS, Side, check_kinds, check_trees, check_witnesses, local, trees,
 };
+use super::contact_transforms::Sim2OrSim3;
 use super::families::{
-    PegSlot2, PegSlot3, Rename, arb_peg2, arb_peg3, assemble2, assemble3, cells_of, peg_slot2,
-    peg_slot3, thin, variants_model, variants2, variants3,
+    Rename, assemble2, assemble3, cells_of, thin, variants_model, variants2, variants3,
 };
+use super::pegs::{PegSlot2, PegSlot3, arb_peg2, arb_peg3, peg_slot2, peg_slot3};
 use super::spatial::{keep3, polyhedral_fixtures, polyhedral_parts};
-use super::transforms::{Q, Sim2, Sim2OrSim3, Sim3, json2, json3, json3_of};
+use super::transforms::{Q, Sim2, Sim3, json2, json3, json3_of};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
 use apart::cli::partition_infinitesimal::is_contact_model_file;
 use apart::contact::generate::random_contact_model;

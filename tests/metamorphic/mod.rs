@@ -45,9 +45,11 @@ macro_rules! ensure {
 pub mod answers;
 mod arrangement;
 mod cli;
+pub mod contact_transforms;
 pub mod families;
 mod gadget;
 mod infinitesimal;
+pub mod pegs;
 mod planar;
 mod regressions;
 mod relational;

@@ -11,7 +11,8 @@
 use super::answers::{
     Dir2, Translation2, check_trees, map_translation2, same, translation2, trees2,
 };
-use super::families::{PegSlot2, arb_peg2, assemble2, cells_of, peg_slot2, variants2};
+use super::families::{assemble2, cells_of, variants2};
+use super::pegs::{PegSlot2, arb_peg2, peg_slot2};
 use super::transforms::{Q, json2};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
 use apart::geom2::{Family, PartInput, SplitMix64, random_assembly};

@@ -3,6 +3,7 @@
 //! relations can fail (a wrongly mapped answer is told apart from the right one).
 
 use super::answers::{check_witnesses, local, map_translation2, translation2};
+use super::contact_transforms::{Sim2OrSim3, sim_model};
 use super::families::{assemble2, random_rotation2, random_rotation3, random_scale, shuffled};
 use super::infinitesimal::rows2;
 use super::planar::planar_parts;

@@ -11,7 +11,8 @@
 //! answer is known from first principles.
 
 use super::answers::{Free3, Translation3, check_translation3, translation3, trees3};
-use super::families::{PegSlot3, arb_peg3, assemble3, peg_slot3, thin, variants3};
+use super::families::{assemble3, thin, variants3};
+use super::pegs::{PegSlot3, arb_peg3, peg_slot3};
 use super::transforms::{json3, json3_of};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
 use apart::geom2::SplitMix64;
