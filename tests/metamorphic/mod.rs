@@ -209,11 +209,23 @@ impl Tally {
         let failures = self.failures.borrow();
         if !failures.is_empty() {
             let shown: Vec<&String> = failures.iter().take(25).collect();
+            // failures per input (the text before the transform's "[…]" or the relation)
+            let mut per_input: BTreeMap<&str, usize> = BTreeMap::new();
+            for f in failures.iter() {
+                let end = [f.find(" ["), f.find(" — ")]
+                    .into_iter()
+                    .flatten()
+                    .min()
+                    .unwrap_or(f.len());
+                *per_input.entry(&f[..end]).or_default() += 1;
+            }
+            let inputs: Vec<String> = per_input.iter().map(|(k, v)| format!("{k}: {v}")).collect();
             panic!(
-                "{}: {} of {} metamorphic checks failed:\n{}{}",
+                "{}: {} of {} metamorphic checks failed (per input: {}):\n{}{}",
                 self.name,
                 failures.len(),
                 self.total(),
+                inputs.join("; "),
                 shown
                     .iter()
                     .map(|s| format!("  - {s}"))
