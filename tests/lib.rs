@@ -7,6 +7,7 @@ mod hardness;
 mod hyperplane;
 mod infinitesimal;
 mod limits;
+mod metamorphic;
 mod props2d;
 mod props3d;
 mod relational;
