@@ -19,7 +19,7 @@ use proptest::prelude::*;
 
 fn run(f: &Cnf) -> Verification {
     let g = Gadget::new(f).unwrap_or_else(|e| panic!("{f:?}: {e}"));
-    verify(&g, &VerifyOptions::default(), &mut |_, _, _| {})
+    verify(&g, &VerifyOptions::default(), &mut |_, _, _| {}).expect("decided within the budget")
 }
 
 /// A renaming of the variables: variable `v` becomes `perm[v − 1] + 1`, negated when
