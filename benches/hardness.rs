@@ -55,7 +55,10 @@ fn verification(c: &mut Criterion) {
         let f = random_ksat(n, (426 * n + 50) / 100, 3, 1);
         let gd = Gadget::new(&f).unwrap();
         g.bench_with_input(BenchmarkId::new("exact", n), &gd, |b, gd| {
-            b.iter(|| verify(black_box(gd), &VerifyOptions::default(), &mut |_, _, _| {}).all_ok())
+            b.iter(|| {
+                verify(black_box(gd), &VerifyOptions::default(), &mut |_, _, _| {})
+                    .map(|v| v.all_ok())
+            })
         });
     }
     g.finish();
