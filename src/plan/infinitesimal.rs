@@ -19,8 +19,13 @@
 //! [`crate::plan::InfinitesimalNdbg`]; the two are cross-checked in the tests.
 //!
 //! Every computation runs on a [`RowKernel`]: the exact kernels are the oracle, the float
-//! kernels see rounded rows ([`RowKernel::seen_rows`]); [`ContactRows::check_twist`]
-//! re-checks any answer exactly on the model's rows.
+//! kernels see rounded rows ([`RowKernel::seen_rows`]), in twist coordinates fitted to the
+//! model (`src/plan/infinitesimal_frame.rs`: about its centre, lengths in units of its size,
+//! so that a model far from the origin, or very large or small, is not drowned in rounding
+//! error); [`ContactRows::check_twist`] re-checks any answer exactly on the model's rows.
+
+#[path = "infinitesimal_frame.rs"]
+mod frame;
 
 use super::infinitesimal_cone::{Engine, EngineError, EngineStats, Group};
 use super::infinitesimal_search::{Mode, RawOutput, SearchTask, Spec, engine_bits};
@@ -36,6 +41,8 @@ use std::fmt;
 use std::marker::PhantomData;
 use std::ops::ControlFlow;
 use std::sync::Mutex;
+
+use frame::Frame;
 
 /// Whether a witness breaks a contact or keeps them all.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -188,6 +195,9 @@ pub struct CutCone {
 /// The infinitesimal planner of a contact model on kernel `K`.
 pub struct Infinitesimal<K: RowKernel> {
     rows: ContactRows,
+    /// The twist frame the kernel computes in (the identity for the exact kernels).
+    frame: Frame,
+    /// The rows in that frame, then the candidate twists.
     task_rows: RowSet,
     /// Options of the searches run by the [`Ndbg`] interface.
     pub ndbg_options: SearchOptions,
@@ -206,9 +216,10 @@ impl<K: RowKernel> fmt::Debug for Infinitesimal<K> {
     }
 }
 
-/// The candidate twists tried before any LP: translations along the axes, the suggested
-/// motions, rotations about the axes (each in both senses).
-fn candidates(rows: &ContactRows) -> Vec<Vec<BigRational>> {
+/// The candidate twists tried before any LP, in the coordinates of `frame`: translations
+/// along the axes, the suggested motions, rotations about the axes through the frame's centre
+/// (each in both senses).
+fn candidates(rows: &ContactRows, frame: &Frame) -> Vec<Vec<BigRational>> {
     let d = rows.twist_dimension();
     let t = if d == 3 { 2 } else { 3 };
     let unit = |k: usize, s: i64| {
@@ -227,6 +238,7 @@ fn candidates(rows: &ContactRows) -> Vec<Vec<BigRational>> {
             .iter()
             .map(|x| BigRational::from_integer(x.clone()))
             .collect();
+        let v = frame.twist_in(&v);
         c.push(v.iter().map(|x| -x).collect());
         c.push(v);
     }
@@ -240,14 +252,26 @@ fn candidates(rows: &ContactRows) -> Vec<Vec<BigRational>> {
 impl<K: RowKernel> Infinitesimal<K> {
     /// The planner of compiled contact rows.
     ///
+    /// The exact kernels compute on the rows as given; the float kernels in a frame fitted to
+    /// the model (`src/plan/infinitesimal_frame.rs`: twists about a centre of the model,
+    /// lengths in units of its size), so that where a model is placed and how large it is
+    /// does not decide what rounding does to its rows. Witness twists are reported about the
+    /// origin either way.
+    ///
     /// Errors: the kernel cannot represent a row (float kernels, entries beyond `2^500`).
     pub fn new(rows: ContactRows) -> Result<Infinitesimal<K>, InfinitesimalError> {
-        let mut all = rows.rows.rationals().to_vec();
-        all.extend(candidates(&rows));
+        let frame = if K::EXACT {
+            Frame::identity(rows.twist_dimension())
+        } else {
+            Frame::fit(&rows)
+        };
+        let mut all = frame.rows_of(&rows);
+        all.extend(candidates(&rows, &frame));
         let task_rows = RowSet::new(rows.twist_dimension(), all).expect("twist rows");
         K::seen_rows(&task_rows)?;
         Ok(Infinitesimal {
             rows,
+            frame,
             task_rows,
             ndbg_options: SearchOptions::default(),
             covers: Mutex::new(Vec::new()),
@@ -318,7 +342,7 @@ impl<K: RowKernel> Infinitesimal<K> {
         FreeSplit {
             rest: sub.difference(&moving),
             moving,
-            twist: primitive_ints(twist),
+            twist: primitive_ints(&self.frame.twist_out(twist)),
             kind: MotionKind::of(sep),
         }
     }
@@ -379,7 +403,7 @@ impl<K: RowKernel> Infinitesimal<K> {
         let mut out = Vec::new();
         for (w, arcs) in raw.witnesses.iter().zip(raw.blocked) {
             if seen.insert(arcs.clone()) {
-                out.push((primitive_ints(w), arcs));
+                out.push((primitive_ints(&self.frame.twist_out(w)), arcs));
             }
         }
         Ok((out, raw.finished))
@@ -400,7 +424,12 @@ impl<K: RowKernel> Infinitesimal<K> {
             model_rows: self.rows.rows.len(),
         };
         let found = K::run_rows(&self.task_rows, task)?.map_err(engine_error::<K>)?;
-        Ok(found.map(|(x, sep)| (primitive_ints(&x), MotionKind::of(sep))))
+        Ok(found.map(|(x, sep)| {
+            (
+                primitive_ints(&self.frame.twist_out(&x)),
+                MotionKind::of(sep),
+            )
+        }))
     }
 
     /// The constraints across a split, oriented for `moving`.

@@ -4,6 +4,7 @@
 
 mod cli;
 mod common;
+mod far_models;
 mod fixtures;
 mod float_rates;
 mod geometry;

@@ -1,0 +1,615 @@
+//! The twist frame of the float kernels: twists about a centre of the model, with lengths in
+//! units of its size.
+//!
+//! A row `[a, b]` of a contact model constrains the twist `(v, ω)` about the origin by
+//! `a·v + b·ω`; for a point contact `b = p × a`, so a model far from the origin (or very
+//! large, or very small) has moment parts `b` that dwarf (or vanish beside) their force parts
+//! `a`. Exactly that is harmless; rounded to `f64`, the force parts drown in the rounding
+//! error of the moments (`RobustF64` then sees contacts displaced by the rounding error, and
+//! `NaiveF64`'s epsilon zeroes the force parts, so every subassembly looks free and the search
+//! lists exponentially many wrong splits; the 40-part engine translated by `10¹⁰/3` took 28 s
+//! on `naive`, exact 0.5 s). A float planner computes in a frame adapted to the model: the
+//! twist `(u, ω')` about a centre `c`, with `ω' = L·ω` for a length unit `L`, i.e.
+//!
+//! > `u = v + ω × c`, `ω' = L·ω`, and the row `[a, b]` becomes `[a, (b − c × a) / L]`
+//!
+//! (in the plane `ω × c = ω·(−c_y, c_x)` and `c × a = c_x a_y − c_y a_x`). The change is
+//! linear and exact (`row' · y = row · x`), so every sign, and so every answer, is the same
+//! in exact arithmetic; only what rounding does to the rows changes. [`Frame::fit`] picks `c`
+//! as the point nearest, in least squares, to the lines of action of the point-plane rows
+//! (through the contact point, along the normal) and to the axes of the suggested motions
+//! (cylinders, threads), rounded to a dyadic grid of `L / 256`, and `L` the power of two at
+//! least the largest distance from `c` to those lines. Both are dyadic, so the rows of an
+//! integer model stay exactly representable in `f64` (a float kernel still sees them
+//! exactly); translating a model moves `c` along, up to the grid, and scaling it by a power
+//! of two scales `c` and `L` alike: the float kernels see a model within `L / 512` of its
+//! centre at its own scale, wherever it was placed and however large it is.
+//! [`Frame::rows_of`] also re-derives the rows of cylinders and threads in the frame (a basis
+//! chosen in the model's coordinates is badly scaled in the frame when the model is far out).
+//!
+//! The exact kernels use the identity frame (their rows and answers are untouched).
+//!
+//! Complexity: [`Frame::fit`] is at most [`MAX_PASSES`] passes of `O(rows)` big-integer
+//! operations and `f64` sums; [`Frame::row`] and the twist maps are `O(d)` exact operations.
+
+use crate::contact::ContactRows;
+use crate::contact::model::primitive_ints;
+use crate::exact::linalg::null_space;
+use crate::exact::{Exact, RowSet};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// At most this many least-squares passes: each corrects the centre found by the last and
+/// gains about 50 bits (the rows are re-centred exactly before each), and the fit stops at a
+/// correction below `2^-30` of the radius (three passes for a model `10²⁰` of its size out).
+pub(crate) const MAX_PASSES: usize = 6;
+
+/// The grid of the centre: `L / 2^GRID_BITS`.
+const GRID_BITS: i64 = 8;
+
+/// A frame of twist coordinates: centre `c` and length unit `L`, a power of two (module docs).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Frame {
+    /// Twist dimension: 3 (plane) or 6 (space).
+    td: usize,
+    /// The centre, 2 or 3 dyadic coordinates.
+    centre: Vec<BigRational>,
+    /// `L` as an exact rational (a power of two).
+    unit: BigRational,
+    identity: bool,
+}
+
+fn pow2(e: i64) -> BigRational {
+    let p = BigInt::one() << e.unsigned_abs();
+    if e >= 0 {
+        BigRational::from_integer(p)
+    } else {
+        BigRational::new(BigInt::one(), p)
+    }
+}
+
+/// `c × a`: a scalar in the plane (`k = 2`), a vector in space.
+fn cross_ca(c: &[BigRational], a: &[BigRational]) -> Vec<BigRational> {
+    if c.len() == 2 {
+        vec![&c[0] * &a[1] - &c[1] * &a[0]]
+    } else {
+        vec![
+            &c[1] * &a[2] - &c[2] * &a[1],
+            &c[2] * &a[0] - &c[0] * &a[2],
+            &c[0] * &a[1] - &c[1] * &a[0],
+        ]
+    }
+}
+
+/// `ω × c` (in the plane `ω` is a scalar: `ω·(−c_y, c_x)`).
+fn cross_wc(w: &[BigRational], c: &[BigRational]) -> Vec<BigRational> {
+    if c.len() == 2 {
+        vec![-(&w[0] * &c[1]), &w[0] * &c[0]]
+    } else {
+        vec![
+            &w[1] * &c[2] - &w[2] * &c[1],
+            &w[2] * &c[0] - &w[0] * &c[2],
+            &w[0] * &c[1] - &w[1] * &c[0],
+        ]
+    }
+}
+
+impl Frame {
+    /// The identity frame (centre 0, unit 1) of twists of dimension `td`.
+    pub fn identity(td: usize) -> Frame {
+        let k = if td == 3 { 2 } else { 3 };
+        Frame {
+            td,
+            centre: vec![BigRational::zero(); k],
+            unit: BigRational::one(),
+            identity: true,
+        }
+    }
+
+    /// Whether this is the identity frame.
+    #[cfg(test)]
+    pub fn is_identity(&self) -> bool {
+        self.identity
+    }
+
+    /// The frame adapted to a contact model's rows (module docs).
+    ///
+    /// The lines it is fitted to: the line of action of every point-plane row (through the
+    /// contact point, along the normal), and the axis of every suggested motion (the rows of
+    /// cylinders and threads are a basis of the twists they forbid, whose lines of action
+    /// can lie anywhere; their axes are where they are).
+    ///
+    /// Complexity: at most [`MAX_PASSES`] passes over the rows.
+    pub fn fit(rows: &ContactRows) -> Frame {
+        let td = rows.twist_dimension();
+        let mut skip = vec![false; rows.constraints.len()];
+        for s in &rows.suggestions {
+            skip[s.contact] = true;
+        }
+        let mut lines: Vec<Vec<BigInt>> = rows
+            .rows
+            .integers()
+            .iter()
+            .zip(&rows.row_contact)
+            .filter(|(_, c)| !skip[**c])
+            .map(|(r, _)| r.clone())
+            .collect();
+        let zero = BigInt::zero;
+        for s in &rows.suggestions {
+            let t = &s.twist;
+            if td == 6 && t[3..].iter().any(|x| !x.is_zero()) {
+                // the axis of (v, ω): direction ω, moment v
+                lines.push(t[3..].iter().chain(&t[..3]).cloned().collect());
+            } else if td == 3 && !t[2].is_zero() {
+                // the centre q of a rotation (ω·q_y, −ω·q_x, ω): two lines through it
+                lines.push(vec![t[2].clone(), zero(), -&t[0]]);
+                lines.push(vec![zero(), t[2].clone(), -&t[1]]);
+            }
+        }
+        Frame::fit_lines(td, &lines)
+    }
+
+    /// The frame fitted to lines `[a, b]` of twist dimension `td` (3 or 6; any other
+    /// dimension, or no line with `a ≠ 0`, gives the identity): `b = p × a` for a point `p` of
+    /// the line (in space, plus a multiple of `a`, which is ignored).
+    fn fit_lines(td: usize, lines: &[Vec<BigInt>]) -> Frame {
+        let mut frame = Frame::identity(td);
+        if td != 3 && td != 6 {
+            return frame;
+        }
+        let k = if td == 3 { 2 } else { 3 };
+        let mut centre = vec![BigRational::zero(); k];
+        let mut radius: Option<(f64, i64)> = None;
+        for _ in 0..MAX_PASSES {
+            let Some(step) = least_squares_step(lines, k, &centre) else {
+                break;
+            };
+            radius = Some((step.radius, step.exp));
+            let scale = pow2(step.exp);
+            let mut moved = 0.0f64;
+            for (c, d) in centre.iter_mut().zip(&step.delta) {
+                if let Some(q) = BigRational::from_float(*d) {
+                    *c += q * &scale;
+                    moved = moved.max(d.abs());
+                }
+            }
+            if moved <= step.radius * 2f64.powi(-30) {
+                break;
+            }
+        }
+        let Some((r, e)) = radius else {
+            return frame;
+        };
+        // L = 2^l ≥ the largest distance, the centre on the grid L / 2^GRID_BITS
+        let l = if r > 0.0 && r.is_finite() {
+            r.log2().ceil() as i64 + e
+        } else {
+            0
+        };
+        let grid = pow2(l - GRID_BITS);
+        for c in centre.iter_mut() {
+            let steps = (&*c / &grid + BigRational::new(BigInt::one(), BigInt::from(2))).floor();
+            *c = steps * &grid;
+        }
+        frame.unit = pow2(l);
+        frame.identity = l == 0 && centre.iter().all(Zero::is_zero);
+        frame.centre = centre;
+        frame
+    }
+
+    /// The row `[a, b]` in this frame: `[a, (b − c × a) / L]`.
+    pub fn row(&self, r: &[BigRational]) -> Vec<BigRational> {
+        if self.identity {
+            return r.to_vec();
+        }
+        let k = self.centre.len();
+        let ca = cross_ca(&self.centre, &r[..k]);
+        let mut out = r[..k].to_vec();
+        out.extend(r[k..].iter().zip(&ca).map(|(b, x)| (b - x) / &self.unit));
+        out
+    }
+
+    /// Every row of `rows` in this frame (the rows as given for the identity). The rows of a
+    /// cylinder or thread are a basis of the twists it forbids, chosen by the contact layer in
+    /// the model's coordinates: far from the origin its lines of action lie far outside the
+    /// model, and in this frame its force parts would vanish beside its moments. They are
+    /// re-derived here (the null space of the null space of the framed rows, made
+    /// primitive): the same constraint exactly, with a basis that is well scaled in the frame.
+    ///
+    /// Complexity: `O(rows · d)` exact operations, and two `d × d` eliminations per cylinder
+    /// or thread.
+    pub fn rows_of(&self, rows: &ContactRows) -> Vec<Vec<BigRational>> {
+        let mut out: Vec<Vec<BigRational>> =
+            rows.rows.rationals().iter().map(|r| self.row(r)).collect();
+        if self.identity {
+            return out;
+        }
+        let td = self.td;
+        for s in &rows.suggestions {
+            let Some(c) = rows.constraints.iter().find(|c| c.contact == s.contact) else {
+                continue;
+            };
+            // one alternative of rows in pairs (r, −r): every row vanishes
+            let [alt] = c.alternatives.as_slice() else {
+                continue;
+            };
+            if alt.len() % 2 != 0
+                || alt
+                    .chunks(2)
+                    .any(|p| out[p[1]].iter().zip(&out[p[0]]).any(|(x, y)| *x != -y))
+            {
+                continue;
+            }
+            let basis: Vec<Vec<BigRational>> = alt.chunks(2).map(|p| out[p[0]].clone()).collect();
+            let Some(fresh) = reduced_annihilator(td, basis) else {
+                continue;
+            };
+            if fresh.len() * 2 != alt.len() {
+                continue;
+            }
+            for (p, r) in alt.chunks(2).zip(fresh) {
+                out[p[1]] = r.iter().map(|x| -x).collect();
+                out[p[0]] = r;
+            }
+        }
+        out
+    }
+
+    /// A twist `(v, ω)` about the origin in this frame: `(v + ω × c, L·ω)`.
+    pub fn twist_in(&self, x: &[BigRational]) -> Vec<BigRational> {
+        if self.identity {
+            return x.to_vec();
+        }
+        let k = self.centre.len();
+        let wc = cross_wc(&x[k..], &self.centre);
+        let mut out: Vec<BigRational> = x[..k].iter().zip(&wc).map(|(v, y)| v + y).collect();
+        out.extend(x[k..].iter().map(|w| w * &self.unit));
+        out
+    }
+
+    /// A twist `(u, ω')` of this frame about the origin: `(u − ω × c, ω)` with `ω = ω' / L`.
+    pub fn twist_out(&self, y: &[BigRational]) -> Vec<BigRational> {
+        if self.identity {
+            return y.to_vec();
+        }
+        let k = self.centre.len();
+        let w: Vec<BigRational> = y[k..].iter().map(|x| x / &self.unit).collect();
+        let wc = cross_wc(&w, &self.centre);
+        let mut out: Vec<BigRational> = y[..k].iter().zip(&wc).map(|(u, z)| u - z).collect();
+        out.extend(w);
+        out
+    }
+}
+
+/// The rows spanning the same space as `basis`, as the null space of its null space
+/// (primitive integer rows); `None` if the exact kernel fails (it does not).
+fn reduced_annihilator(td: usize, basis: Vec<Vec<BigRational>>) -> Option<Vec<Vec<BigRational>>> {
+    let rows = RowSet::new(td, basis).ok()?;
+    let motions = null_space::<Exact>(&rows).ok()?;
+    if motions.is_empty() {
+        return None;
+    }
+    let again = null_space::<Exact>(&RowSet::new(td, motions).ok()?).ok()?;
+    Some(
+        again
+            .iter()
+            .map(|r| {
+                primitive_ints(r)
+                    .into_iter()
+                    .map(BigRational::from_integer)
+                    .collect()
+            })
+            .collect(),
+    )
+}
+
+/// One least-squares correction of the centre, in units of `2^exp`.
+struct Step {
+    delta: Vec<f64>,
+    /// The largest distance from the current centre to a row's line of action.
+    radius: f64,
+    exp: i64,
+}
+
+fn ldexp(x: f64, e: i64) -> f64 {
+    if x == 0.0 {
+        return 0.0;
+    }
+    // two steps keep intermediate powers in range
+    let e = e.clamp(-2200, 2200) as i32;
+    let h = e / 2;
+    x * 2f64.powi(h) * 2f64.powi(e - h)
+}
+
+/// Minimises `Σ |b'_i + a_i × δ|² / |a_i|²` (the squared distances from `c + δ` to the lines
+/// of action) over `δ`, from the exact rows re-centred at `c` (dyadic). `None` when no row
+/// has a force part.
+fn least_squares_step(rows: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Option<Step> {
+    // c = C / 2^s
+    let s = c
+        .iter()
+        .map(|x| x.denom().bits() as i64 - 1)
+        .max()
+        .unwrap_or(0)
+        .max(0);
+    let big_c: Vec<BigInt> = c
+        .iter()
+        .map(|x| x.numer() * (BigInt::one() << (s - (x.denom().bits() as i64 - 1)) as usize))
+        .collect();
+    struct Line {
+        a: Vec<f64>,
+        b: Vec<f64>,
+        /// b = b_f64 · 2^b_exp, relative to |a| = 1
+        b_exp: i64,
+    }
+    let mut lines = Vec::new();
+    for r in rows {
+        let a = &r[..k];
+        if a.iter().all(Zero::is_zero) {
+            continue;
+        }
+        // b' · 2^s = 2^s b − C × a, exactly
+        let bt: Vec<BigInt> = if k == 2 {
+            vec![(&r[2] << s as usize) - (&big_c[0] * &a[1] - &big_c[1] * &a[0])]
+        } else {
+            (0..3)
+                .map(|i| {
+                    let (j, l) = ((i + 1) % 3, (i + 2) % 3);
+                    (&r[3 + i] << s as usize) - (&big_c[j] * &a[l] - &big_c[l] * &a[j])
+                })
+                .collect()
+        };
+        let amax = a.iter().map(|x| x.abs()).max().expect("k ≥ 2");
+        let ta = (amax.bits() as i64 - 60).max(0);
+        let af: Vec<f64> = a.iter().map(|x| scaled_by(x, ta)).collect();
+        let norm = af.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm == 0.0 || !norm.is_finite() {
+            continue;
+        }
+        let bmax = bt.iter().map(|x| x.abs()).max().expect("k ≥ 2");
+        let tb = (bmax.bits() as i64 - 60).max(0);
+        let bf: Vec<f64> = bt.iter().map(|x| scaled_by(x, tb)).collect();
+        lines.push(Line {
+            a: af.iter().map(|x| x / norm).collect(),
+            b: bf.iter().map(|x| x / norm).collect(),
+            b_exp: tb - ta - s,
+        });
+    }
+    if lines.is_empty() {
+        return None;
+    }
+    // work in units of 2^exp, the largest moment about 2^40 units
+    let top = lines
+        .iter()
+        .filter(|l| l.b.iter().any(|x| *x != 0.0))
+        .map(|l| {
+            let m = l.b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            m.log2().ceil() as i64 + l.b_exp
+        })
+        .max();
+    let exp = top.map_or(0, |t| t - 40);
+    let n = if k == 2 { 2 } else { 3 };
+    let mut s_mat = vec![vec![0.0f64; n]; n];
+    let mut rhs = vec![0.0f64; n];
+    let mut radius = 0.0f64;
+    for l in &lines {
+        let beta: Vec<f64> = l.b.iter().map(|x| ldexp(*x, l.b_exp - exp)).collect();
+        let a = &l.a;
+        if k == 2 {
+            // residual β − g·δ, g = (a_y, −a_x)
+            let g = [a[1], -a[0]];
+            for i in 0..2 {
+                for j in 0..2 {
+                    s_mat[i][j] += g[i] * g[j];
+                }
+                rhs[i] += g[i] * beta[0];
+            }
+            radius = radius.max(beta[0].abs());
+        } else {
+            // residual β + a × δ; normal equations (Σ I − a aᵀ) δ = Σ a × β
+            for i in 0..3 {
+                for j in 0..3 {
+                    s_mat[i][j] += f64::from(u8::from(i == j)) - a[i] * a[j];
+                }
+            }
+            let axb = [
+                a[1] * beta[2] - a[2] * beta[1],
+                a[2] * beta[0] - a[0] * beta[2],
+                a[0] * beta[1] - a[1] * beta[0],
+            ];
+            for i in 0..3 {
+                rhs[i] += axb[i];
+            }
+            let along: f64 = (0..3).map(|i| a[i] * beta[i]).sum();
+            let perp = (0..3)
+                .map(|i| (beta[i] - along * a[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            radius = radius.max(perp);
+        }
+    }
+    let delta = solve_regularised(s_mat, rhs);
+    if delta.iter().any(|x| !x.is_finite()) || !radius.is_finite() {
+        return None;
+    }
+    Some(Step { delta, radius, exp })
+}
+
+/// `x · 2^(−t)` as `f64`, `t ≥ 0` (the low bits dropped: a heuristic's value).
+fn scaled_by(x: &BigInt, t: i64) -> f64 {
+    let y: BigInt = if t > 0 { x >> t as usize } else { x.clone() };
+    y.to_f64().unwrap_or(0.0)
+}
+
+/// `(S + λI) δ = r` for a positive semi-definite `S` (λ a tiny multiple of its trace: the
+/// directions `S` does not see do not change the rows, so any solution will do), by Gaussian
+/// elimination with partial pivoting.
+#[allow(clippy::needless_range_loop)] // textbook form
+fn solve_regularised(mut s: Vec<Vec<f64>>, mut r: Vec<f64>) -> Vec<f64> {
+    let n = r.len();
+    let trace: f64 = (0..n).map(|i| s[i][i]).sum();
+    let lambda = trace * 1e-12 + f64::MIN_POSITIVE;
+    for (i, row) in s.iter_mut().enumerate() {
+        row[i] += lambda;
+    }
+    for col in 0..n {
+        let p = (col..n)
+            .max_by(|&x, &y| s[x][col].abs().total_cmp(&s[y][col].abs()))
+            .expect("n ≥ 1");
+        s.swap(col, p);
+        r.swap(col, p);
+        let piv = s[col][col];
+        if piv == 0.0 {
+            return vec![0.0; n];
+        }
+        for row in col + 1..n {
+            let f = s[row][col] / piv;
+            for j in col..n {
+                s[row][j] -= f * s[col][j];
+            }
+            r[row] -= f * r[col];
+        }
+    }
+    let mut x = vec![0.0; n];
+    for i in (0..n).rev() {
+        let mut v = r[i];
+        for j in i + 1..n {
+            v -= s[i][j] * x[j];
+        }
+        x[i] = v / s[i][i];
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::generate::engine_model;
+
+    fn q(n: i64, d: i64) -> BigRational {
+        BigRational::new(n.into(), d.into())
+    }
+
+    fn fit_rows(rows: &RowSet) -> Frame {
+        Frame::fit_lines(rows.dimension(), rows.integers())
+    }
+
+    fn dot(a: &[BigRational], b: &[BigRational]) -> BigRational {
+        a.iter().zip(b).map(|(x, y)| x * y).sum()
+    }
+
+    /// Rows `[n, p × n]` of point contacts (space).
+    fn point_rows(pts: &[([i64; 3], [i64; 3])], shift: &[BigRational; 3]) -> RowSet {
+        let rows = pts
+            .iter()
+            .map(|(p, n)| {
+                let p: Vec<BigRational> = p.iter().zip(shift).map(|(x, t)| q(*x, 1) + t).collect();
+                let n: Vec<BigRational> = n.iter().map(|x| q(*x, 1)).collect();
+                let mut r = n.clone();
+                r.push(&p[1] * &n[2] - &p[2] * &n[1]);
+                r.push(&p[2] * &n[0] - &p[0] * &n[2]);
+                r.push(&p[0] * &n[1] - &p[1] * &n[0]);
+                r
+            })
+            .collect();
+        RowSet::new(6, rows).unwrap()
+    }
+
+    const BOX: [([i64; 3], [i64; 3]); 6] = [
+        ([0, 0, 0], [0, 0, 1]),
+        ([4, 0, 0], [0, 0, 1]),
+        ([4, 2, 0], [0, 0, 1]),
+        ([0, 0, 3], [1, 0, 0]),
+        ([0, 2, 3], [0, -1, 0]),
+        ([4, 2, 3], [-1, 0, 0]),
+    ];
+
+    #[test]
+    fn rows_and_twists_transform_together() {
+        let z = q(0, 1);
+        let rows = point_rows(&BOX, &[q(1_000_000_001, 3), q(-2, 7), z.clone()]);
+        let f = fit_rows(&rows);
+        assert!(!f.is_identity());
+        let twists = [
+            vec![q(1, 1), q(2, 1), q(-3, 1), q(5, 7), q(-1, 2), q(3, 1)],
+            vec![
+                z.clone(),
+                z.clone(),
+                z.clone(),
+                q(1, 1),
+                z.clone(),
+                z.clone(),
+            ],
+        ];
+        for x in &twists {
+            let y = f.twist_in(x);
+            assert_eq!(&f.twist_out(&y), x);
+            for r in rows.rationals() {
+                assert_eq!(dot(&f.row(r), &y), dot(r, x));
+            }
+        }
+        // the plane
+        let f2 = Frame {
+            td: 3,
+            centre: vec![q(7, 2), q(-3, 4)],
+            unit: q(8, 1),
+            identity: false,
+        };
+        let r = vec![q(1, 3), q(-2, 1), q(5, 1)];
+        let x = vec![q(1, 1), q(4, 5), q(-2, 3)];
+        assert_eq!(dot(&f2.row(&r), &f2.twist_in(&x)), dot(&r, &x));
+        assert_eq!(f2.twist_out(&f2.twist_in(&x)), x);
+    }
+
+    #[test]
+    fn the_centre_follows_the_model_and_integer_rows_stay_dyadic() {
+        let z = q(0, 1);
+        let near = fit_rows(&point_rows(&BOX, &[z.clone(), z.clone(), z.clone()]));
+        // the box spans [0,4]×[0,2]×[0,3]: a unit of 4, the centre inside the box
+        assert_eq!(near.unit, q(4, 1));
+        for (c, hi) in near.centre.iter().zip([4, 2, 3]) {
+            assert!(*c >= z && *c <= q(hi, 1), "{c}");
+            assert!((c * q(64, 1)).is_integer(), "{c} on the grid 4/256");
+        }
+        for big in [q(10i64.pow(12), 3), q(-(10i64.pow(15)), 7)] {
+            let shift = [big.clone(), big.clone() * q(2, 1), q(5, 11)];
+            let far = fit_rows(&point_rows(&BOX, &shift));
+            assert_eq!(far.unit, near.unit);
+            for ((f, t), n) in far.centre.iter().zip(&shift).zip(&near.centre) {
+                let d = (f - t - n).abs();
+                assert!(d <= q(1, 32), "{d}");
+            }
+        }
+        // the twist dimension of a non-twist row set: identity
+        let rows = RowSet::from_i64(4, &[vec![1, 2, 3, 4]]).unwrap();
+        assert!(fit_rows(&rows).is_identity());
+        assert_eq!(Frame::identity(6).centre.len(), 3);
+    }
+
+    #[test]
+    fn scaling_scales_the_unit() {
+        let z = q(0, 1);
+        let zero = [z.clone(), z.clone(), z.clone()];
+        let base = fit_rows(&point_rows(&BOX, &zero));
+        let scaled_pts: Vec<([i64; 3], [i64; 3])> = BOX
+            .iter()
+            .map(|(p, n)| ([p[0] << 20, p[1] << 20, p[2] << 20], *n))
+            .collect();
+        let big = fit_rows(&point_rows(&scaled_pts, &zero));
+        assert_eq!(big.unit, &base.unit * q(1 << 20, 1));
+        for (b, c) in big.centre.iter().zip(&base.centre) {
+            assert_eq!(*b, c * q(1 << 20, 1));
+        }
+    }
+
+    #[test]
+    fn the_engine_frame_is_inside_the_engine() {
+        // contact points span [-1, 16] × [0, 8] × [0, 16]; cylinders and threads included
+        let f = Frame::fit(&engine_model().rows());
+        assert!(f.unit == q(8, 1) || f.unit == q(16, 1), "{}", f.unit);
+        for (c, (lo, hi)) in f.centre.iter().zip([(-1, 16), (0, 8), (0, 16)]) {
+            assert!(*c >= q(lo, 1) && *c <= q(hi, 1), "{c}");
+        }
+    }
+}
