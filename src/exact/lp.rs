@@ -146,8 +146,10 @@ pub enum LpError {
     },
     /// The kernel cannot represent the rows.
     Kernel(KernelError),
-    /// The float kernel did not terminate within the pivot limit or met an unbounded
-    /// phase 1 (impossible in exact arithmetic).
+    /// The float kernel did not terminate within the pivot limit (`50·columns·rows + 1000`
+    /// pivots, proportional to the size of the dual system; each pivot costs
+    /// `O(columns·d)`) or met an unbounded phase 1: float kernels only in practice (in exact
+    /// arithmetic Bland's rule does not cycle and phase 1 is bounded).
     Numerical {
         /// The kernel's number type.
         number_type: &'static str,
@@ -505,7 +507,11 @@ pub fn simplex<N: RowNum>(
         if pivots > limit {
             return Err(LpError::Numerical {
                 number_type: N::NAME,
-                message: format!("no optimum after {pivots} pivots"),
+                message: format!(
+                    "no optimum within the pivot limit of {limit} (50·columns·rows + 1000 for \
+                     {nv} columns and {nr} rows; Bland's rule cannot cycle in exact arithmetic, \
+                     but can on rounded ties)"
+                ),
             });
         }
     }
