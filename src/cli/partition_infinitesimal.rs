@@ -263,6 +263,7 @@ fn search<K: RowKernel>(
             "complete": r.count.is_some(),
             "nodes": r.nodes,
             "lps": r.stats.lps,
+            "pivots": r.stats.pivots,
             "number_type": r.number_type,
         });
         Ok(finish(&rows, loaded, args, &r.splits, out, summary))
