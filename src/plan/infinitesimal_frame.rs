@@ -7,8 +7,9 @@
 //! `a`. Exactly that is harmless; rounded to `f64`, the force parts drown in the rounding
 //! error of the moments (`RobustF64` then sees contacts displaced by the rounding error, and
 //! `NaiveF64`'s epsilon zeroes the force parts, so every subassembly looks free and the search
-//! lists exponentially many wrong splits; the 40-part engine translated by `10¹⁰/3` took 28 s
-//! on `naive`, exact 0.5 s). A float planner computes in a frame adapted to the model: the
+//! lists exponentially many wrong splits; the 40-part engine translated by `10¹⁰/3` took
+//! 17–28 s on `naive`, exact 0.5 s). A model `10⁴⁰⁰` out is beyond the `f64` range
+//! altogether, though its shape is not. A float planner computes in a frame adapted to the model: the
 //! twist `(u, ω')` about a centre `c`, with `ω' = L·ω` for a length unit `L`, i.e.
 //!
 //! > `u = v + ω × c`, `ω' = L·ω`, and the row `[a, b]` becomes `[a, (b − c × a) / L]`
@@ -29,8 +30,9 @@
 //!
 //! The exact kernels use the identity frame (their rows and answers are untouched).
 //!
-//! Complexity: [`Frame::fit`] is at most [`MAX_PASSES`] passes of `O(rows)` big-integer
-//! operations and `f64` sums; [`Frame::row`] and the twist maps are `O(d)` exact operations.
+//! Complexity: [`Frame::fit`] is an exact least-squares start (`O(rows)` big-integer
+//! products) and at most [`MAX_PASSES`] passes of `O(rows)` big-integer operations and `f64`
+//! sums; [`Frame::row`] and the twist maps are `O(d)` exact operations.
 
 use crate::contact::ContactRows;
 use crate::contact::model::primitive_ints;
@@ -40,10 +42,10 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
-/// At most this many least-squares passes: each corrects the centre found by the last and
-/// gains about 50 bits (the rows are re-centred exactly before each), and the fit stops at a
-/// correction below `2^-30` of the radius (three passes for a model `10²⁰` of its size out).
-pub(crate) const MAX_PASSES: usize = 6;
+/// At most this many `f64` least-squares passes after the exact start: each re-centres the
+/// rows exactly at the centre found so far and corrects it (gaining about 50 bits), and the
+/// fit stops at a correction below `2^-30` of the radius (usually after two).
+pub(crate) const MAX_PASSES: usize = 4;
 
 /// The grid of the centre: `L / 2^GRID_BITS`.
 const GRID_BITS: i64 = 8;
@@ -159,7 +161,11 @@ impl Frame {
             return frame;
         }
         let k = if td == 3 { 2 } else { 3 };
-        let mut centre = vec![BigRational::zero(); k];
+        // the start: the exact unweighted least-squares centre (near the lines wherever they
+        // are); the f64 passes weight the lines alike and give the radius
+        let Some(mut centre) = exact_centre(lines, k) else {
+            return frame;
+        };
         let mut radius: Option<(f64, i64)> = None;
         for _ in 0..MAX_PASSES {
             let Some(step) = least_squares_step(lines, k, &centre) else {
@@ -304,6 +310,89 @@ fn reduced_annihilator(td: usize, basis: Vec<Vec<BigRational>>) -> Option<Vec<Ve
     )
 }
 
+/// The centre minimising `Σ |b_i − c × a_i|²` over the lines `[a_i, b_i]` (primitive
+/// integer rows, unweighted), exactly: the normal equations `(Σ |a|² I − a aᵀ) c = Σ a × b`
+/// in space, `(Σ g gᵀ) c = Σ g b` with `g = (a_y, −a_x)` in the plane, solved by exact
+/// elimination (free coordinates 0: when every `a` is parallel to a direction `n`, the
+/// component of `c` along `n` changes no row). `None` when no line has `a ≠ 0`.
+/// Complexity: `O(lines)` big-integer products and one `k × k` elimination.
+#[allow(clippy::needless_range_loop)] // textbook form
+fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
+    let mut s = vec![vec![BigInt::zero(); k]; k];
+    let mut r = vec![BigInt::zero(); k];
+    let mut any = false;
+    for l in lines {
+        let (a, b) = (&l[..k], &l[k..]);
+        if a.iter().all(Zero::is_zero) {
+            continue;
+        }
+        any = true;
+        if k == 2 {
+            let g = [a[1].clone(), -&a[0]];
+            for i in 0..2 {
+                for j in 0..2 {
+                    s[i][j] += &g[i] * &g[j];
+                }
+                r[i] += &g[i] * &b[0];
+            }
+        } else {
+            let n2: BigInt = a.iter().map(|x| x * x).sum();
+            for i in 0..3 {
+                for j in 0..3 {
+                    s[i][j] -= &a[i] * &a[j];
+                }
+                s[i][i] += &n2;
+            }
+            for i in 0..3 {
+                let (j, l) = ((i + 1) % 3, (i + 2) % 3);
+                r[i] += &a[j] * &b[l] - &a[l] * &b[j];
+            }
+        }
+    }
+    if !any {
+        return None;
+    }
+    // Gauss–Jordan on the augmented k × (k+1) matrix, in rationals
+    let mut m: Vec<Vec<BigRational>> = s
+        .into_iter()
+        .zip(r)
+        .map(|(row, x)| {
+            row.into_iter()
+                .chain(std::iter::once(x))
+                .map(BigRational::from_integer)
+                .collect()
+        })
+        .collect();
+    let mut pivots = Vec::new();
+    let mut next = 0;
+    for col in 0..k {
+        let Some(p) = (next..k).find(|&i| !m[i][col].is_zero()) else {
+            continue;
+        };
+        m.swap(next, p);
+        let piv = m[next][col].clone();
+        for x in m[next].iter_mut() {
+            *x /= &piv;
+        }
+        let prow = m[next].clone();
+        for (i, row) in m.iter_mut().enumerate() {
+            if i != next && !row[col].is_zero() {
+                let f = row[col].clone();
+                for (x, y) in row.iter_mut().zip(&prow) {
+                    *x -= &f * y;
+                }
+            }
+        }
+        pivots.push((next, col));
+        next += 1;
+    }
+    let mut c = vec![BigRational::zero(); k];
+    for (row, col) in pivots {
+        c[col] = m[row][k].clone();
+    }
+    Some(c)
+}
+
 /// One least-squares correction of the centre, in units of `2^exp`.
 struct Step {
     delta: Vec<f64>,
@@ -323,20 +412,16 @@ fn ldexp(x: f64, e: i64) -> f64 {
 }
 
 /// Minimises `Σ |b'_i + a_i × δ|² / |a_i|²` (the squared distances from `c + δ` to the lines
-/// of action) over `δ`, from the exact rows re-centred at `c` (dyadic). `None` when no row
-/// has a force part.
+/// of action) over `δ`, from the exact rows re-centred at `c`. `None` when no row has a
+/// force part.
 fn least_squares_step(rows: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Option<Step> {
-    // c = C / 2^s
-    let s = c
-        .iter()
-        .map(|x| x.denom().bits() as i64 - 1)
-        .max()
-        .unwrap_or(0)
-        .max(0);
-    let big_c: Vec<BigInt> = c
-        .iter()
-        .map(|x| x.numer() * (BigInt::one() << (s - (x.denom().bits() as i64 - 1)) as usize))
-        .collect();
+    // c = C / D, D > 0 the common denominator
+    let big_d = c.iter().fold(BigInt::one(), |d, x| {
+        num_integer::Integer::lcm(&d, x.denom())
+    });
+    let big_c: Vec<BigInt> = c.iter().map(|x| x.numer() * (&big_d / x.denom())).collect();
+    let td_shift = (big_d.bits() as i64 - 60).max(0);
+    let df = scaled_by(&big_d, td_shift);
     struct Line {
         a: Vec<f64>,
         b: Vec<f64>,
@@ -349,14 +434,14 @@ fn least_squares_step(rows: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Opti
         if a.iter().all(Zero::is_zero) {
             continue;
         }
-        // b' · 2^s = 2^s b − C × a, exactly
+        // b' · D = D b − C × a, exactly
         let bt: Vec<BigInt> = if k == 2 {
-            vec![(&r[2] << s as usize) - (&big_c[0] * &a[1] - &big_c[1] * &a[0])]
+            vec![&r[2] * &big_d - (&big_c[0] * &a[1] - &big_c[1] * &a[0])]
         } else {
             (0..3)
                 .map(|i| {
                     let (j, l) = ((i + 1) % 3, (i + 2) % 3);
-                    (&r[3 + i] << s as usize) - (&big_c[j] * &a[l] - &big_c[l] * &a[j])
+                    &r[3 + i] * &big_d - (&big_c[j] * &a[l] - &big_c[l] * &a[j])
                 })
                 .collect()
         };
@@ -372,8 +457,8 @@ fn least_squares_step(rows: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Opti
         let bf: Vec<f64> = bt.iter().map(|x| scaled_by(x, tb)).collect();
         lines.push(Line {
             a: af.iter().map(|x| x / norm).collect(),
-            b: bf.iter().map(|x| x / norm).collect(),
-            b_exp: tb - ta - s,
+            b: bf.iter().map(|x| x / norm / df).collect(),
+            b_exp: tb - ta - td_shift,
         });
     }
     if lines.is_empty() {
@@ -610,6 +695,57 @@ mod tests {
         assert!(f.unit == q(8, 1) || f.unit == q(16, 1), "{}", f.unit);
         for (c, (lo, hi)) in f.centre.iter().zip([(-1, 16), (0, 8), (0, 16)]) {
             assert!(*c >= q(lo, 1) && *c <= q(hi, 1), "{c}");
+        }
+    }
+
+    /// A bolt through a plate into a base (`fixtures/contact/bolt_in_plate.json`) moved
+    /// `10^400` out: every row in the frame, the re-derived cylinder and thread rows
+    /// included, is of the model's own size.
+    #[test]
+    fn far_cylinders_and_threads_get_rows_of_the_frame_s_size() {
+        use crate::contact::{Contact, ContactModel};
+        let big = BigInt::from(10).pow(400);
+        let t = [
+            BigRational::new(big.clone(), 3.into()),
+            BigRational::new(-big * 2, 7.into()),
+            q(5, 11),
+        ];
+        let p = |x: i64, y: i64, z: i64| -> Vec<BigRational> {
+            [x, y, z]
+                .iter()
+                .zip(&t)
+                .map(|(a, b)| q(*a, 1) + b)
+                .collect()
+        };
+        let v = |x: i64, y: i64, z: i64| vec![q(x, 1), q(y, 1), q(z, 1)];
+        let contacts = vec![
+            Contact::Polygon {
+                parts: [1, 0],
+                points: vec![p(0, 0, 1), p(4, 0, 1), p(4, 4, 1), p(0, 4, 1)],
+                normal: v(0, 0, 1),
+            },
+            Contact::Cylinder {
+                parts: [2, 1],
+                point: p(2, 2, 0),
+                axis: Some(v(0, 0, 1)),
+            },
+            Contact::Thread {
+                parts: [2, 0],
+                point: p(2, 2, 0),
+                axis: v(0, 0, 1),
+                pitch: q(-1, 8),
+            },
+        ];
+        let names = ["base", "plate", "bolt"].map(String::from).to_vec();
+        let rows = ContactModel::new(None, 3, names, contacts).unwrap().rows();
+        let f = Frame::fit(&rows);
+        let limit = q(1 << 20, 1);
+        for (i, r) in f.rows_of(&rows).iter().enumerate() {
+            let r = primitive_ints(r);
+            assert!(
+                r.iter().all(|x| BigRational::from_integer(x.abs()) < limit),
+                "row {i}: {r:?} (frame {f:?})"
+            );
         }
     }
 }
