@@ -17,10 +17,11 @@
 //! (in the plane `ω × c = ω·(−c_y, c_x)` and `c × a = c_x a_y − c_y a_x`). The change is
 //! linear and exact (`row' · y = row · x`), so every sign, and so every answer, is the same
 //! in exact arithmetic; only what rounding does to the rows changes. [`Frame::fit`] picks `c`
-//! as the point nearest, in least squares, to the lines of action of the point-plane rows
-//! (through the contact point, along the normal) and to the axes of the suggested motions
-//! (cylinders, threads), rounded to a dyadic grid of `L / 256`, and `L` the power of two at
-//! least the largest distance from `c` to those lines. Both are dyadic, so the rows of an
+//! as the point nearest, in exact least squares, to the lines of action of the point-plane
+//! rows (through the contact point, along the normal) and to the axes of the suggested
+//! motions (cylinders, threads) — weighted so that translating or scaling the model
+//! translates or scales `c` exactly — rounded to a dyadic grid of `L / 256`, and
+//! `L` the power of two at least the largest distance from `c` to those lines. Both are dyadic, so the rows of an
 //! integer model stay exactly representable in `f64` (a float kernel still sees them
 //! exactly); translating a model moves `c` along, up to the grid, and scaling it by a power
 //! of two scales `c` and `L` alike: the float kernels see a model within `L / 512` of its
@@ -30,9 +31,9 @@
 //!
 //! The exact kernels use the identity frame (their rows and answers are untouched).
 //!
-//! Complexity: [`Frame::fit`] is an exact least-squares start (`O(rows)` big-integer
-//! products) and at most [`MAX_PASSES`] passes of `O(rows)` big-integer operations and `f64`
-//! sums; [`Frame::row`] and the twist maps are `O(d)` exact operations.
+//! Complexity: [`Frame::fit`] is `O(rows)` big-integer products (the normal equations, the
+//! distances) and one `3 × 3` exact elimination; [`Frame::row`] and the twist maps are `O(d)`
+//! exact operations.
 
 use crate::contact::ContactRows;
 use crate::contact::model::primitive_ints;
@@ -41,11 +42,6 @@ use crate::exact::{Exact, RowSet};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
-
-/// At most this many `f64` least-squares passes after the exact start: each re-centres the
-/// rows exactly at the centre found so far and corrects it (gaining about 50 bits), and the
-/// fit stops at a correction below `2^-30` of the radius (usually after two).
-pub(crate) const MAX_PASSES: usize = 4;
 
 /// The grid of the centre: `L / 2^GRID_BITS`.
 const GRID_BITS: i64 = 8;
@@ -122,7 +118,7 @@ impl Frame {
     /// cylinders and threads are a basis of the twists they forbid, whose lines of action
     /// can lie anywhere; their axes are where they are).
     ///
-    /// Complexity: at most [`MAX_PASSES`] passes over the rows.
+    /// Complexity: `O(rows)` big-integer products.
     pub fn fit(rows: &ContactRows) -> Frame {
         let td = rows.twist_dimension();
         let mut skip = vec![false; rows.constraints.len()];
@@ -161,38 +157,11 @@ impl Frame {
             return frame;
         }
         let k = if td == 3 { 2 } else { 3 };
-        // the start: the exact unweighted least-squares centre (near the lines wherever they
-        // are); the f64 passes weight the lines alike and give the radius
         let Some(mut centre) = exact_centre(lines, k) else {
             return frame;
         };
-        let mut radius: Option<(f64, i64)> = None;
-        for _ in 0..MAX_PASSES {
-            let Some(step) = least_squares_step(lines, k, &centre) else {
-                break;
-            };
-            radius = Some((step.radius, step.exp));
-            let scale = pow2(step.exp);
-            let mut moved = 0.0f64;
-            for (c, d) in centre.iter_mut().zip(&step.delta) {
-                if let Some(q) = BigRational::from_float(*d) {
-                    *c += q * &scale;
-                    moved = moved.max(d.abs());
-                }
-            }
-            if moved <= step.radius * 2f64.powi(-30) {
-                break;
-            }
-        }
-        let Some((r, e)) = radius else {
-            return frame;
-        };
         // L = 2^l ≥ the largest distance, the centre on the grid L / 2^GRID_BITS
-        let l = if r > 0.0 && r.is_finite() {
-            r.log2().ceil() as i64 + e
-        } else {
-            0
-        };
+        let l = largest_distance_log2(lines, k, &centre).map_or(0, |r| r.ceil() as i64);
         let grid = pow2(l - GRID_BITS);
         for c in centre.iter_mut() {
             let steps = (&*c / &grid + BigRational::new(BigInt::one(), BigInt::from(2))).floor();
@@ -310,30 +279,38 @@ fn reduced_annihilator(td: usize, basis: Vec<Vec<BigRational>>) -> Option<Vec<Ve
     )
 }
 
-/// The centre minimising `Σ |b_i − c × a_i|²` over the lines `[a_i, b_i]` (primitive
-/// integer rows, unweighted), exactly: the normal equations `(Σ |a|² I − a aᵀ) c = Σ a × b`
-/// in space, `(Σ g gᵀ) c = Σ g b` with `g = (a_y, −a_x)` in the plane, solved by exact
-/// elimination (free coordinates 0: when every `a` is parallel to a direction `n`, the
-/// component of `c` along `n` changes no row). `None` when no line has `a ≠ 0`.
-/// Complexity: `O(lines)` big-integer products and one `k × k` elimination.
+/// The centre minimising `Σ |b_i − c × a_i|² / g_i²` over the lines `[a_i, b_i]` (integer
+/// rows, `g_i` the gcd of `a_i`: the weight of a line is `|a_i / g_i|²`, whatever multiple
+/// of it is given, so that translating or scaling the lines translates or scales the centre
+/// exactly), exactly: with `a₀ = a / g`, the normal equations
+/// `(Σ |a₀|² I − a₀ a₀ᵀ) c = Σ a₀ × b / g` in space, `(Σ g₀ g₀ᵀ) c = Σ g₀ b / g` with
+/// `g₀ = (a₀_y, −a₀_x)` in the plane, solved by exact elimination (free coordinates 0: when
+/// every `a` is parallel to a direction `n`, the component of `c` along `n` changes no row).
+/// `None` when no line has `a ≠ 0`.
+/// Complexity: `O(lines)` big-number products and one `k × k` elimination.
 #[allow(clippy::needless_range_loop)] // textbook form
 fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
     let mut s = vec![vec![BigInt::zero(); k]; k];
-    let mut r = vec![BigInt::zero(); k];
+    let mut r = vec![BigRational::zero(); k];
     let mut any = false;
     for l in lines {
-        let (a, b) = (&l[..k], &l[k..]);
-        if a.iter().all(Zero::is_zero) {
+        let g = l[..k]
+            .iter()
+            .fold(BigInt::zero(), |g, x| num_integer::Integer::gcd(&g, x));
+        if g.is_zero() {
             continue;
         }
         any = true;
+        let a: Vec<BigInt> = l[..k].iter().map(|x| x / &g).collect();
+        let b = &l[k..];
+        let over_g = |x: BigInt| BigRational::new(x, g.clone());
         if k == 2 {
-            let g = [a[1].clone(), -&a[0]];
+            let h = [a[1].clone(), -&a[0]];
             for i in 0..2 {
                 for j in 0..2 {
-                    s[i][j] += &g[i] * &g[j];
+                    s[i][j] += &h[i] * &h[j];
                 }
-                r[i] += &g[i] * &b[0];
+                r[i] += over_g(&h[i] * &b[0]);
             }
         } else {
             let n2: BigInt = a.iter().map(|x| x * x).sum();
@@ -344,8 +321,8 @@ fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
                 s[i][i] += &n2;
             }
             for i in 0..3 {
-                let (j, l) = ((i + 1) % 3, (i + 2) % 3);
-                r[i] += &a[j] * &b[l] - &a[l] * &b[j];
+                let (j, m) = ((i + 1) % 3, (i + 2) % 3);
+                r[i] += over_g(&a[j] * &b[m] - &a[m] * &b[j]);
             }
         }
     }
@@ -358,8 +335,8 @@ fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
         .zip(r)
         .map(|(row, x)| {
             row.into_iter()
-                .chain(std::iter::once(x))
                 .map(BigRational::from_integer)
+                .chain(std::iter::once(x))
                 .collect()
         })
         .collect();
@@ -393,48 +370,25 @@ fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
     Some(c)
 }
 
-/// One least-squares correction of the centre, in units of `2^exp`.
-struct Step {
-    delta: Vec<f64>,
-    /// The largest distance from the current centre to a row's line of action.
-    radius: f64,
-    exp: i64,
-}
-
-fn ldexp(x: f64, e: i64) -> f64 {
-    if x == 0.0 {
-        return 0.0;
-    }
-    // two steps keep intermediate powers in range
-    let e = e.clamp(-2200, 2200) as i32;
-    let h = e / 2;
-    x * 2f64.powi(h) * 2f64.powi(e - h)
-}
-
-/// Minimises `Σ |b'_i + a_i × δ|² / |a_i|²` (the squared distances from `c + δ` to the lines
-/// of action) over `δ`, from the exact rows re-centred at `c`. `None` when no row has a
-/// force part.
-fn least_squares_step(rows: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Option<Step> {
+/// `log₂` of the largest distance from `c` to a line `[a, b]` with `a ≠ 0` (in the plane
+/// `|b − c × a| / |a|`, in space the part of `b − c × a` perpendicular to `a`, over `|a|`),
+/// from the lines re-centred exactly, in `f64` after scaling each by a power of two; `None`
+/// when every such line passes through `c`.
+fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Option<f64> {
     // c = C / D, D > 0 the common denominator
     let big_d = c.iter().fold(BigInt::one(), |d, x| {
         num_integer::Integer::lcm(&d, x.denom())
     });
     let big_c: Vec<BigInt> = c.iter().map(|x| x.numer() * (&big_d / x.denom())).collect();
-    let td_shift = (big_d.bits() as i64 - 60).max(0);
-    let df = scaled_by(&big_d, td_shift);
-    struct Line {
-        a: Vec<f64>,
-        b: Vec<f64>,
-        /// b = b_f64 · 2^b_exp, relative to |a| = 1
-        b_exp: i64,
-    }
-    let mut lines = Vec::new();
-    for r in rows {
+    let shift = |x: &BigInt| (x.bits() as i64 - 60).max(0);
+    let (sd, df) = (shift(&big_d), scaled_by(&big_d, shift(&big_d)));
+    let mut best: Option<f64> = None;
+    for r in lines {
         let a = &r[..k];
         if a.iter().all(Zero::is_zero) {
             continue;
         }
-        // b' · D = D b − C × a, exactly
+        // (b − c × a)·D = D b − C × a, exactly
         let bt: Vec<BigInt> = if k == 2 {
             vec![&r[2] * &big_d - (&big_c[0] * &a[1] - &big_c[1] * &a[0])]
         } else {
@@ -445,126 +399,33 @@ fn least_squares_step(rows: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Opti
                 })
                 .collect()
         };
-        let amax = a.iter().map(|x| x.abs()).max().expect("k ≥ 2");
-        let ta = (amax.bits() as i64 - 60).max(0);
-        let af: Vec<f64> = a.iter().map(|x| scaled_by(x, ta)).collect();
-        let norm = af.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if norm == 0.0 || !norm.is_finite() {
-            continue;
-        }
-        let bmax = bt.iter().map(|x| x.abs()).max().expect("k ≥ 2");
-        let tb = (bmax.bits() as i64 - 60).max(0);
-        let bf: Vec<f64> = bt.iter().map(|x| scaled_by(x, tb)).collect();
-        lines.push(Line {
-            a: af.iter().map(|x| x / norm).collect(),
-            b: bf.iter().map(|x| x / norm / df).collect(),
-            b_exp: tb - ta - td_shift,
-        });
-    }
-    if lines.is_empty() {
-        return None;
-    }
-    // work in units of 2^exp, the largest moment about 2^40 units
-    let top = lines
-        .iter()
-        .filter(|l| l.b.iter().any(|x| *x != 0.0))
-        .map(|l| {
-            let m = l.b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            m.log2().ceil() as i64 + l.b_exp
-        })
-        .max();
-    let exp = top.map_or(0, |t| t - 40);
-    let n = if k == 2 { 2 } else { 3 };
-    let mut s_mat = vec![vec![0.0f64; n]; n];
-    let mut rhs = vec![0.0f64; n];
-    let mut radius = 0.0f64;
-    for l in &lines {
-        let beta: Vec<f64> = l.b.iter().map(|x| ldexp(*x, l.b_exp - exp)).collect();
-        let a = &l.a;
-        if k == 2 {
-            // residual β − g·δ, g = (a_y, −a_x)
-            let g = [a[1], -a[0]];
-            for i in 0..2 {
-                for j in 0..2 {
-                    s_mat[i][j] += g[i] * g[j];
-                }
-                rhs[i] += g[i] * beta[0];
-            }
-            radius = radius.max(beta[0].abs());
+        let sa = shift(a.iter().map(|x| x.abs()).max().as_ref().expect("k ≥ 2"));
+        let sb = shift(bt.iter().map(|x| x.abs()).max().as_ref().expect("k ≥ 2"));
+        let af: Vec<f64> = a.iter().map(|x| scaled_by(x, sa)).collect();
+        let bf: Vec<f64> = bt.iter().map(|x| scaled_by(x, sb)).collect();
+        let na = af.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let perp = if k == 2 {
+            bf[0].abs()
         } else {
-            // residual β + a × δ; normal equations (Σ I − a aᵀ) δ = Σ a × β
-            for i in 0..3 {
-                for j in 0..3 {
-                    s_mat[i][j] += f64::from(u8::from(i == j)) - a[i] * a[j];
-                }
-            }
-            let axb = [
-                a[1] * beta[2] - a[2] * beta[1],
-                a[2] * beta[0] - a[0] * beta[2],
-                a[0] * beta[1] - a[1] * beta[0],
-            ];
-            for i in 0..3 {
-                rhs[i] += axb[i];
-            }
-            let along: f64 = (0..3).map(|i| a[i] * beta[i]).sum();
-            let perp = (0..3)
-                .map(|i| (beta[i] - along * a[i]).powi(2))
+            let along = af.iter().zip(&bf).map(|(x, y)| x * y).sum::<f64>() / (na * na);
+            bf.iter()
+                .zip(&af)
+                .map(|(y, x)| (y - along * x).powi(2))
                 .sum::<f64>()
-                .sqrt();
-            radius = radius.max(perp);
+                .sqrt()
+        };
+        if perp > 0.0 && na > 0.0 {
+            let d = (perp / na / df).log2() + (sb - sa - sd) as f64;
+            best = Some(best.map_or(d, |b| b.max(d)));
         }
     }
-    let delta = solve_regularised(s_mat, rhs);
-    if delta.iter().any(|x| !x.is_finite()) || !radius.is_finite() {
-        return None;
-    }
-    Some(Step { delta, radius, exp })
+    best
 }
 
 /// `x · 2^(−t)` as `f64`, `t ≥ 0` (the low bits dropped: a heuristic's value).
 fn scaled_by(x: &BigInt, t: i64) -> f64 {
     let y: BigInt = if t > 0 { x >> t as usize } else { x.clone() };
     y.to_f64().unwrap_or(0.0)
-}
-
-/// `(S + λI) δ = r` for a positive semi-definite `S` (λ a tiny multiple of its trace: the
-/// directions `S` does not see do not change the rows, so any solution will do), by Gaussian
-/// elimination with partial pivoting.
-#[allow(clippy::needless_range_loop)] // textbook form
-fn solve_regularised(mut s: Vec<Vec<f64>>, mut r: Vec<f64>) -> Vec<f64> {
-    let n = r.len();
-    let trace: f64 = (0..n).map(|i| s[i][i]).sum();
-    let lambda = trace * 1e-12 + f64::MIN_POSITIVE;
-    for (i, row) in s.iter_mut().enumerate() {
-        row[i] += lambda;
-    }
-    for col in 0..n {
-        let p = (col..n)
-            .max_by(|&x, &y| s[x][col].abs().total_cmp(&s[y][col].abs()))
-            .expect("n ≥ 1");
-        s.swap(col, p);
-        r.swap(col, p);
-        let piv = s[col][col];
-        if piv == 0.0 {
-            return vec![0.0; n];
-        }
-        for row in col + 1..n {
-            let f = s[row][col] / piv;
-            for j in col..n {
-                s[row][j] -= f * s[col][j];
-            }
-            r[row] -= f * r[col];
-        }
-    }
-    let mut x = vec![0.0; n];
-    for i in (0..n).rev() {
-        let mut v = r[i];
-        for j in i + 1..n {
-            v -= s[i][j] * x[j];
-        }
-        x[i] = v / s[i][i];
-    }
-    x
 }
 
 #[cfg(test)]
@@ -574,6 +435,10 @@ mod tests {
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())
+    }
+
+    fn zero3() -> [BigRational; 3] {
+        [q(0, 1), q(0, 1), q(0, 1)]
     }
 
     fn fit_rows(rows: &RowSet) -> Frame {
@@ -659,7 +524,14 @@ mod tests {
         }
         for big in [q(10i64.pow(12), 3), q(-(10i64.pow(15)), 7)] {
             let shift = [big.clone(), big.clone() * q(2, 1), q(5, 11)];
-            let far = fit_rows(&point_rows(&BOX, &shift));
+            let far_rows = point_rows(&BOX, &shift);
+            // the least-squares centre moves exactly with the model
+            let c_near = exact_centre(point_rows(&BOX, &zero3()).integers(), 3).unwrap();
+            let c_far = exact_centre(far_rows.integers(), 3).unwrap();
+            for ((f, t), n) in c_far.iter().zip(&shift).zip(&c_near) {
+                assert_eq!(f - t, *n);
+            }
+            let far = fit_rows(&far_rows);
             assert_eq!(far.unit, near.unit);
             for ((f, t), n) in far.centre.iter().zip(&shift).zip(&near.centre) {
                 let d = (f - t - n).abs();
