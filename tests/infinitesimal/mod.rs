@@ -5,6 +5,7 @@
 mod cli;
 mod common;
 mod cuts3;
+mod far_models;
 mod fixtures;
 mod float_rates;
 mod geometry;
