@@ -201,7 +201,46 @@ impl Model {
 /// input limits ([`super::read_input`]); an assembly with more pairs of pieces than
 /// `--max-piece-pairs` is refused before any planner runs.
 pub fn load_model(path: &Path) -> Result<Model, Error> {
-    let model = load_model_unchecked(path)?;
+    let text = super::read_input(path)?;
+    let model = if is_obj_path(path) {
+        crate::io::read_obj(&text)
+            .map(Model::Polyhedral)
+            .map_err(|e| Error::file(path, e))?
+    } else {
+        let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
+        if crate::contact::is_contact_model_json(&doc) {
+            return Err(Error::file(
+                path,
+                "a contact model has no geometry for translations to infinity: use partition --motion infinitesimal",
+            ));
+        }
+        model_from_json(path, &doc)?
+    };
+    check_model(path, model)
+}
+
+/// Whether `path` names an OBJ file (by its extension, any case).
+pub fn is_obj_path(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
+}
+
+/// The assembly of a parsed JSON document (planar or polyhedral); errors name `path`.
+pub fn model_from_json(path: &Path, doc: &Value) -> Result<Model, Error> {
+    if crate::io::is_assembly3_json(doc) {
+        crate::io::assembly3_from_json(doc)
+            .map(Model::Polyhedral)
+            .map_err(|e| Error::file(path, e))
+    } else {
+        assembly2_from_json(doc)
+            .map(Model::Planar)
+            .map_err(|e| Error::file(path, e))
+    }
+}
+
+/// `model` if its piece pairs are within `--max-piece-pairs`.
+pub fn check_model(path: &Path, model: Model) -> Result<Model, Error> {
     match &model {
         Model::Planar(a) => check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)?,
         Model::Polyhedral(a) => {
@@ -209,35 +248,6 @@ pub fn load_model(path: &Path) -> Result<Model, Error> {
         }
     }
     Ok(model)
-}
-
-fn load_model_unchecked(path: &Path) -> Result<Model, Error> {
-    let text = super::read_input(path)?;
-    let is_obj = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("obj"));
-    if is_obj {
-        return crate::io::read_obj(&text)
-            .map(Model::Polyhedral)
-            .map_err(|e| Error::file(path, e));
-    }
-    let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
-    if crate::contact::is_contact_model_json(&doc) {
-        return Err(Error::file(
-            path,
-            "a contact model has no geometry for translations to infinity: use partition --motion infinitesimal",
-        ));
-    }
-    if crate::io::is_assembly3_json(&doc) {
-        crate::io::assembly3_from_json(&doc)
-            .map(Model::Polyhedral)
-            .map_err(|e| Error::file(path, e))
-    } else {
-        assembly2_from_json(&doc)
-            .map(Model::Planar)
-            .map_err(|e| Error::file(path, e))
-    }
 }
 
 /// What the subcommands need to print an NDBG's answers, in either dimension.

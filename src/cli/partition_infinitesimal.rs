@@ -8,7 +8,9 @@
 //! `vx vy vz wx wy wz` in space, the motion of `moving` relative to the rest) and `kind`
 //! (`separating` or `sliding`); these names are a contract.
 
-use super::common::{Model, Progress, load_model, names_of, names_text};
+use super::common::{
+    Model, Progress, check_model, is_obj_path, model_from_json, names_of, names_text,
+};
 use super::partition::PartitionArgs;
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::{Ndbg, PartSet};
@@ -18,6 +20,7 @@ use crate::contact::{
 };
 use crate::exact::{Exact, Kernel, NaiveF64, RobustF64, RowKernel};
 use crate::io::json::ints_json;
+use crate::io::parse_json;
 use crate::plan::{
     FreeSplit, Infinitesimal, InfinitesimalNdbg, MotionKind, SearchOptions, partition_all,
     partition_one,
@@ -36,19 +39,6 @@ pub enum Method {
     Rays,
 }
 
-/// Whether a file is a contact model (JSON with `"contacts"`).
-pub fn is_contact_model_file(path: &Path) -> bool {
-    let is_obj = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("obj"));
-    !is_obj
-        && std::fs::read_to_string(path)
-            .ok()
-            .and_then(|t| serde_json::from_str::<Value>(&t).ok())
-            .is_some_and(|v| is_contact_model_json(&v))
-}
-
 /// Where a contact model came from.
 pub struct LoadedContacts {
     /// The model as read or computed.
@@ -57,21 +47,26 @@ pub struct LoadedContacts {
     pub source: &'static str,
 }
 
-/// Reads a contact model, or computes the exact contacts of an assembly file; errors name
-/// the file.
+/// Reads a contact model, or computes the exact contacts of an assembly file (the file is
+/// read once, within `--max-input-bytes`); errors name the file.
 pub fn load_contacts(path: &Path) -> Result<LoadedContacts, Error> {
-    if is_contact_model_file(path) {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
-        let doc: Value = serde_json::from_str(&text)
-            .map_err(|e| Error::file(path, format!("invalid JSON: {e}")))?;
-        let model = contact_model_from_json(&doc).map_err(|e| Error::file(path, e))?;
-        return Ok(LoadedContacts {
-            model,
-            source: "contact model",
-        });
-    }
-    match load_model(path)? {
+    let text = crate::cli::read_input(path)?;
+    let model = if is_obj_path(path) {
+        crate::io::read_obj(&text)
+            .map(Model::Polyhedral)
+            .map_err(|e| Error::file(path, e))?
+    } else {
+        let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
+        if is_contact_model_json(&doc) {
+            let model = contact_model_from_json(&doc).map_err(|e| Error::file(path, e))?;
+            return Ok(LoadedContacts {
+                model,
+                source: "contact model",
+            });
+        }
+        model_from_json(path, &doc)?
+    };
+    match check_model(path, model)? {
         Model::Planar(a) => Ok(LoadedContacts {
             model: planar_contacts(&a),
             source: "planar assembly",

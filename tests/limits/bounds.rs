@@ -324,6 +324,15 @@ fn input_files_are_read_within_a_limit() {
         Some("/dev/zero"),
         &["larger than the limit", "--max-input-bytes"],
     );
+    // the infinitesimal planner reads its file (contact model or assembly) within the limit
+    // too (it read `/dev/zero` whole, 2.1 GB, while deciding what kind of file it was)
+    #[cfg(unix)]
+    refused(
+        &["partition", "/dev/zero", "--motion", "infinitesimal"],
+        10,
+        Some("/dev/zero"),
+        &["larger than the limit", "--max-input-bytes"],
+    );
     let f = write(
         "two_kb.json",
         &format!("{{\"name\": \"{}\"}}", "x".repeat(2000)),

@@ -150,6 +150,16 @@ fn every_reader_skips_a_byte_order_mark() {
             &["--count", "--json"][..],
         ),
         (
+            "fixtures/contact/models/engine40.json",
+            &["partition"][..],
+            &["--motion", "infinitesimal", "--all", "--json"][..],
+        ),
+        (
+            "fixtures/2d/peg_slot.json",
+            &["partition"][..],
+            &["--motion", "infinitesimal", "--all", "--json"][..],
+        ),
+        (
             "fixtures/sat/paper_clause.cnf",
             &["gadget", "verify", "--cnf"][..],
             &["--json", "-q"][..],

@@ -26,7 +26,6 @@ use super::pegs::{PegSlot2, PegSlot3, arb_peg2, arb_peg3, peg_slot2, peg_slot3};
 use super::spatial::{keep3, polyhedral_fixtures, polyhedral_parts};
 use super::transforms::{Q, Sim2, Sim3, json2, json3, json3_of};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
-use apart::cli::partition_infinitesimal::is_contact_model_file;
 use apart::contact::generate::random_contact_model;
 use apart::contact::{
     ContactModel, ContactRows, contact_model_from_json, contact_model_to_json, planar_contacts,
@@ -250,19 +249,17 @@ fn contact_fixtures() -> (
     for p in all {
         // the two 40-part assemblies of boxes cost about a second per variant for their
         // contacts alone: only with APART_METAMORPHIC_HEAVY (their contact models stay)
-        let geometry = !is_contact_model_file(&p);
+        let doc = apart::io::parse_json(&std::fs::read_to_string(&p).unwrap()).unwrap();
+        let geometry = !apart::contact::is_contact_model_json(&doc);
         if geometry && p.to_string_lossy().contains("models/") && !super::heavy() {
             continue;
         }
-        if is_contact_model_file(&p) {
+        if !geometry {
             models.push(p);
+        } else if apart::io::is_assembly3_json(&doc) {
+            spatial.push(p);
         } else {
-            let doc = apart::io::parse_json(&std::fs::read_to_string(&p).unwrap()).unwrap();
-            if apart::io::is_assembly3_json(&doc) {
-                spatial.push(p);
-            } else {
-                planar.push(p);
-            }
+            planar.push(p);
         }
     }
     (planar, spatial, models)
