@@ -1,0 +1,533 @@
+//! The structure-aware planner driver: mutated fixtures through the real `apart` binary, as
+//! subprocesses with a wall-clock timeout and an address-space limit, each run classified.
+//!
+//! Classes: `ok` (exit 0 or 1; with `--json` the output must be JSON, else `bad-json`),
+//! a clean error (exit 2, exactly one stderr line, naming the input file), and the
+//! findings `multi-line-error`, `error-not-naming-file`, `long-error`, `panic` (101),
+//! `oom` (abort after "memory allocation of N bytes failed"), `stack-overflow`, `abort`
+//! (other SIGABRT, exit 134), `signal` (killed by another signal, e.g. SIGSEGV or SIGXFSZ for
+//! runaway output), `hang` (no answer within the timeout), `bad-exit` (any other code).
+
+use crate::commands::{FORMATS, command, cone_args};
+use crate::findings::{self, Finding, normalize};
+use crate::rng::Rng;
+use crate::targets::{self, Corpus, MAX_ERROR_LEN, RelModel, Target};
+use crate::worker::{dictionary, mutant};
+use std::collections::HashSet;
+use std::os::unix::process::ExitStatusExt;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Limits of one subprocess.
+#[derive(Clone, Debug)]
+pub struct Limits {
+    /// Wall-clock timeout.
+    pub timeout: Duration,
+    /// Address-space limit (KiB, `ulimit -v`).
+    pub memory_kib: u64,
+    /// Largest output file (bytes, `ulimit -f`).
+    pub output_bytes: u64,
+}
+
+/// What one run of `apart` gave.
+#[derive(Debug)]
+pub struct RunResult {
+    /// `None` when the run is acceptable, else (class, description).
+    pub finding: Option<(String, String)>,
+    /// Exit code (or 128 + signal, or -1 for a timeout).
+    pub code: i32,
+    /// The first stderr line, normalised (the novelty signature).
+    pub sig: String,
+    /// Wall-clock time.
+    pub elapsed: Duration,
+}
+
+fn apart_bin() -> &'static str {
+    env!("CARGO_BIN_EXE_apart")
+}
+
+/// Runs `apart args` (with `{}` replaced by `input`) under the limits and classifies it;
+/// `named` are the paths an error may name.
+pub fn run_apart(
+    args: &[String],
+    input: &Path,
+    named: &[&Path],
+    tmp: &Path,
+    limits: &Limits,
+) -> RunResult {
+    let shown = input.display().to_string();
+    let real: Vec<String> = args.iter().map(|a| a.replace("{}", &shown)).collect();
+    let out_path = tmp.join("stdout");
+    let err_path = tmp.join("stderr");
+    let stdout = std::fs::File::create(&out_path).expect("stdout file");
+    let stderr = std::fs::File::create(&err_path).expect("stderr file");
+    let script = format!(
+        "ulimit -v {} 2>/dev/null; ulimit -f {} 2>/dev/null; exec \"$0\" \"$@\"",
+        limits.memory_kib,
+        limits.output_bytes / 512
+    );
+    let start = Instant::now();
+    let mut child = Command::new("sh")
+        .arg("-c")
+        .arg(script)
+        .arg(apart_bin())
+        .args(&real)
+        .current_dir(tmp)
+        .stdin(Stdio::null())
+        .stdout(stdout)
+        .stderr(stderr)
+        .spawn()
+        .expect("spawn sh");
+    // the timeout is on CPU time (a loaded machine does not make hangs), with a wall-clock
+    // backstop of three times as much
+    let pid = child.id().to_string();
+    let mut timed_out = false;
+    let mut cpu = 0u64;
+    let status = loop {
+        if let Some(st) = child.try_wait().expect("wait") {
+            break st;
+        }
+        let e = start.elapsed();
+        if e > Duration::from_millis(200) {
+            cpu = crate::worker::cpu_ms(&pid).unwrap_or(cpu);
+        }
+        if cpu as u128 > limits.timeout.as_millis() || e > limits.timeout * 3 {
+            let _ = child.kill();
+            timed_out = true;
+            break child.wait().expect("wait after kill");
+        }
+        std::thread::sleep(if e < Duration::from_millis(50) {
+            Duration::from_millis(1)
+        } else {
+            Duration::from_millis(10)
+        });
+    };
+    let elapsed = start.elapsed();
+    let err = read_capped(&err_path, 1 << 20);
+    let err = String::from_utf8_lossy(&err).to_string();
+    let paths: Vec<String> = named
+        .iter()
+        .map(|p| p.display().to_string())
+        .chain(std::iter::once(tmp.display().to_string()))
+        .collect();
+    let path_refs: Vec<&str> = paths.iter().map(String::as_str).collect();
+    let sig = normalize(&err, &path_refs);
+    let shape = command_shape(args);
+    let code = if timed_out {
+        -1
+    } else {
+        status
+            .code()
+            .unwrap_or_else(|| 128 + status.signal().unwrap_or(0))
+    };
+    let finding = if timed_out {
+        Some((
+            "hang".to_string(),
+            format!(
+                "{shape}: no answer within {} s of CPU time (CPU {:.1} s, wall {:.1} s)",
+                limits.timeout.as_secs_f64(),
+                cpu as f64 / 1000.0,
+                elapsed.as_secs_f64()
+            ),
+        ))
+    } else {
+        classify(args, &status, &err, &out_path, named, &shape, &path_refs)
+    };
+    RunResult {
+        finding,
+        code,
+        sig,
+        elapsed,
+    }
+}
+
+fn read_capped(p: &Path, cap: usize) -> Vec<u8> {
+    use std::io::Read;
+    let mut v = Vec::new();
+    if let Ok(f) = std::fs::File::open(p) {
+        let _ = f.take(cap as u64).read_to_end(&mut v);
+    }
+    v
+}
+
+/// The command with files abstracted: `partition --all FILE`.
+pub fn command_shape(args: &[String]) -> String {
+    args.iter()
+        .map(|a| {
+            if a == "{}" || a.starts_with('/') {
+                "FILE".to_string()
+            } else {
+                a.clone()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn classify(
+    args: &[String],
+    status: &std::process::ExitStatus,
+    err: &str,
+    out_path: &Path,
+    named: &[&Path],
+    shape: &str,
+    paths: &[&str],
+) -> Option<(String, String)> {
+    let first_matching = |needle: &str| {
+        err.lines()
+            .find(|l| l.contains(needle))
+            .map(|l| normalize(l, paths))
+    };
+    if let Some(sig) = status.signal() {
+        if sig == 6 {
+            return Some(abort_class(err, shape, paths));
+        }
+        let name = match sig {
+            9 => "SIGKILL",
+            11 => "SIGSEGV",
+            25 => "SIGXFSZ (output beyond the file-size limit)",
+            7 => "SIGBUS",
+            _ => "a signal",
+        };
+        return Some((
+            "signal".into(),
+            format!("{shape}: killed by {name} ({sig})"),
+        ));
+    }
+    match status.code() {
+        Some(0) | Some(1) => {
+            let json = args.iter().any(|a| a == "--json") && !args.iter().any(|a| a == "--dot");
+            if json {
+                let out = read_capped(out_path, 256 << 20);
+                if serde_json::from_slice::<serde_json::Value>(&out).is_err() {
+                    return Some((
+                        "bad-json".into(),
+                        format!(
+                            "{shape}: exit {} but the output is not JSON",
+                            status.code().unwrap_or(0)
+                        ),
+                    ));
+                }
+            }
+            None
+        }
+        Some(2) => {
+            let body = err.strip_suffix('\n').unwrap_or(err);
+            if body.trim().is_empty() {
+                return Some((
+                    "empty-error".into(),
+                    format!("{shape}: exit 2 with nothing on stderr"),
+                ));
+            }
+            if body.contains(['\n', '\r']) {
+                return Some((
+                    "multi-line-error".into(),
+                    format!(
+                        "{shape}: {} stderr lines: {}",
+                        body.lines().count().max(2),
+                        normalize(body, paths)
+                    ),
+                ));
+            }
+            if body.len() > MAX_ERROR_LEN {
+                return Some((
+                    "long-error".into(),
+                    format!(
+                        "{shape}: a {}-byte error line: {}",
+                        body.len(),
+                        normalize(body, paths)
+                    ),
+                ));
+            }
+            if !named.is_empty()
+                && !named
+                    .iter()
+                    .any(|p| body.contains(&p.display().to_string()))
+            {
+                return Some((
+                    "error-not-naming-file".into(),
+                    format!("{shape}: {}", normalize(body, paths)),
+                ));
+            }
+            None
+        }
+        Some(101) => Some((
+            "panic".into(),
+            format!(
+                "{shape}: {}",
+                first_matching("panicked").unwrap_or_else(|| normalize(err, paths))
+            ),
+        )),
+        Some(134) => Some(abort_class(err, shape, paths)),
+        Some(c) => Some((
+            "bad-exit".into(),
+            format!("{shape}: exit code {c}: {}", normalize(err, paths)),
+        )),
+        None => Some(("bad-exit".into(), format!("{shape}: no exit code"))),
+    }
+}
+
+fn abort_class(err: &str, shape: &str, paths: &[&str]) -> (String, String) {
+    if let Some(l) = err.lines().find(|l| l.contains("memory allocation of")) {
+        return ("oom".into(), format!("{shape}: {}", normalize(l, paths)));
+    }
+    if err.contains("overflowed its stack") {
+        return ("stack-overflow".into(), format!("{shape}: stack overflow"));
+    }
+    (
+        "abort".into(),
+        format!("{shape}: aborted: {}", normalize(err, paths)),
+    )
+}
+
+/// Statistics of a driver run.
+#[derive(Default, Debug)]
+pub struct CliStats {
+    /// Runs.
+    pub execs: u64,
+    /// Exit 0 or 1.
+    pub answered: u64,
+    /// Clean errors (exit 2, one line naming the file).
+    pub refused: u64,
+    /// Findings (every occurrence).
+    pub findings: u64,
+    /// Slowest acceptable run.
+    pub slowest: Duration,
+}
+
+/// Per-format corpora (seeds and kept mutants).
+pub struct Corpora {
+    per: Vec<(Target, Corpus, Vec<Vec<u8>>)>,
+    models: Vec<RelModel>,
+    pool: Vec<Vec<u8>>,
+}
+
+impl Corpora {
+    /// Loads every reader's corpus.
+    pub fn load() -> Corpora {
+        let mut per = Vec::new();
+        let mut models = Vec::new();
+        let mut pool = Vec::new();
+        for (t, _) in FORMATS {
+            let c = targets::corpus(t);
+            let entries = c.seeds.iter().map(|s| s.bytes.clone()).collect();
+            if models.is_empty() {
+                models = targets::relational_models(&targets::fixture_files());
+                pool = c.pool.clone();
+            }
+            per.push((t, c, entries));
+        }
+        Corpora { per, models, pool }
+    }
+}
+
+/// The driver's configuration.
+pub struct CliConfig<'a> {
+    /// The run's seed.
+    pub seed: u64,
+    pub budget: Duration,
+    pub limits: Limits,
+    pub out: &'a Path,
+    pub log: &'a Path,
+    pub smoke: bool,
+    pub max_len: usize,
+    /// Print every run (`APART_FUZZ_VERBOSE=1`).
+    pub verbose: bool,
+}
+
+/// Runs the planner driver for its budget.
+pub fn fuzz(cfg: &CliConfig) -> CliStats {
+    let mut rng = Rng::new(crate::rng::mix(cfg.seed, 0xc11));
+    let mut corpora = Corpora::load();
+    let tmp = cfg
+        .out
+        .join("tmp")
+        .join(format!("cli-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).expect("tmp dir");
+    let pool: Vec<Vec<u8>> = corpora.pool.clone();
+    let pool_refs: Vec<&[u8]> = pool.iter().map(|b| b.as_slice()).collect();
+    let mut stats = CliStats::default();
+    let mut seen: HashSet<String> = HashSet::new();
+    let mut reported: HashSet<String> = HashSet::new();
+    let dicts: Vec<Vec<String>> = corpora.per.iter().map(|(t, _, _)| dictionary(*t)).collect();
+    let start = Instant::now();
+    let small_limit = 4096;
+    while start.elapsed() < cfg.budget {
+        stats.execs += 1;
+        // apart cone: numbers on the command line
+        if rng.chance(1, 16) {
+            let args = cone_args(&mut rng);
+            let input = tmp.join("cone-args.txt");
+            std::fs::write(&input, args[1..].join("\n")).expect("write");
+            let r = run_apart(&args, &input, &[], &tmp, &cfg.limits);
+            tally(&mut stats, &r);
+            if let Some((class, msg)) = &r.finding {
+                report(
+                    cfg,
+                    &mut reported,
+                    "txt",
+                    class,
+                    msg,
+                    args[1..].join("\n").as_bytes(),
+                    &args,
+                    "",
+                );
+            }
+            continue;
+        }
+        let total: usize = FORMATS.iter().map(|(_, w)| w).sum();
+        let mut x = rng.below(total);
+        let fi = FORMATS
+            .iter()
+            .position(|(_, w)| {
+                if x < *w {
+                    true
+                } else {
+                    x -= w;
+                    false
+                }
+            })
+            .expect("a format");
+        let (t, _, entries) = &corpora.per[fi];
+        let t = *t;
+        // seeds: small ones in the smoke run; in campaigns large ones less often
+        let candidates: Vec<usize> = (0..entries.len())
+            .filter(|&i| !cfg.smoke || entries[i].len() <= small_limit)
+            .collect();
+        if candidates.is_empty() {
+            continue;
+        }
+        let mut pi = *rng.pick(&candidates);
+        if entries[pi].len() > small_limit && rng.chance(2, 3) {
+            pi = *rng.pick(&candidates);
+        }
+        let parent = &entries[pi];
+        let input_bytes = if rng.chance(1, 12) {
+            parent.clone()
+        } else {
+            mutant(
+                t,
+                &mut rng,
+                parent,
+                entries,
+                &pool_refs,
+                &dicts[fi],
+                cfg.max_len,
+                true,
+            )
+        };
+        let input = tmp.join(format!("input.{}", t.ext()));
+        std::fs::write(&input, &input_bytes).expect("write the input");
+        let model = if t == Target::Oracle {
+            let text = String::from_utf8_lossy(&input_bytes);
+            targets::oracle_model(&corpora.models, &text).map(|m| m.path.clone())
+        } else {
+            None
+        };
+        if t == Target::Oracle && model.is_none() {
+            continue;
+        }
+        let small = input_bytes.len() <= 3000;
+        let args = command(&mut rng, t, model.as_deref(), small);
+        let mut named: Vec<&Path> = vec![&input];
+        if let Some(m) = &model {
+            named.push(m);
+        }
+        let out_files: Vec<PathBuf> = ["out.svg", "out.json"]
+            .iter()
+            .map(|f| tmp.join(f))
+            .collect();
+        for o in &out_files {
+            named.push(o);
+        }
+        let r = run_apart(&args, &input, &named, &tmp, &cfg.limits);
+        tally(&mut stats, &r);
+        if cfg.verbose {
+            println!(
+                "fuzz: cli [{}] {} -> {} in {:.2} s: {}",
+                t.name(),
+                command_shape(&args),
+                r.code,
+                r.elapsed.as_secs_f64(),
+                r.sig
+            );
+        }
+        let sig = format!(
+            "{}\t{}\t{}\t{}",
+            t.name(),
+            command_shape(&args),
+            r.code,
+            r.sig
+        );
+        let new = seen.insert(sig);
+        match &r.finding {
+            Some((class, msg)) => {
+                let extra = model
+                    .as_ref()
+                    .map(|m| format!("the model {}", m.display()))
+                    .unwrap_or_default();
+                let msg = format!("[{}] {msg}", t.name());
+                report(
+                    cfg,
+                    &mut reported,
+                    t.ext(),
+                    class,
+                    &msg,
+                    &input_bytes,
+                    &args,
+                    &extra,
+                );
+            }
+            None if new && r.elapsed < cfg.limits.timeout / 4 && input_bytes.len() <= 64 << 10 => {
+                let e = &mut corpora.per[fi].2;
+                if e.len() < 2048 {
+                    e.push(input_bytes);
+                }
+            }
+            None => {}
+        }
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+    stats
+}
+
+fn tally(stats: &mut CliStats, r: &RunResult) {
+    match (&r.finding, r.code) {
+        (Some(_), _) => stats.findings += 1,
+        (None, 0 | 1) => stats.answered += 1,
+        (None, _) => stats.refused += 1,
+    }
+    if r.finding.is_none() {
+        stats.slowest = stats.slowest.max(r.elapsed);
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn report(
+    cfg: &CliConfig,
+    reported: &mut HashSet<String>,
+    ext: &str,
+    class: &str,
+    msg: &str,
+    input: &[u8],
+    args: &[String],
+    extra: &str,
+) {
+    if !reported.insert(findings::key("cli", class, msg)) {
+        return;
+    }
+    let f = Finding {
+        target: "cli",
+        class,
+        message: msg,
+        input,
+        ext,
+        seed: cfg.seed,
+        args: Some(args),
+        extra,
+    };
+    if let Err(e) = findings::record(cfg.out, cfg.log, &f) {
+        eprintln!("fuzz: cannot record a finding: {e}");
+    }
+}

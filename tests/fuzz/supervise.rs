@@ -1,0 +1,248 @@
+//! The supervisor side of the reader targets: worker processes, their deaths, one-input runs.
+
+use crate::targets::Target;
+use crate::{Config, findings, rng::mix, worker};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+#[derive(Default)]
+pub struct ReaderStats {
+    pub execs: u64,
+    pub ok: u64,
+    pub err: u64,
+    pub findings: u64,
+    pub workers: u64,
+    pub kept: u64,
+    pub peak: usize,
+    pub seeds: (u64, u64),
+    pub slowest: (u64, u64),
+}
+
+fn worker_command(cfg: &Config, t: Target, log: &Path) -> Command {
+    let exe = std::env::current_exe().expect("the test binary");
+    let mut c = Command::new(exe);
+    c.env("APART_FUZZ_WORKER", t.name())
+        .env("APART_FUZZ_RUN_SEED", cfg.seed.to_string())
+        .env("APART_FUZZ_OUT_DIR", &cfg.out)
+        .env("APART_FUZZ_LOG", log)
+        .env("APART_FUZZ_TIMEOUT_MS", cfg.timeout.as_millis().to_string())
+        .env("APART_FUZZ_MEMORY", cfg.memory.to_string())
+        .env("APART_FUZZ_MAX_LEN", cfg.max_len.to_string())
+        .stdin(Stdio::null());
+    c
+}
+
+/// How a worker process died, as a finding class and description.
+pub fn death(status: &std::process::ExitStatus, stderr: &str) -> (String, String) {
+    use std::os::unix::process::ExitStatusExt;
+    if let Some(l) = stderr.lines().find(|l| l.starts_with("FUZZ-HANG")) {
+        return (
+            "hang".into(),
+            l.trim_start_matches("FUZZ-HANG ").to_string(),
+        );
+    }
+    if stderr.contains("memory allocation of") {
+        return (
+            "oom".into(),
+            "an allocation beyond the live-memory limit (memory allocation of N bytes failed)"
+                .into(),
+        );
+    }
+    if stderr.contains("overflowed its stack") {
+        return ("stack-overflow".into(), "stack overflow".into());
+    }
+    let last = stderr
+        .lines()
+        .rev()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or("")
+        .to_string();
+    match status.signal() {
+        Some(s) => ("abort".into(), format!("killed by signal {s}: {last}")),
+        None => (
+            "abort".into(),
+            format!("exit code {:?}: {last}", status.code()),
+        ),
+    }
+}
+
+/// Waits for a child with a hard deadline (killing it beyond).
+fn wait_until(
+    child: &mut std::process::Child,
+    limit: Duration,
+) -> (std::process::ExitStatus, bool) {
+    let start = Instant::now();
+    loop {
+        if let Some(st) = child.try_wait().expect("wait") {
+            return (st, false);
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            return (child.wait().expect("wait after kill"), true);
+        }
+        std::thread::sleep(Duration::from_millis(
+            if start.elapsed() < Duration::from_millis(100) {
+                2
+            } else {
+                20
+            },
+        ));
+    }
+}
+
+/// Runs a reader target for its budget in worker processes, replacing each that dies on
+/// an input (after recording the input as a finding).
+pub fn run_reader(cfg: &Config, t: Target, log: &Path) -> ReaderStats {
+    let tmp = cfg.out.join("tmp");
+    std::fs::create_dir_all(&tmp).expect("tmp dir");
+    let state = tmp.join(format!("state-{}-{}", t.name(), std::process::id()));
+    let out_path = tmp.join(format!("worker-{}-{}.out", t.name(), std::process::id()));
+    let err_path = tmp.join(format!("worker-{}-{}.err", t.name(), std::process::id()));
+    let budget = Duration::from_secs_f64(cfg.seconds);
+    let start = Instant::now();
+    let mut s = ReaderStats::default();
+    let stream = mix(
+        cfg.seed,
+        Target::ALL.iter().position(|x| *x == t).unwrap_or(0) as u64 + 1,
+    );
+    loop {
+        let left = budget.saturating_sub(start.elapsed());
+        if s.workers > 0 && left.is_zero() {
+            break;
+        }
+        let _ = std::fs::remove_file(&state);
+        let mut c = worker_command(cfg, t, log);
+        c.env("APART_FUZZ_WORKER_SEED", mix(stream, s.workers).to_string())
+            .env("APART_FUZZ_WORKER_MS", left.as_millis().max(1).to_string())
+            .env("APART_FUZZ_WORKER_STATE", &state)
+            .env(
+                "APART_FUZZ_WORKER_SEEDS",
+                if s.workers == 0 { "1" } else { "0" },
+            )
+            .stdout(std::fs::File::create(&out_path).expect("worker stdout"))
+            .stderr(std::fs::File::create(&err_path).expect("worker stderr"));
+        let mut child = c.spawn().expect("spawn a worker");
+        s.workers += 1;
+        let (status, killed) = wait_until(
+            &mut child,
+            left + cfg.timeout * 2 + Duration::from_secs(120),
+        );
+        let out = std::fs::read_to_string(&out_path).unwrap_or_default();
+        let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+        if let Some(l) = out.lines().find(|l| l.starts_with("STATS\t")) {
+            let v: Vec<u64> = l
+                .split('\t')
+                .skip(1)
+                .map(|x| x.parse().unwrap_or(0))
+                .collect();
+            s.execs += v[0];
+            s.ok += v[1];
+            s.err += v[2];
+            s.findings += v[3];
+            s.kept += v[4];
+            s.peak = s.peak.max(v[5] as usize);
+            s.seeds = (v[6], v[7]);
+            if v[8] > s.slowest.0 {
+                s.slowest = (v[8], v[9]);
+            }
+            if status.success() {
+                continue;
+            }
+        }
+        // the worker died on an input: find it in the state file
+        let Some((execs, ok, errs, input, running)) = worker::read_state(&state) else {
+            eprintln!(
+                "fuzz: the {} worker died before running any input ({status}): {}",
+                t.name(),
+                err.trim()
+            );
+            s.findings += 1;
+            let f = findings::Finding {
+                target: t.name(),
+                class: "harness",
+                message: &format!("worker died at start: {}", err.lines().last().unwrap_or("")),
+                input: b"",
+                ext: "txt",
+                seed: cfg.seed,
+                args: None,
+                extra: "",
+            };
+            let _ = findings::record(&cfg.out, log, &f);
+            break;
+        };
+        s.execs += execs;
+        s.ok += ok;
+        s.err += errs;
+        s.findings += 1;
+        let (class, msg) = if killed {
+            (
+                "hang".to_string(),
+                "the worker stopped answering".to_string(),
+            )
+        } else if !running {
+            // not while an input ran: the harness itself (a mutation) failed
+            (
+                "harness".to_string(),
+                format!("the worker died between inputs: {}", death(&status, &err).1),
+            )
+        } else {
+            death(&status, &err)
+        };
+        let tail: Vec<&str> = err.lines().rev().take(3).collect();
+        let extra = format!(
+            "worker stderr: {}",
+            tail.into_iter()
+                .rev()
+                .collect::<Vec<_>>()
+                .join(" | ")
+                .chars()
+                .take(500)
+                .collect::<String>()
+        );
+        let f = findings::Finding {
+            target: t.name(),
+            class: &class,
+            message: &msg,
+            input: &input,
+            ext: t.ext(),
+            seed: cfg.seed,
+            args: None,
+            extra: &extra,
+        };
+        if let Err(e) = findings::record(&cfg.out, log, &f) {
+            eprintln!("fuzz: cannot record a finding: {e}");
+        }
+    }
+    for p in [&state, &out_path, &err_path] {
+        let _ = std::fs::remove_file(p);
+    }
+    s
+}
+
+/// Runs one input of a reader target in a fresh worker: the finding (class, message), if any.
+pub fn run_one(cfg: &Config, t: Target, file: &Path, log: &Path) -> Option<(String, String)> {
+    let tmp = cfg.out.join("tmp");
+    std::fs::create_dir_all(&tmp).expect("tmp dir");
+    let mut c = worker_command(cfg, t, log);
+    let out = c
+        .env("APART_FUZZ_WORKER_REPRO", file)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn a worker");
+    let o = out.wait_with_output().expect("worker output");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    if let Some(l) = stdout.lines().find(|l| l.starts_with("VERDICT\t")) {
+        let mut parts = l.splitn(3, '\t').skip(1);
+        let class = parts.next().unwrap_or("").to_string();
+        let msg = parts.next().unwrap_or("").to_string();
+        return if class == "ok" {
+            None
+        } else {
+            Some((class, msg))
+        };
+    }
+    Some(death(&o.status, &stderr))
+}
