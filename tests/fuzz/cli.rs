@@ -9,7 +9,7 @@
 //! runaway output), `hang` (no answer within the timeout), `bad-exit` (any other code).
 
 use crate::commands::{FORMATS, command, cone_args};
-use crate::findings::{self, Finding, normalize};
+use crate::findings::{self, Finding, flat, head, normalize};
 use crate::rng::Rng;
 use crate::targets::{self, Corpus, MAX_ERROR_LEN, RelModel, Target};
 use crate::worker::{dictionary, mutant};
@@ -224,9 +224,10 @@ fn classify(
                 return Some((
                     "multi-line-error".into(),
                     format!(
-                        "{shape}: {} stderr lines: {}",
+                        "{shape}: {} stderr lines: {} | {}",
                         body.lines().count().max(2),
-                        normalize(body, paths)
+                        normalize(&flat(body), paths),
+                        head(body, 120)
                     ),
                 ));
             }
@@ -234,9 +235,10 @@ fn classify(
                 return Some((
                     "long-error".into(),
                     format!(
-                        "{shape}: a {}-byte error line: {}",
+                        "{shape}: a {}-byte error line: {} | {}",
                         body.len(),
-                        normalize(body, paths)
+                        normalize(&flat(body), paths),
+                        head(body, 120)
                     ),
                 ));
             }

@@ -26,6 +26,27 @@ pub struct Finding<'a> {
     pub extra: &'a str,
 }
 
+/// A message on one line: line breaks shown as `⏎`, at most 1 MiB (for [`normalize`] to
+/// see the template around a broken or huge quote).
+pub fn flat(msg: &str) -> String {
+    let mut end = msg.len().min(1 << 20);
+    while !msg.is_char_boundary(end) {
+        end -= 1;
+    }
+    msg[..end].replace("\r\n", "⏎").replace(['\n', '\r'], "⏎")
+}
+
+/// The first `n` characters of a message, on one line (what a finding shows of it).
+pub fn head(msg: &str, n: usize) -> String {
+    let end = msg.char_indices().nth(n).map_or(msg.len(), |(i, _)| i);
+    let h = flat(&msg[..end]);
+    if end < msg.len() {
+        format!("{h}…")
+    } else {
+        h
+    }
+}
+
 /// Replaces what varies between instances of one defect: the paths given, digit runs, the
 /// content of quotes; keeps the first line, at most 160 characters.
 pub fn normalize(msg: &str, paths: &[&str]) -> String {
@@ -103,7 +124,26 @@ pub enum Recorded {
 
 /// The dedup key of a finding.
 pub fn key(target: &str, class: &str, message: &str) -> String {
-    format!("{target}\t{class}\t{}", normalize(message, &[]))
+    // a description "template | start of the message": the template alone
+    let m = message.split(" | ").next().unwrap_or(message);
+    format!("{target}\t{class}\t{}", normalize(m, &[]))
+}
+
+/// The distinct findings of `target` in a run log, and how many of them are new.
+pub fn in_log(log: &Path, target: &str) -> (usize, usize) {
+    let text = std::fs::read_to_string(log).unwrap_or_default();
+    let mut all = std::collections::BTreeSet::new();
+    let mut new = std::collections::BTreeSet::new();
+    for l in text.lines() {
+        let f: Vec<&str> = l.splitn(5, '\t').collect();
+        if f.len() == 5 && f[0] == target {
+            all.insert(f[2].to_string());
+            if f[3] == "new" {
+                new.insert(f[2].to_string());
+            }
+        }
+    }
+    (all.len(), new.len())
 }
 
 /// Writes a finding (input, description) unless a no larger input of its key is stored;
@@ -140,7 +180,7 @@ pub fn record(out: &Path, log: &Path, f: &Finding) -> std::io::Result<(Recorded,
         writeln!(d, "target: {}", f.target)?;
         writeln!(d, "class: {}", f.class)?;
         writeln!(d, "message: {}", f.message)?;
-        writeln!(d, "key: {}", normalize(f.message, &[]))?;
+        writeln!(d, "key: {}", k.splitn(3, '\t').nth(2).unwrap_or(""))?;
         writeln!(d, "seed: {}", f.seed)?;
         writeln!(d, "input: {} ({} bytes)", shown, f.input.len())?;
         if !f.extra.is_empty() {

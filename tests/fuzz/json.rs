@@ -157,9 +157,11 @@ fn write_str(s: &str, out: &mut String) {
 
 type Path = Vec<usize>;
 
+/// Every node's path (at most 200,000 nodes, 300 deep: the paths of a deeply nested
+/// document would otherwise take memory quadratic in its depth).
 fn paths(j: &J, cur: &mut Path, out: &mut Vec<Path>) {
     out.push(cur.clone());
-    if out.len() > 200_000 {
+    if out.len() > 200_000 || cur.len() >= 300 {
         return;
     }
     for i in 0..j.children() {
@@ -399,7 +401,7 @@ fn op(rng: &mut Rng, doc: &mut J, partner: Option<&J>, mild: bool) {
             }
         }
         7 => {
-            let depth = *rng.pick(&[2, 10, 127, 129, 200, 1000, 5000]);
+            let depth = *rng.pick(&[2, 10, 126, 127, 128, 129, 200, 300]);
             let n = at_mut(doc, &any);
             let mut v = std::mem::replace(n, J::Null);
             for _ in 0..depth {

@@ -246,28 +246,33 @@ fn main() {
             let s = cli::fuzz(&c);
             total_execs += s.execs;
             let secs = start.elapsed().as_secs_f64();
+            let (distinct, new) = findings::in_log(&log, t.name());
             format!(
-                "{:<10} {:>9} execs {:>8.1}/s  answered {} refused {} findings {}  slowest clean run {:.2} s",
+                "{:<10} {:>9} execs {:>8.1}/s  answered {} refused {}  findings: {} runs, {} distinct ({} new)  slowest clean run {:.2} s",
                 t.name(),
                 s.execs,
                 s.execs as f64 / secs,
                 s.answered,
                 s.refused,
                 s.findings,
+                distinct,
+                new,
                 s.slowest.as_secs_f64()
             )
         } else {
             let s = supervise::run_reader(&cfg, t, &log);
+            let (distinct, new) = findings::in_log(&log, t.name());
             total_execs += s.execs;
             let secs = start.elapsed().as_secs_f64();
             format!(
-                "{:<10} {:>9} execs {:>8.1}/s  accepted {} refused {} findings {} (worker restarts {})  seeds {} fixtures + {} generated, kept {}  peak {} MiB, slowest {} ms ({} bytes)",
+                "{:<10} {:>9} execs {:>8.1}/s  accepted {} refused {}  findings: {} distinct ({} new), worker restarts {}  seeds {} fixtures + {} generated, kept {}  peak {} MiB, slowest {} ms ({} bytes)",
                 t.name(),
                 s.execs,
                 s.execs as f64 / secs,
                 s.ok,
                 s.err,
-                s.findings,
+                distinct,
+                new,
                 s.workers.saturating_sub(1),
                 s.seeds.0,
                 s.seeds.1,

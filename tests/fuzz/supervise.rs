@@ -11,7 +11,6 @@ pub struct ReaderStats {
     pub execs: u64,
     pub ok: u64,
     pub err: u64,
-    pub findings: u64,
     pub workers: u64,
     pub kept: u64,
     pub peak: usize,
@@ -67,17 +66,29 @@ pub fn death(status: &std::process::ExitStatus, stderr: &str) -> (String, String
     }
 }
 
-/// Waits for a child with a hard deadline (killing it beyond).
+/// Waits for a worker with a hard deadline, and kills it when its state file shows no new
+/// execution for `stall` (a hang the watchdog cannot see: in the harness, between inputs).
 fn wait_until(
     child: &mut std::process::Child,
     limit: Duration,
+    state: &Path,
+    stall: Duration,
 ) -> (std::process::ExitStatus, bool) {
     let start = Instant::now();
+    let mut last = (0u64, Instant::now());
+    let mut checked = Instant::now();
     loop {
         if let Some(st) = child.try_wait().expect("wait") {
             return (st, false);
         }
-        if start.elapsed() > limit {
+        if checked.elapsed() > Duration::from_secs(1) {
+            checked = Instant::now();
+            let execs = worker::read_state(state).map(|s| s.0).unwrap_or(0);
+            if execs != last.0 {
+                last = (execs, Instant::now());
+            }
+        }
+        if start.elapsed() > limit || last.1.elapsed() > stall {
             let _ = child.kill();
             return (child.wait().expect("wait after kill"), true);
         }
@@ -124,12 +135,26 @@ pub fn run_reader(cfg: &Config, t: Target, log: &Path) -> ReaderStats {
             .stderr(std::fs::File::create(&err_path).expect("worker stderr"));
         let mut child = c.spawn().expect("spawn a worker");
         s.workers += 1;
-        let (status, killed) = wait_until(
-            &mut child,
-            left + cfg.timeout * 2 + Duration::from_secs(120),
-        );
+        // the watchdog aborts an input after 4 × the limit of wall time; beyond that and a
+        // margin for loading the corpus, the worker is stuck
+        let stall = cfg.timeout * 4 + Duration::from_secs(30);
+        let (status, killed) = wait_until(&mut child, left + stall, &state, stall);
         let out = std::fs::read_to_string(&out_path).unwrap_or_default();
         let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+        // lines a worker prints as it goes (so that a worker that dies still reports them)
+        for l in out.lines() {
+            let v: Vec<u64> = l
+                .split('\t')
+                .skip(1)
+                .map(|x| x.parse().unwrap_or(0))
+                .collect();
+            if l.starts_with("SEEDS\t") && v.len() == 2 {
+                s.seeds = (v[0], v[1]);
+            }
+            if l.starts_with("SLOWEST\t") && v.len() == 2 && v[0] > s.slowest.0 {
+                s.slowest = (v[0], v[1]);
+            }
+        }
         if let Some(l) = out.lines().find(|l| l.starts_with("STATS\t")) {
             let v: Vec<u64> = l
                 .split('\t')
@@ -139,13 +164,8 @@ pub fn run_reader(cfg: &Config, t: Target, log: &Path) -> ReaderStats {
             s.execs += v[0];
             s.ok += v[1];
             s.err += v[2];
-            s.findings += v[3];
             s.kept += v[4];
             s.peak = s.peak.max(v[5] as usize);
-            s.seeds = (v[6], v[7]);
-            if v[8] > s.slowest.0 {
-                s.slowest = (v[8], v[9]);
-            }
             if status.success() {
                 continue;
             }
@@ -157,7 +177,6 @@ pub fn run_reader(cfg: &Config, t: Target, log: &Path) -> ReaderStats {
                 t.name(),
                 err.trim()
             );
-            s.findings += 1;
             let f = findings::Finding {
                 target: t.name(),
                 class: "harness",
@@ -174,11 +193,15 @@ pub fn run_reader(cfg: &Config, t: Target, log: &Path) -> ReaderStats {
         s.execs += execs;
         s.ok += ok;
         s.err += errs;
-        s.findings += 1;
-        let (class, msg) = if killed {
+        let (class, msg) = if killed && running {
             (
                 "hang".to_string(),
                 "the worker stopped answering".to_string(),
+            )
+        } else if killed {
+            (
+                "harness".to_string(),
+                "the worker stopped answering between inputs".to_string(),
             )
         } else if !running {
             // not while an input ran: the harness itself (a mutation) failed

@@ -1,7 +1,7 @@
 //! The targets (one per reader, plus the planner driver), their corpora and the in-process
 //! execution of one input.
 
-use crate::findings::normalize;
+use crate::findings::{flat, head, normalize};
 use std::path::{Path, PathBuf};
 
 /// A fuzz target.
@@ -434,21 +434,27 @@ pub fn check_error(msg: &str) -> Verdict {
     if msg.trim().is_empty() {
         return Verdict::Finding("empty-error".into(), "an empty error message".into());
     }
+    // the description: the message's template (quotes and numbers abstracted over the whole
+    // message, so that the key does not depend on where a huge quote is cut), then its start
+    let template = normalize(&flat(msg), &[]);
     if msg.contains(['\n', '\r']) {
         return Verdict::Finding(
             "multi-line-error".into(),
             format!(
-                "error message of {} lines: {}",
+                "error message of {} lines: {template} | {}",
                 msg.lines().count().max(2),
-                msg.escape_debug()
+                head(msg, 120)
             ),
         );
     }
     if msg.len() > MAX_ERROR_LEN {
-        let head: String = msg.chars().take(160).collect();
         return Verdict::Finding(
             "long-error".into(),
-            format!("error message of {} bytes: {head}…", msg.len()),
+            format!(
+                "error message of {} bytes: {template} | {}",
+                msg.len(),
+                head(msg, 120)
+            ),
         );
     }
     Verdict::Ok(format!("err: {}", normalize(msg, &[])))

@@ -299,6 +299,12 @@ pub fn main(t: Target) -> ! {
     let mut seen: HashSet<String> = HashSet::new();
     let mut reported: HashSet<String> = HashSet::new();
     let mut stats = Stats::default();
+    let fixtures = corpus
+        .seeds
+        .iter()
+        .filter(|s| !s.name.starts_with("generated:"))
+        .count();
+    println!("SEEDS\t{fixtures}\t{}", n_seeds - fixtures);
     let deadline = epoch + env.budget;
     let mut kept_bytes = 0usize;
     if env.run_seeds {
@@ -371,23 +377,14 @@ pub fn main(t: Target) -> ! {
             }
         }
     }
-    let fixtures = corpus
-        .seeds
-        .iter()
-        .filter(|s| !s.name.starts_with("generated:"))
-        .count();
     println!(
-        "STATS\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}",
+        "STATS\t{}\t{}\t{}\t{}\t{}\t{}",
         stats.execs,
         stats.ok,
         stats.err,
         stats.findings,
         entries.len() - n_seeds,
-        stats.peak,
-        fixtures,
-        n_seeds - fixtures,
-        stats.slowest_ms,
-        stats.slowest_len
+        stats.peak
     );
     std::process::exit(0);
 }
@@ -469,6 +466,13 @@ fn exec(
     if ms > stats.slowest_ms {
         stats.slowest_ms = ms;
         stats.slowest_len = input.len();
+        println!("SLOWEST\t{ms}\t{}", input.len());
+        if ms >= 1000 {
+            // slow but within the limit: kept for a look (target/fuzz/slow/)
+            let dir = env.out.join("slow");
+            let _ = std::fs::create_dir_all(&dir);
+            let _ = std::fs::write(dir.join(format!("{}-{ms}ms.{}", t.name(), t.ext())), input);
+        }
     }
     match r {
         Ok(v) => v,
