@@ -9,7 +9,7 @@
 //! runaway output), `hang` (no answer within the timeout), `bad-exit` (any other code).
 
 use crate::commands::{FORMATS, command, cone_args};
-use crate::findings::{self, Finding, flat, head, normalize};
+use crate::findings::{self, Finding, head, normalize, template};
 use crate::rng::Rng;
 use crate::targets::{self, Corpus, MAX_ERROR_LEN, RelModel, Target};
 use crate::worker::{dictionary, mutant};
@@ -132,7 +132,17 @@ pub fn run_apart(
             ),
         ))
     } else {
-        classify(args, &status, &err, &out_path, named, &shape, &path_refs)
+        let input_bytes = std::fs::read(input).unwrap_or_default();
+        classify(
+            args,
+            &status,
+            &err,
+            &out_path,
+            named,
+            &shape,
+            &path_refs,
+            &input_bytes,
+        )
     };
     RunResult {
         finding,
@@ -173,7 +183,18 @@ fn classify(
     named: &[&Path],
     shape: &str,
     paths: &[&str],
+    input: &[u8],
 ) -> Option<(String, String)> {
+    // the template of the error: the paths and the input's own text abstracted
+    let tpl = |body: &str| {
+        let mut b = body.to_string();
+        for p in paths {
+            if !p.is_empty() {
+                b = b.replace(p, "FILE");
+            }
+        }
+        template(&b, input)
+    };
     let first_matching = |needle: &str| {
         err.lines()
             .find(|l| l.contains(needle))
@@ -226,7 +247,7 @@ fn classify(
                     format!(
                         "{shape}: {} stderr lines: {} | {}",
                         body.lines().count().max(2),
-                        normalize(&flat(body), paths),
+                        tpl(body),
                         head(body, 120)
                     ),
                 ));
@@ -237,7 +258,7 @@ fn classify(
                     format!(
                         "{shape}: a {}-byte error line: {} | {}",
                         body.len(),
-                        normalize(&flat(body), paths),
+                        tpl(body),
                         head(body, 120)
                     ),
                 ));
@@ -249,7 +270,7 @@ fn classify(
             {
                 return Some((
                     "error-not-naming-file".into(),
-                    format!("{shape}: {}", normalize(body, paths)),
+                    format!("{shape}: {}", tpl(body)),
                 ));
             }
             None

@@ -47,8 +47,84 @@ pub fn head(msg: &str, n: usize) -> String {
     }
 }
 
-/// Replaces what varies between instances of one defect: the paths given, digit runs, the
-/// content of quotes; keeps the first line, at most 160 characters.
+/// Pieces of an input that an error message may quote: the text between double quotes,
+/// the JSON strings and keys decoded, whitespace-separated tokens and whole lines.
+fn user_text(input: &[u8]) -> Vec<String> {
+    let text = String::from_utf8_lossy(input);
+    let mut out: Vec<String> = Vec::new();
+    for (i, piece) in text.split('"').enumerate() {
+        if i % 2 == 1 {
+            out.push(piece.to_string());
+        }
+    }
+    out.extend(text.split_whitespace().map(str::to_string));
+    out.extend(text.lines().map(|l| l.trim().to_string()));
+    if let Ok(v) = serde_json::from_slice::<serde_json::Value>(input) {
+        fn walk(v: &serde_json::Value, out: &mut Vec<String>) {
+            match v {
+                serde_json::Value::String(s) => out.push(s.clone()),
+                serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+                serde_json::Value::Object(o) => o.iter().for_each(|(k, x)| {
+                    out.push(k.clone());
+                    walk(x, out)
+                }),
+                serde_json::Value::Number(n) => out.push(n.to_string()),
+                _ => {}
+            }
+        }
+        walk(&v, &mut out);
+    }
+    out.retain(|s| !s.is_empty());
+    out.sort_by_key(|s| std::cmp::Reverse(s.len()));
+    out.dedup();
+    out.truncate(3000);
+    out
+}
+
+/// The template of an error message about `input`: every quoted piece of the input's own
+/// text (raw, escaped or with its line breaks flattened) replaced by `…`, then
+/// [`normalize`]d. User text quoted raw may itself contain quotes, so abstracting by the
+/// input rather than by quote characters keeps one defect one key.
+pub fn template(msg: &str, input: &[u8]) -> String {
+    // a long message: its first and last 4 KiB (the template's start and end), joined by ⋯
+    let cut = |mut i: usize, up: bool| {
+        while !msg.is_char_boundary(i) {
+            if up { i += 1 } else { i -= 1 }
+        }
+        i
+    };
+    let mut m = if msg.len() <= 8 << 10 {
+        flat(msg)
+    } else {
+        format!(
+            "{}⋯{}",
+            flat(&msg[..cut(4 << 10, false)]),
+            flat(&msg[cut(msg.len() - (4 << 10), true)..])
+        )
+    };
+    for c in user_text(input) {
+        if c.len() > m.len() {
+            continue;
+        }
+        let forms = [c.clone(), c.escape_debug().to_string(), flat(&c)];
+        for f in forms {
+            if f.is_empty() || !m.contains(&f) {
+                continue;
+            }
+            for q in ['"', '\''] {
+                let pat = format!("{q}{f}{q}");
+                if m.contains(&pat) {
+                    m = m.replace(&pat, &format!("{q}…{q}"));
+                }
+            }
+        }
+    }
+    normalize(&m, &[])
+}
+
+/// Replaces what varies between instances of one defect: the paths given, the content of
+/// quotes (`"…"`), numbers in any form (`12`, `-3/4`, `1.5e-3` become `N`); keeps the first
+/// line, at most 160 characters.
 pub fn normalize(msg: &str, paths: &[&str]) -> String {
     let mut line = msg.lines().next().unwrap_or("").to_string();
     for p in paths {
@@ -56,10 +132,10 @@ pub fn normalize(msg: &str, paths: &[&str]) -> String {
             line = line.replace(p, "FILE");
         }
     }
-    let mut out = String::new();
+    // quotes and digit runs
+    let mut out: Vec<char> = Vec::new();
     let mut quote: Option<char> = None;
     let mut escaped = false;
-    let mut last_digit = false;
     for c in line.chars() {
         if let Some(q) = quote {
             // inside a quote: skip to its end (a backslash escapes the next character)
@@ -77,23 +153,50 @@ pub fn normalize(msg: &str, paths: &[&str]) -> String {
             quote = Some(c);
             out.push(c);
             out.push('…');
-            last_digit = false;
             continue;
         }
         if c.is_ascii_digit() {
-            if !last_digit {
+            if out.last() != Some(&'N') {
                 out.push('N');
             }
-            last_digit = true;
             continue;
         }
-        last_digit = false;
         out.push(c);
-        if out.chars().count() >= 160 {
-            break;
+    }
+    // numbers: a sign, N, and what continues a number (`/`, `.`, an exponent, `⋯`) become N
+    let mut res = String::new();
+    let mut i = 0;
+    while i < out.len() {
+        let c = out[i];
+        let signed = (c == '-' || c == '+') && out.get(i + 1) == Some(&'N');
+        if c == 'N' || signed {
+            let mut j = if signed { i + 2 } else { i + 1 };
+            let mut end = j;
+            while j < out.len() {
+                let d = out[j];
+                let exp_sign = (d == 'e' || d == 'E')
+                    && (out.get(j + 1) == Some(&'N')
+                        || (matches!(out.get(j + 1), Some('-' | '+'))
+                            && out.get(j + 2) == Some(&'N')));
+                if d == 'N' {
+                    end = j + 1;
+                } else if !(matches!(d, '/' | '.' | '-' | '+' | '⋯') || exp_sign) {
+                    break;
+                }
+                j += 1;
+            }
+            res.push('N');
+            i = end;
+        } else {
+            res.push(c);
+            i += 1;
         }
     }
-    out
+    // a list of numbers is one number (a point cut in two by ⋯ stays the same point)
+    while res.contains("N, N") {
+        res = res.replace("N, N", "N");
+    }
+    res.chars().take(160).collect()
 }
 
 /// FNV-1a, 64 bits (stable across runs and machines: the findings' file names).

@@ -15,7 +15,7 @@
 //! `APART_FUZZ_MEMORY` (MiB: 1024 live bytes in-process, 4000 address space for the binary),
 //! `APART_FUZZ_MAX_LEN` (bytes per input, 256 KiB; 64 KiB in the smoke run), `APART_FUZZ_MINIMIZE` (`0`, `1` — the default
 //! in campaigns — or `all`), `APART_FUZZ_REPRO=FILE` (run one input of one target and say what
-//! it gives).
+//! it gives; a findings directory: rerun and regroup every input stored there).
 //!
 //! Layout: the supervisor (this file) replays `tests/fuzz/regressions/` first, then runs each
 //! reader target in worker processes (`worker.rs`; a worker that aborts on OOM or a hang is
@@ -298,7 +298,7 @@ fn main() {
 }
 
 /// Prints this run's distinct findings (from the run log); returns how many.
-fn summarize(log: &Path) -> usize {
+pub fn summarize(log: &Path) -> usize {
     let text = std::fs::read_to_string(log).unwrap_or_default();
     let mut seen = std::collections::BTreeMap::new();
     for l in text.lines() {

@@ -36,9 +36,98 @@ fn run_one_cli(cfg: &Config, file: &Path) -> Option<(String, String)> {
     std::fs::create_dir_all(&tmp).expect("tmp dir");
     let args = cli_args_for(file);
     let abs = std::fs::canonicalize(file).unwrap_or_else(|_| file.to_path_buf());
-    let r = cli::run_apart(&args, &abs, &[&abs], &tmp, &cfg.limits());
+    // an error may name the input, another file of the command (a model) or an output
+    let mut named: Vec<PathBuf> = vec![abs.clone(), tmp.join("out.svg"), tmp.join("out.json")];
+    named.extend(
+        args.iter()
+            .filter(|a| a.starts_with('/'))
+            .map(PathBuf::from),
+    );
+    let named_refs: Vec<&Path> = named.iter().map(PathBuf::as_path).collect();
+    let r = cli::run_apart(&args, &abs, &named_refs, &tmp, &cfg.limits());
     let _ = std::fs::remove_dir_all(&tmp);
-    r.finding
+    // the driver prefixes its findings with the input's format, stored in the description
+    let fmt = std::fs::read_to_string(file.with_extension("txt"))
+        .ok()
+        .and_then(|d| {
+            d.lines()
+                .find_map(|l| l.strip_prefix("message: ["))
+                .and_then(|m| m.split(']').next())
+                .map(str::to_string)
+        });
+    r.finding.map(|(c, m)| match fmt {
+        Some(f) => (c, format!("[{f}] {m}")),
+        None => (c, m),
+    })
+}
+
+/// `APART_FUZZ_REPRO=DIR`, a findings directory (another campaign's, or one kept from an
+/// older harness): reruns every stored input and records what it gives now under the
+/// current keys, into this run's findings; returns 1 if anything still fails.
+pub fn retriage(cfg: &Config, dir: &Path) -> i32 {
+    let started = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    let log = cfg.out.join("runs").join(format!("{started}-retriage.log"));
+    std::fs::create_dir_all(cfg.out.join("runs")).expect("runs dir");
+    let (mut runs, mut failing) = (0, 0);
+    for t in Target::ALL {
+        let Ok(rd) = std::fs::read_dir(dir.join(t.name())) else {
+            continue;
+        };
+        let mut files: Vec<PathBuf> = rd
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| is_input(p) && !p.to_string_lossy().contains(".min."))
+            .collect();
+        files.sort();
+        for f in files {
+            runs += 1;
+            let r = if t == Target::Cli {
+                run_one_cli(cfg, &f)
+            } else {
+                run_one(cfg, t, &f, &log)
+            };
+            let Some((class, msg)) = r else { continue };
+            failing += 1;
+            let desc = std::fs::read_to_string(f.with_extension("txt")).unwrap_or_default();
+            let seed = desc
+                .lines()
+                .find_map(|l| l.strip_prefix("seed: "))
+                .and_then(|x| x.parse().ok())
+                .unwrap_or(cfg.seed);
+            let args = (t == Target::Cli).then(|| cli_args_for(&f));
+            let input = std::fs::read(&f).unwrap_or_default();
+            let ext = f
+                .extension()
+                .and_then(|e| e.to_str())
+                .unwrap_or("txt")
+                .to_string();
+            let extra = format!("retriaged from {}", f.display());
+            let finding = findings::Finding {
+                target: t.name(),
+                class: &class,
+                message: &msg,
+                input: &input,
+                ext: &ext,
+                seed,
+                args: args.as_deref(),
+                extra: &extra,
+            };
+            if let Err(e) = findings::record(&cfg.out, &log, &finding) {
+                eprintln!("fuzz: cannot record a finding: {e}");
+            }
+        }
+    }
+    let distinct = crate::summarize(&log);
+    println!(
+        "fuzz: retriaged {runs} stored inputs: {failing} still fail, {distinct} distinct findings"
+    );
+    if cfg.minimize != "0" {
+        minimize_findings(cfg, &log, false);
+    }
+    i32::from(failing > 0)
 }
 
 fn is_input(p: &Path) -> bool {
@@ -90,6 +179,9 @@ pub fn replay_regressions(cfg: &Config, log: &Path) -> usize {
 
 /// `APART_FUZZ_REPRO=FILE`: runs one input on each selected target.
 pub fn repro(cfg: &Config, file: &Path) -> i32 {
+    if file.is_dir() {
+        return retriage(cfg, file);
+    }
     let log = cfg.out.join("runs").join("repro.log");
     std::fs::create_dir_all(cfg.out.join("runs")).expect("runs dir");
     let mut code = 0;
@@ -207,7 +299,6 @@ pub fn minimize_findings(cfg: &Config, log: &Path, all: bool) {
                 .to_string()
         };
         let class = field("class: ");
-        let want = field("key: ");
         if class == "hang" && t != Target::Cli {
             // each attempt costs the whole time limit; keep the stored input
         }
@@ -233,7 +324,12 @@ pub fn minimize_findings(cfg: &Config, log: &Path, all: bool) {
                     .join(format!("min-{}", std::process::id()));
                 let _ = std::fs::create_dir_all(&tmp);
                 let abs = std::fs::canonicalize(&probe).unwrap_or(probe.clone());
-                let fmt = want.split(']').next().unwrap_or("").to_string() + "]";
+                let fmt = field("message: ")
+                    .split(']')
+                    .next()
+                    .unwrap_or("")
+                    .to_string()
+                    + "]";
                 cli::run_apart(a, &abs, &[&abs], &tmp, &cfg.limits())
                     .finding
                     .map(|(c, m)| (c, format!("{fmt} {m}")))
@@ -241,7 +337,11 @@ pub fn minimize_findings(cfg: &Config, log: &Path, all: bool) {
                 run_one(cfg, t, &probe, log)
             };
             match r {
-                Some((c, m)) => c == class && findings::normalize(&m, &[]) == want,
+                Some((c, m)) => {
+                    c == class
+                        && findings::key(&tname, &c, &m)
+                            == findings::key(&tname, &class, &field("message: "))
+                }
                 None => false,
             }
         };

@@ -1,7 +1,7 @@
 //! The targets (one per reader, plus the planner driver), their corpora and the in-process
 //! execution of one input.
 
-use crate::findings::{flat, head, normalize};
+use crate::findings::{head, normalize, template};
 use std::path::{Path, PathBuf};
 
 /// A fuzz target.
@@ -429,14 +429,14 @@ pub enum Verdict {
 /// Longest error message accepted as one readable line.
 pub const MAX_ERROR_LEN: usize = 4096;
 
-/// Checks an error message: one line, not empty, not huge.
-pub fn check_error(msg: &str) -> Verdict {
+/// Checks an error message about `input`: one line, not empty, not huge.
+pub fn check_error(msg: &str, input: &[u8]) -> Verdict {
     if msg.trim().is_empty() {
         return Verdict::Finding("empty-error".into(), "an empty error message".into());
     }
     // the description: the message's template (quotes and numbers abstracted over the whole
     // message, so that the key does not depend on where a huge quote is cut), then its start
-    let template = normalize(&flat(msg), &[]);
+    let template = template(msg, input);
     if msg.contains(['\n', '\r']) {
         return Verdict::Finding(
             "multi-line-error".into(),
@@ -475,7 +475,7 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
     let text: &str = &text;
     match target {
         Target::Json2 => match apart::io::read_assembly2(text) {
-            Err(e) => check_error(&e.to_string()),
+            Err(e) => check_error(&e.to_string(), bytes),
             Ok(a) => {
                 let j = apart::io::assembly2_to_json(&a);
                 match apart::io::assembly2_from_json(&j) {
@@ -490,21 +490,21 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
         },
         Target::Json3 => {
             match apart::io::parse_json(text).and_then(|d| apart::io::assembly3_from_json(&d)) {
-                Err(e) => check_error(&e.to_string()),
+                Err(e) => check_error(&e.to_string(), bytes),
                 Ok(_) => Verdict::Ok("ok".into()),
             }
         }
         Target::Obj => match apart::io::read_obj(text) {
-            Err(e) => check_error(&e.to_string()),
+            Err(e) => check_error(&e.to_string(), bytes),
             Ok(_) => Verdict::Ok("ok".into()),
         },
         Target::Contact => {
             let doc: serde_json::Value = match serde_json::from_str(text) {
                 Ok(d) => d,
-                Err(e) => return check_error(&format!("invalid JSON: {e}")),
+                Err(e) => return check_error(&format!("invalid JSON: {e}"), bytes),
             };
             match apart::contact::contact_model_from_json(&doc) {
-                Err(e) => check_error(&e.to_string()),
+                Err(e) => check_error(&e.to_string(), bytes),
                 Ok(m) => {
                     let j = apart::contact::contact_model_to_json(&m);
                     match apart::contact::contact_model_from_json(&j) {
@@ -521,7 +521,7 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
             }
         }
         Target::Relational => match apart::relational::parse_model(text) {
-            Err(e) => check_error(&e.to_string()),
+            Err(e) => check_error(&e.to_string(), bytes),
             Ok(_) => Verdict::Ok("ok".into()),
         },
         Target::Oracle => {
@@ -529,16 +529,16 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
                 return Verdict::Ok("no model".into());
             };
             match apart::relational::parse_oracle_file(&m.model, text) {
-                Err(e) => check_error(&e.to_string()),
+                Err(e) => check_error(&e.to_string(), bytes),
                 Ok(_) => Verdict::Ok("ok".into()),
             }
         }
         Target::Rows => match apart::cli::arrangement::parse_rows(Path::new("rows.json"), text) {
-            Err(e) => check_error(&e.to_string()),
+            Err(e) => check_error(&e.to_string(), bytes),
             Ok(_) => Verdict::Ok("ok".into()),
         },
         Target::Dimacs => match apart::hardness::cnf::parse_dimacs(text) {
-            Err(e) => check_error(&e.to_string()),
+            Err(e) => check_error(&e.to_string(), bytes),
             Ok(cnf) => {
                 let back = apart::hardness::cnf::parse_dimacs(&cnf.to_dimacs(&[]));
                 let same = back
