@@ -195,11 +195,6 @@ fn classify(
         }
         template(&b, input)
     };
-    let first_matching = |needle: &str| {
-        err.lines()
-            .find(|l| l.contains(needle))
-            .map(|l| normalize(l, paths))
-    };
     if let Some(sig) = status.signal() {
         if sig == 6 {
             return Some(abort_class(err, shape, paths));
@@ -275,13 +270,23 @@ fn classify(
             }
             None
         }
-        Some(101) => Some((
-            "panic".into(),
-            format!(
-                "{shape}: {}",
-                first_matching("panicked").unwrap_or_else(|| normalize(err, paths))
-            ),
-        )),
+        Some(101) => {
+            // "thread 'main' panicked at src/x.rs:L:C:" and the message on the next line
+            let lines: Vec<&str> = err.lines().collect();
+            let at = lines.iter().position(|l| l.contains("panicked at "));
+            let what = match at {
+                Some(i) => {
+                    let loc = &lines[i][lines[i].find("panicked at ").unwrap_or(0)..];
+                    let msg = lines
+                        .get(i + 1)
+                        .map(|m| normalize(m, paths))
+                        .unwrap_or_default();
+                    format!("{loc} {msg}")
+                }
+                None => normalize(err, paths),
+            };
+            Some(("panic".into(), format!("{shape}: {what}")))
+        }
         Some(134) => Some(abort_class(err, shape, paths)),
         Some(c) => Some((
             "bad-exit".into(),

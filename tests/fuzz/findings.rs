@@ -229,7 +229,19 @@ pub enum Recorded {
 pub fn key(target: &str, class: &str, message: &str) -> String {
     // a description "template | start of the message": the template alone
     let m = message.split(" | ").next().unwrap_or(message);
-    format!("{target}\t{class}\t{}", normalize(m, &[]))
+    // a panic's location is kept exactly (two lines of one file are two bugs)
+    let at = m
+        .find("panicked at ")
+        .map(|i| {
+            let rest = &m[i + "panicked at ".len()..];
+            rest.split(|c: char| c.is_whitespace() || c == ',')
+                .next()
+                .unwrap_or("")
+                .trim_end_matches(':')
+                .to_string()
+        })
+        .unwrap_or_default();
+    format!("{target}\t{class}\t{at}{}", normalize(m, &[]))
 }
 
 /// The distinct findings of `target` in a run log, and how many of them are new.
