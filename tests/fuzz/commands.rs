@@ -203,7 +203,7 @@ pub fn command(rng: &mut Rng, t: Target, model: Option<&Path>, small: bool) -> V
             ];
             rng.pick(&c).clone()
         }
-        Target::Cli => unreachable!(),
+        Target::Cli | Target::SelfTest => unreachable!("no command for {}", t.name()),
     }
 }
 

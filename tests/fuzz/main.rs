@@ -45,6 +45,7 @@ use targets::Target;
 static ALLOC: alloc::Tracking = alloc::Tracking;
 
 /// The campaign settings.
+#[derive(Clone)]
 pub struct Config {
     pub seconds: f64,
     pub smoke: bool,
@@ -228,6 +229,10 @@ fn main() {
         cfg.cli_memory_kib / 1024,
         findings::findings_dir(&cfg.out).display()
     );
+    if let Err(e) = replay::self_test(&cfg, &log) {
+        println!("fuzz: SELF-TEST FAILED: {e}");
+        std::process::exit(1);
+    }
     let regression_failures = replay::replay_regressions(&cfg, &log);
     let mut total_execs = 0u64;
     for &t in &cfg.targets {

@@ -387,3 +387,39 @@ pub fn minimize_findings(cfg: &Config, log: &Path, all: bool) {
         );
     }
 }
+
+/// Checks the harness itself before fuzzing: a panic, an allocation beyond the limit, an
+/// endless loop and a two-line error, each run through a worker as a reader input is, must
+/// come back as `panic`, `oom`, `hang` and `multi-line-error`, and a plain input as clean.
+pub fn self_test(cfg: &Config, log: &Path) -> Result<(), String> {
+    let mut c = cfg.clone();
+    c.timeout = Duration::from_millis(300);
+    let dir = cfg
+        .out
+        .join("tmp")
+        .join(format!("selftest-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let cases = [
+        ("panic", Some("panic")),
+        ("oom", Some("oom")),
+        ("hang", Some("hang")),
+        ("multi-line", Some("multi-line-error")),
+        ("fine", None),
+    ];
+    let start = Instant::now();
+    for (input, want) in cases {
+        let f = dir.join(format!("{input}.txt"));
+        std::fs::write(&f, input).map_err(|e| e.to_string())?;
+        let got = run_one(&c, Target::SelfTest, &f, log);
+        if got.as_ref().map(|(class, _)| class.as_str()) != want {
+            let _ = std::fs::remove_dir_all(&dir);
+            return Err(format!("input {input:?} gave {got:?}, expected {want:?}"));
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    println!(
+        "fuzz: self-test: a panic, an OOM, a hang and a two-line error are detected ({:.1} s)",
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
+}

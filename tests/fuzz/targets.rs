@@ -25,6 +25,9 @@ pub enum Target {
     Dimacs,
     /// The planners through the `apart` binary (subprocesses).
     Cli,
+    /// The harness's own check (not in [`Target::ALL`]): inputs `panic`, `oom`, `hang` and
+    /// `multi-line` must be classified as such, anything else accepted.
+    SelfTest,
 }
 
 impl Target {
@@ -53,11 +56,15 @@ impl Target {
             Target::Rows => "rows",
             Target::Dimacs => "dimacs",
             Target::Cli => "cli",
+            Target::SelfTest => "selftest",
         }
     }
 
     /// The target of a name.
     pub fn from_name(s: &str) -> Option<Target> {
+        if s == "selftest" {
+            return Some(Target::SelfTest);
+        }
         Target::ALL.into_iter().find(|t| t.name() == s)
     }
 
@@ -80,6 +87,7 @@ impl Target {
             Target::Rows => "apart arrangement FILE",
             Target::Dimacs => "apart gadget --cnf FILE -o /dev/null",
             Target::Cli => "(the command is in the finding)",
+            Target::SelfTest => "(none)",
         }
     }
 
@@ -170,7 +178,7 @@ impl Target {
                 "c x\n",
                 "-2147483648",
             ],
-            Target::Cli => &[],
+            Target::Cli | Target::SelfTest => &[],
         }
     }
 }
@@ -411,7 +419,7 @@ fn generated(target: Target, models: &[RelModel]) -> Vec<String> {
             }
             v
         }
-        Target::Cli => Vec::new(),
+        Target::Cli | Target::SelfTest => Vec::new(),
     }
 }
 
@@ -548,6 +556,22 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
                     format!("{back:?}").chars().take(200).collect()
                 })
             }
+        },
+        Target::SelfTest => match text.trim() {
+            "panic" => panic!("the self-test's panic"),
+            "oom" => {
+                // beyond any limit the harness sets: the allocator refuses, the worker aborts
+                let v: Vec<u8> = Vec::with_capacity(1 << 40);
+                Verdict::Ok(format!("{}", v.capacity()))
+            }
+            "hang" => {
+                let mut x = 0u64;
+                loop {
+                    x = std::hint::black_box(x.wrapping_add(1));
+                }
+            }
+            "multi-line" => check_error("line one\nline two", bytes),
+            _ => Verdict::Ok("ok".into()),
         },
         Target::Cli => unreachable!("the planner driver runs subprocesses"),
     }
