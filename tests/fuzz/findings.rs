@@ -196,7 +196,50 @@ pub fn normalize(msg: &str, paths: &[&str]) -> String {
     while res.contains("N, N") {
         res = res.replace("N, N", "N");
     }
-    res.chars().take(160).collect()
+    collapse_json(&res).chars().take(160).collect()
+}
+
+/// A JSON value echoed in a message (`found {"…":[N,true]}`), abstracted already to
+/// punctuation, `"…"` and `N`, becomes one `…`.
+fn collapse_json(s: &str) -> String {
+    let c: Vec<char> = s.chars().collect();
+    let mut out = String::new();
+    let mut i = 0;
+    let punct = |x: char| {
+        matches!(
+            x,
+            '[' | ']' | '{' | '}' | ',' | ':' | '"' | '…' | 'N' | ' ' | '-' | '.' | '⋯'
+        )
+    };
+    while i < c.len() {
+        if c[i] == '[' || c[i] == '{' {
+            let mut j = i;
+            loop {
+                if j < c.len() && punct(c[j]) {
+                    j += 1;
+                    continue;
+                }
+                // the literals of JSON inside the value
+                let rest: String = c[j..c.len().min(j + 5)].iter().collect();
+                if let Some(w) = ["true", "false", "null"]
+                    .iter()
+                    .find(|w| rest.starts_with(*w))
+                {
+                    j += w.len();
+                    continue;
+                }
+                break;
+            }
+            if j - i >= 4 {
+                out.push('…');
+                i = j;
+                continue;
+            }
+        }
+        out.push(c[i]);
+        i += 1;
+    }
+    out
 }
 
 /// FNV-1a, 64 bits (stable across runs and machines: the findings' file names).

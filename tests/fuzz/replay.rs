@@ -1,6 +1,6 @@
 //! Regressions, one-input reproduction and the minimisation of findings.
 
-use crate::supervise::run_one;
+use crate::supervise::{run_many, run_one};
 use crate::targets::{self, Target};
 use crate::{Config, cli, env_f64, findings, minimize};
 use std::path::{Path, PathBuf};
@@ -82,13 +82,13 @@ pub fn retriage(cfg: &Config, dir: &Path) -> i32 {
             .filter(|p| is_input(p) && !p.to_string_lossy().contains(".min."))
             .collect();
         files.sort();
-        for f in files {
+        let results = if t == Target::Cli {
+            files.iter().map(|f| run_one_cli(cfg, f)).collect()
+        } else {
+            run_many(cfg, t, &files, &log)
+        };
+        for (f, r) in files.into_iter().zip(results) {
             runs += 1;
-            let r = if t == Target::Cli {
-                run_one_cli(cfg, &f)
-            } else {
-                run_one(cfg, t, &f, &log)
-            };
             let Some((class, msg)) = r else { continue };
             failing += 1;
             let desc = std::fs::read_to_string(f.with_extension("txt")).unwrap_or_default();
@@ -156,13 +156,13 @@ pub fn replay_regressions(cfg: &Config, log: &Path) -> usize {
             .filter(|p| is_input(p))
             .collect();
         files.sort();
-        for f in files {
+        let results = if t == Target::Cli {
+            files.iter().map(|f| run_one_cli(cfg, f)).collect()
+        } else {
+            run_many(cfg, t, &files, log)
+        };
+        for (f, r) in files.into_iter().zip(results) {
             n += 1;
-            let r = if t == Target::Cli {
-                run_one_cli(cfg, &f)
-            } else {
-                run_one(cfg, t, &f, log)
-            };
             if let Some((class, msg)) = r {
                 failures += 1;
                 println!(

@@ -245,27 +245,83 @@ pub fn run_reader(cfg: &Config, t: Target, log: &Path) -> ReaderStats {
 
 /// Runs one input of a reader target in a fresh worker: the finding (class, message), if any.
 pub fn run_one(cfg: &Config, t: Target, file: &Path, log: &Path) -> Option<(String, String)> {
+    run_many(cfg, t, &[file.to_path_buf()], log).pop().flatten()
+}
+
+/// Runs inputs of a reader target in workers (one after the other; a worker that dies on
+/// an input is replaced from the next one): the finding of each, if any.
+pub fn run_many(
+    cfg: &Config,
+    t: Target,
+    files: &[std::path::PathBuf],
+    log: &Path,
+) -> Vec<Option<(String, String)>> {
     let tmp = cfg.out.join("tmp");
     std::fs::create_dir_all(&tmp).expect("tmp dir");
-    let mut c = worker_command(cfg, t, log);
-    let out = c
-        .env("APART_FUZZ_WORKER_REPRO", file)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn a worker");
-    let o = out.wait_with_output().expect("worker output");
-    let stdout = String::from_utf8_lossy(&o.stdout);
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    if let Some(l) = stdout.lines().find(|l| l.starts_with("VERDICT\t")) {
-        let mut parts = l.splitn(3, '\t').skip(1);
-        let class = parts.next().unwrap_or("").to_string();
-        let msg = parts.next().unwrap_or("").to_string();
-        return if class == "ok" {
-            None
+    let tag = format!("{}-{}", t.name(), std::process::id());
+    let list = tmp.join(format!("list-{tag}"));
+    let state = tmp.join(format!("replay-state-{tag}"));
+    let (out_path, err_path) = (
+        tmp.join(format!("replay-{tag}.out")),
+        tmp.join(format!("replay-{tag}.err")),
+    );
+    let text: Vec<String> = files
+        .iter()
+        .map(|f| {
+            std::fs::canonicalize(f)
+                .unwrap_or_else(|_| f.clone())
+                .display()
+                .to_string()
+        })
+        .collect();
+    std::fs::write(&list, text.join("\n") + "\n").expect("write the list");
+    let mut results: Vec<Option<(String, String)>> = vec![None; files.len()];
+    let mut from = 0;
+    while from < files.len() {
+        let _ = std::fs::remove_file(&state);
+        let mut c = worker_command(cfg, t, log);
+        c.env("APART_FUZZ_WORKER_LIST", &list)
+            .env("APART_FUZZ_WORKER_FROM", from.to_string())
+            .env("APART_FUZZ_WORKER_STATE", &state)
+            .stdout(std::fs::File::create(&out_path).expect("worker stdout"))
+            .stderr(std::fs::File::create(&err_path).expect("worker stderr"));
+        let mut child = c.spawn().expect("spawn a worker");
+        let stall = cfg.timeout * 4 + Duration::from_secs(30);
+        let (status, killed) =
+            wait_until(&mut child, Duration::from_secs(u64::MAX / 4), &state, stall);
+        let out = std::fs::read_to_string(&out_path).unwrap_or_default();
+        let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+        let mut last = None;
+        for l in out.lines() {
+            let f: Vec<&str> = l.splitn(4, '\t').collect();
+            if f.len() == 4 && f[0] == "VERDICT" {
+                if let Ok(i) = f[1].parse::<usize>() {
+                    last = Some(i);
+                    if f[2] != "ok" && i < results.len() {
+                        results[i] = Some((f[2].to_string(), f[3].to_string()));
+                    }
+                }
+            }
+        }
+        if status.success() && !killed {
+            break;
+        }
+        // the worker died on the input after the last one it answered
+        let i = worker::read_state(&state).map_or(last.map_or(from, |l| l + 1), |s| {
+            s.0.saturating_sub(1) as usize
+        });
+        if i >= results.len() {
+            break;
+        }
+        results[i] = Some(if killed {
+            ("hang".into(), "the worker stopped answering".into())
         } else {
-            Some((class, msg))
-        };
+            death(&status, &err)
+        });
+        from = i + 1;
     }
-    Some(death(&o.status, &stderr))
+    for p in [&list, &state, &out_path, &err_path] {
+        let _ = std::fs::remove_file(p);
+    }
+    results
 }

@@ -78,7 +78,7 @@ impl Env {
             memory: num("APART_FUZZ_MEMORY", 1 << 30) as usize,
             max_len: num("APART_FUZZ_MAX_LEN", 256 << 10) as usize,
             run_seeds: var("APART_FUZZ_WORKER_SEEDS").is_some_and(|v| v == "1"),
-            repro: var("APART_FUZZ_WORKER_REPRO").map(PathBuf::from),
+            repro: var("APART_FUZZ_WORKER_LIST").map(PathBuf::from),
         }
     }
 }
@@ -278,18 +278,40 @@ pub fn main(t: Target) -> ! {
     let env = Env::get();
     let epoch = Instant::now();
     install_panic_hook();
-    let corpus = targets::corpus(t);
     start_watchdog(epoch, env.timeout_ms);
-    if let Some(path) = &env.repro {
-        let bytes =
-            std::fs::read(path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
-        let v = exec(t, &corpus, &bytes, &env, epoch, None, &mut Stats::default());
-        match v {
-            Verdict::Ok(sig) => println!("VERDICT\tok\t{sig}"),
-            Verdict::Finding(class, msg) => println!("VERDICT\t{class}\t{msg}"),
+    if let Some(list) = &env.repro {
+        // replay mode: the inputs listed in a file, from an index on; only the models are
+        // needed (oracle tables refer to them)
+        let corpus = targets::Corpus {
+            seeds: Vec::new(),
+            pool: Vec::new(),
+            models: targets::relational_models(&targets::fixture_files()),
+        };
+        let text = std::fs::read_to_string(list)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", list.display()));
+        let from = num("APART_FUZZ_WORKER_FROM", 0) as usize;
+        let mut state = State::open(&env.state);
+        let mut stats = Stats::default();
+        for (i, f) in text.lines().enumerate().skip(from) {
+            let bytes = std::fs::read(f).unwrap_or_default();
+            stats.execs = i as u64;
+            let v = exec(
+                t,
+                &corpus,
+                &bytes,
+                &env,
+                epoch,
+                Some(&mut state),
+                &mut stats,
+            );
+            match v {
+                Verdict::Ok(sig) => println!("VERDICT\t{i}\tok\t{sig}"),
+                Verdict::Finding(class, msg) => println!("VERDICT\t{i}\t{class}\t{msg}"),
+            }
         }
         std::process::exit(0);
     }
+    let corpus = targets::corpus(t);
     let mut state = State::open(&env.state);
     let mut rng = Rng::new(env.seed);
     let pool: Vec<&[u8]> = corpus.pool.iter().map(|b| b.as_slice()).collect();
