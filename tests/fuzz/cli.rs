@@ -43,6 +43,9 @@ pub struct RunResult {
     pub elapsed: Duration,
 }
 
+/// The code of a run that could not be started (not counted as a run of `apart`).
+pub const SKIPPED: i32 = -2;
+
 fn apart_bin() -> &'static str {
     env!("CARGO_BIN_EXE_apart")
 }
@@ -68,7 +71,7 @@ pub fn run_apart(
         limits.output_bytes / 512
     );
     let start = Instant::now();
-    let mut child = Command::new("sh")
+    let spawned = Command::new("sh")
         .arg("-c")
         .arg(script)
         .arg(apart_bin())
@@ -77,8 +80,19 @@ pub fn run_apart(
         .stdin(Stdio::null())
         .stdout(stdout)
         .stderr(stderr)
-        .spawn()
-        .expect("spawn sh");
+        .spawn();
+    let mut child = match spawned {
+        Ok(c) => c,
+        // e.g. an argument list beyond the system's limit: not a run of apart
+        Err(e) => {
+            return RunResult {
+                finding: None,
+                code: SKIPPED,
+                sig: format!("not run: {e}"),
+                elapsed: start.elapsed(),
+            };
+        }
+    };
     // the timeout is on CPU time (a loaded machine does not make hangs), with a wall-clock
     // backstop of three times as much
     let pid = child.id().to_string();
@@ -382,7 +396,6 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
     let start = Instant::now();
     let small_limit = 4096;
     while start.elapsed() < cfg.budget {
-        stats.execs += 1;
         // apart cone: numbers on the command line
         if rng.chance(1, 16) {
             let args = cone_args(&mut rng);
@@ -521,6 +534,10 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
 }
 
 fn tally(stats: &mut CliStats, r: &RunResult) {
+    if r.code == SKIPPED {
+        return;
+    }
+    stats.execs += 1;
     match (&r.finding, r.code) {
         (Some(_), _) => stats.findings += 1,
         (None, 0 | 1) => stats.answered += 1,

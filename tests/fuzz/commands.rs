@@ -220,7 +220,15 @@ pub fn cone_args(rng: &mut Rng) -> Vec<String> {
         let mut n = Vec::new();
         for _ in 0..3 {
             n.push(match rng.below(8) {
-                0 => crate::mutate::extreme_number(rng),
+                0 => {
+                    // at most a few thousand digits: command lines have a length limit
+                    let x = crate::mutate::extreme_number(rng);
+                    if x.len() > 5000 {
+                        crate::mutate::huge_digits(rng, 5000)
+                    } else {
+                        x
+                    }
+                }
                 1 => format!("{}/{}", rng.range(0, 9) as i64 - 4, rng.range(0, 5)),
                 2 => "0".into(),
                 _ => (rng.range(0, 6) as i64 - 3).to_string(),
