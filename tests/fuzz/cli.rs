@@ -177,6 +177,18 @@ fn read_capped(p: &Path, cap: usize) -> Vec<u8> {
 
 /// The command with files abstracted: `partition --all FILE`.
 pub fn command_shape(args: &[String]) -> String {
+    if args.first().is_some_and(|a| a == "cone") {
+        // the normals are the input
+        let flags: Vec<&str> = args[1..]
+            .iter()
+            .filter(|a| a.starts_with("--"))
+            .map(String::as_str)
+            .collect();
+        return format!(
+            "cone {}NORMALS",
+            flags.iter().map(|f| format!("{f} ")).collect::<String>()
+        );
+    }
     args.iter()
         .map(|a| {
             if a == "{}" || a.starts_with('/') {
