@@ -442,10 +442,14 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
                 }
             })
             .expect("a format");
-        let (t, _, entries) = &corpora.per[fi];
+        let (t, c, entries) = &corpora.per[fi];
         let t = *t;
-        // seeds: small ones in the smoke run; in campaigns large ones less often
-        let candidates: Vec<usize> = (0..entries.len())
+        // parents: the seeds two times in three (kept mutants are mostly refused ones, and
+        // the point of this driver is to reach the planners); small ones in the smoke run,
+        // large ones less often in campaigns
+        let n_seeds = c.seeds.len();
+        let from_seeds = rng.chance(2, 3) && n_seeds > 0;
+        let candidates: Vec<usize> = (0..if from_seeds { n_seeds } else { entries.len() })
             .filter(|&i| !cfg.smoke || entries[i].len() <= small_limit)
             .collect();
         if candidates.is_empty() {
@@ -532,7 +536,12 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
                     &extra,
                 );
             }
-            None if new && r.elapsed < cfg.limits.timeout / 4 && input_bytes.len() <= 64 << 10 => {
+            // new behaviour worth a parent: an answer, or (one time in four) a new refusal
+            None if new
+                && r.elapsed < cfg.limits.timeout / 4
+                && input_bytes.len() <= 64 << 10
+                && (matches!(r.code, 0 | 1) || rng.chance(1, 4)) =>
+            {
                 let e = &mut corpora.per[fi].2;
                 if e.len() < 2048 {
                     e.push(input_bytes);
