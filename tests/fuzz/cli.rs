@@ -9,7 +9,7 @@
 //! runaway output), `hang` (no answer within the timeout), `bad-exit` (any other code).
 
 use crate::commands::{FORMATS, command, cone_args};
-use crate::findings::{self, Finding, head, normalize, template};
+use crate::findings::{self, Finding, head, normalize, short, template};
 use crate::rng::Rng;
 use crate::targets::{self, Corpus, MAX_ERROR_LEN, RelModel, Target};
 use crate::worker::{dictionary, mutant};
@@ -219,7 +219,7 @@ fn classify(
                 b = b.replace(p, "FILE");
             }
         }
-        template(&b, input)
+        short(&template(&b, input))
     };
     if let Some(sig) = status.signal() {
         if sig == 6 {

@@ -59,6 +59,12 @@ fn user_text(input: &[u8]) -> Vec<String> {
     }
     out.extend(text.split_whitespace().map(str::to_string));
     out.extend(text.lines().map(|l| l.trim().to_string()));
+    // a line's argument (an OBJ `o NAME`, a DIMACS header's numbers)
+    out.extend(
+        text.lines()
+            .filter_map(|l| l.trim().split_once(char::is_whitespace))
+            .map(|(_, a)| a.trim().to_string()),
+    );
     if let Ok(v) = serde_json::from_slice::<serde_json::Value>(input) {
         fn walk(v: &serde_json::Value, out: &mut Vec<String>) {
             match v {
@@ -84,42 +90,96 @@ fn user_text(input: &[u8]) -> Vec<String> {
 /// The template of an error message about `input`: every quoted piece of the input's own
 /// text (raw, escaped or with its line breaks flattened) replaced by `…`, then
 /// [`normalize`]d. User text quoted raw may itself contain quotes, so abstracting by the
-/// input rather than by quote characters keeps one defect one key.
+/// input rather than by quote characters keeps one defect one key. A message over 8 KiB is
+/// cut to its first and last 4 KiB (joined by `⋯`); a quote that runs into the cut is
+/// recognised by the input's text it starts or ends.
 pub fn template(msg: &str, input: &[u8]) -> String {
-    // a long message: its first and last 4 KiB (the template's start and end), joined by ⋯
+    let cands = user_text(input);
+    let forms = |c: &String| [c.clone(), c.escape_debug().to_string(), flat(c)];
+    let long: Vec<String> = cands
+        .iter()
+        .filter(|c| c.len() >= 16)
+        .take(200)
+        .flat_map(forms)
+        .collect();
+    let replace_all = |m: &mut String| {
+        for c in &cands {
+            if c.len() > m.len() {
+                continue;
+            }
+            for f in forms(c) {
+                if f.is_empty() || !m.contains(&f) {
+                    continue;
+                }
+                for q in ['"', '\''] {
+                    let pat = format!("{q}{f}{q}");
+                    if m.contains(&pat) {
+                        *m = m.replace(&pat, &format!("{q}…{q}"));
+                    }
+                }
+            }
+        }
+    };
     let cut = |mut i: usize, up: bool| {
         while !msg.is_char_boundary(i) {
             if up { i += 1 } else { i -= 1 }
         }
         i
     };
-    let mut m = if msg.len() <= 8 << 10 {
-        flat(msg)
-    } else {
-        format!(
-            "{}⋯{}",
-            flat(&msg[..cut(4 << 10, false)]),
-            flat(&msg[cut(msg.len() - (4 << 10), true)..])
-        )
+    let quotes = |s: &str| -> Vec<usize> {
+        s.char_indices()
+            .filter(|(_, c)| *c == '"' || *c == '\'')
+            .map(|(i, _)| i)
+            .collect()
     };
-    for c in user_text(input) {
-        if c.len() > m.len() {
-            continue;
+    let m = if msg.len() <= 8 << 10 {
+        let mut m = flat(msg);
+        replace_all(&mut m);
+        m
+    } else {
+        let mut h = flat(&msg[..cut(4 << 10, false)]);
+        replace_all(&mut h);
+        // a quote open at the cut: what follows it starts some input text
+        if let Some(q) = quotes(&h).into_iter().find(|&q| {
+            let rest = &h[q + 1..];
+            rest.len() >= 16 && long.iter().any(|f| f.starts_with(rest))
+        }) {
+            h.truncate(q + 1);
+            h.push('…');
         }
-        let forms = [c.clone(), c.escape_debug().to_string(), flat(&c)];
-        for f in forms {
-            if f.is_empty() || !m.contains(&f) {
-                continue;
-            }
-            for q in ['"', '\''] {
-                let pat = format!("{q}{f}{q}");
-                if m.contains(&pat) {
-                    m = m.replace(&pat, &format!("{q}…{q}"));
-                }
+        let mut t = flat(&msg[cut(msg.len() - (4 << 10), true)..]);
+        replace_all(&mut t);
+        if let Some(q) = quotes(&t).into_iter().rev().find(|&q| {
+            let before = &t[..q];
+            before.len() >= 16 && long.iter().any(|f| f.ends_with(before))
+        }) {
+            t = format!("…{}", &t[q..]);
+        }
+        format!("{h}⋯{t}")
+    };
+    normalize(&m, &[])
+}
+
+/// The start of a template that names the message's site: up to its third abstracted
+/// piece (`…`) or 60 characters. What follows depends on the user text (lists of names,
+/// JSON values echoed whole) more than on the site.
+pub fn short(template: &str) -> String {
+    let mut out = String::new();
+    let mut pieces = 0;
+    for (n, c) in template.chars().enumerate() {
+        if n >= 60 {
+            out.push('…');
+            break;
+        }
+        out.push(c);
+        if c == '…' {
+            pieces += 1;
+            if pieces == 3 {
+                break;
             }
         }
     }
-    normalize(&m, &[])
+    out
 }
 
 /// Replaces what varies between instances of one defect: the paths given, the content of

@@ -1,7 +1,7 @@
 //! The targets (one per reader, plus the planner driver), their corpora and the in-process
 //! execution of one input.
 
-use crate::findings::{head, normalize, template};
+use crate::findings::{head, normalize, short, template};
 use std::path::{Path, PathBuf};
 
 /// A fuzz target.
@@ -444,7 +444,7 @@ pub fn check_error(msg: &str, input: &[u8]) -> Verdict {
     }
     // the description: the message's template (quotes and numbers abstracted over the whole
     // message, so that the key does not depend on where a huge quote is cut), then its start
-    let template = template(msg, input);
+    let template = short(&template(msg, input));
     if msg.contains(['\n', '\r']) {
         return Verdict::Finding(
             "multi-line-error".into(),
