@@ -270,7 +270,7 @@ fn dot(a: &[BigRational], b: &[BigRational]) -> BigRational {
 }
 
 fn fmt_vec(v: &[BigRational]) -> String {
-    let s: Vec<String> = v.iter().map(crate::exact::format_rational).collect();
+    let s: Vec<String> = v.iter().map(crate::exact::text::number).collect();
     format!("({})", s.join(", "))
 }
 

@@ -70,6 +70,32 @@ pub fn quote(text: &str) -> String {
     quote_with(text, '"')
 }
 
+/// An exact number computed from the input (a witness point, a coordinate) for a message:
+/// as [`format_rational`](super::format_rational) writes it when that is at most
+/// [`QUOTE_MAX_CHARS`] characters, otherwise its first 24 and last 8 characters around an
+/// ellipsis, and its length (a 700-digit witness made a 5 KB error line).
+///
+/// ```
+/// use apart::exact::text::number;
+/// use num_bigint::BigInt;
+/// use num_rational::BigRational;
+/// assert_eq!(number(&BigRational::new(BigInt::from(-7), BigInt::from(2))), "-7/2");
+/// let big = BigRational::from_integer(BigInt::from(10).pow(700u32));
+/// let n = number(&big);
+/// assert!(n.starts_with("1000") && n.ends_with("000 (701 characters)"), "{n}");
+/// assert!(n.len() < 60);
+/// ```
+pub fn number(x: &num_rational::BigRational) -> String {
+    let s = super::format_rational(x);
+    let n = s.chars().count();
+    if n <= QUOTE_MAX_CHARS {
+        return s;
+    }
+    let head: String = s.chars().take(24).collect();
+    let tail: String = s.chars().skip(n - 8).collect();
+    format!("{head}…{tail} ({n} characters)")
+}
+
 /// `text` between two `q` characters, escaped (`q` and `\` included) and truncated to
 /// [`QUOTE_MAX_CHARS`] characters, with its length in characters when cut.
 ///

@@ -60,7 +60,7 @@ pub enum AssemblyError {
 
 impl fmt::Display for AssemblyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        use crate::exact::format_rational as r;
+        use crate::exact::text::number as r;
         use crate::exact::text::quote as q;
         match self {
             AssemblyError::TooFewParts(n) => {

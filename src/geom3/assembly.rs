@@ -9,9 +9,7 @@
 
 use super::blocked::{OriginPosition3, blocked_region};
 use super::hull::{Hull, HullError, P3};
-use crate::exact::{
-    EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, Kernel3, Sign, bits, format_rational,
-};
+use crate::exact::{EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, Kernel3, Sign, bits};
 use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
 use num_traits::Zero;
@@ -115,9 +113,9 @@ impl fmt::Display for Assembly3Error {
                 "parts {} and {} overlap: the point ({}, {}, {}) is inside both",
                 q(a),
                 q(b),
-                format_rational(&witness[0]),
-                format_rational(&witness[1]),
-                format_rational(&witness[2])
+                crate::exact::text::number(&witness[0]),
+                crate::exact::text::number(&witness[1]),
+                crate::exact::text::number(&witness[2])
             ),
         }
     }
