@@ -195,12 +195,20 @@ impl Model {
     }
 }
 
-/// Reads and validates an assembly file of either dimension: `.obj` files are polyhedral,
-/// JSON files are polyhedral when their parts have `"pieces"`, planar otherwise (a contact
-/// model, with `"contacts"`, is refused: it has no geometry). The file is read within the
-/// input limits ([`super::read_input`]); an assembly with more pairs of pieces than
-/// `--max-piece-pairs` is refused before any planner runs.
-pub fn load_model(path: &Path) -> Result<Model, Error> {
+/// An input file of the planners: an assembly, or a contact model (JSON with `"contacts"`).
+pub enum Input {
+    /// A validated planar or polyhedral assembly.
+    Model(Model),
+    /// A validated contact model.
+    Contacts(crate::contact::ContactModel),
+}
+
+/// Reads an input file once, within the input limits ([`super::read_input`]): `.obj` files
+/// are polyhedral assemblies; JSON files are contact models when they have `"contacts"`,
+/// polyhedral assemblies when their parts have `"pieces"`, planar ones otherwise. An
+/// assembly with more pairs of pieces than `--max-piece-pairs` is refused before any
+/// planner runs.
+pub fn load_input(path: &Path) -> Result<Input, Error> {
     let text = super::read_input(path)?;
     let model = if is_obj_path(path) {
         crate::io::read_obj(&text)
@@ -209,25 +217,36 @@ pub fn load_model(path: &Path) -> Result<Model, Error> {
     } else {
         let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
         if crate::contact::is_contact_model_json(&doc) {
-            return Err(Error::file(
-                path,
-                "a contact model has no geometry for translations to infinity: use partition --motion infinitesimal",
-            ));
+            return crate::contact::contact_model_from_json(&doc)
+                .map(Input::Contacts)
+                .map_err(|e| Error::file(path, e));
         }
         model_from_json(path, &doc)?
     };
-    check_model(path, model)
+    check_model(path, model).map(Input::Model)
+}
+
+/// Reads and validates an assembly file of either dimension ([`load_input`]; a contact
+/// model is refused: it has no geometry).
+pub fn load_model(path: &Path) -> Result<Model, Error> {
+    match load_input(path)? {
+        Input::Model(m) => Ok(m),
+        Input::Contacts(_) => Err(Error::file(
+            path,
+            "a contact model has no geometry for translations to infinity: use partition --motion infinitesimal",
+        )),
+    }
 }
 
 /// Whether `path` names an OBJ file (by its extension, any case).
-pub fn is_obj_path(path: &Path) -> bool {
+fn is_obj_path(path: &Path) -> bool {
     path.extension()
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
 }
 
 /// The assembly of a parsed JSON document (planar or polyhedral); errors name `path`.
-pub fn model_from_json(path: &Path, doc: &Value) -> Result<Model, Error> {
+fn model_from_json(path: &Path, doc: &Value) -> Result<Model, Error> {
     if crate::io::is_assembly3_json(doc) {
         crate::io::assembly3_from_json(doc)
             .map(Model::Polyhedral)
@@ -240,7 +259,7 @@ pub fn model_from_json(path: &Path, doc: &Value) -> Result<Model, Error> {
 }
 
 /// `model` if its piece pairs are within `--max-piece-pairs`.
-pub fn check_model(path: &Path, model: Model) -> Result<Model, Error> {
+fn check_model(path: &Path, model: Model) -> Result<Model, Error> {
     match &model {
         Model::Planar(a) => check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)?,
         Model::Polyhedral(a) => {

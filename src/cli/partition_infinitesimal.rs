@@ -8,19 +8,15 @@
 //! `vx vy vz wx wy wz` in space, the motion of `moving` relative to the rest) and `kind`
 //! (`separating` or `sliding`); these names are a contract.
 
-use super::common::{
-    Model, Progress, check_model, is_obj_path, model_from_json, names_of, names_text,
-};
+use super::common::{Input, Model, Progress, load_input, names_of, names_text};
 use super::partition::PartitionArgs;
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::{Ndbg, PartSet};
 use crate::contact::{
-    ContactModel, ContactRows, contact_model_from_json, is_contact_model_json, planar_contacts,
-    polyhedral_contacts, simplify, twist_names,
+    ContactModel, ContactRows, planar_contacts, polyhedral_contacts, simplify, twist_names,
 };
 use crate::exact::{Exact, Kernel, NaiveF64, RobustF64, RowKernel};
 use crate::io::json::ints_json;
-use crate::io::parse_json;
 use crate::plan::{
     FreeSplit, Infinitesimal, InfinitesimalNdbg, MotionKind, SearchOptions, partition_all,
     partition_one,
@@ -50,28 +46,16 @@ pub struct LoadedContacts {
 /// Reads a contact model, or computes the exact contacts of an assembly file (the file is
 /// read once, within `--max-input-bytes`); errors name the file.
 pub fn load_contacts(path: &Path) -> Result<LoadedContacts, Error> {
-    let text = crate::cli::read_input(path)?;
-    let model = if is_obj_path(path) {
-        crate::io::read_obj(&text)
-            .map(Model::Polyhedral)
-            .map_err(|e| Error::file(path, e))?
-    } else {
-        let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
-        if is_contact_model_json(&doc) {
-            let model = contact_model_from_json(&doc).map_err(|e| Error::file(path, e))?;
-            return Ok(LoadedContacts {
-                model,
-                source: "contact model",
-            });
-        }
-        model_from_json(path, &doc)?
-    };
-    match check_model(path, model)? {
-        Model::Planar(a) => Ok(LoadedContacts {
+    match load_input(path)? {
+        Input::Contacts(model) => Ok(LoadedContacts {
+            model,
+            source: "contact model",
+        }),
+        Input::Model(Model::Planar(a)) => Ok(LoadedContacts {
             model: planar_contacts(&a),
             source: "planar assembly",
         }),
-        Model::Polyhedral(a) => Ok(LoadedContacts {
+        Input::Model(Model::Polyhedral(a)) => Ok(LoadedContacts {
             model: polyhedral_contacts(&a).map_err(|e| Error::file(path, e))?,
             source: "polyhedral assembly",
         }),
