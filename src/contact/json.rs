@@ -238,10 +238,15 @@ pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactError
     let dim = obj
         .get("dimension")
         .ok_or_else(|| ContactError::model("missing \"dimension\" (2 or 3)"))?;
-    let dimension =
-        dim.as_u64().filter(|d| *d == 2 || *d == 3).ok_or_else(|| {
-            ContactError::model(format!("\"dimension\" must be 2 or 3, found {dim}"))
-        })? as usize;
+    let dimension = dim.as_u64().filter(|d| *d == 2 || *d == 3).ok_or_else(|| {
+        // a number as written (cut when long), anything else by its kind: the value
+        // may be a whole document
+        let found = match dim {
+            Value::Number(n) => crate::exact::text::quote(&n.to_string()),
+            other => kind(other).to_string(),
+        };
+        ContactError::model(format!("\"dimension\" must be 2 or 3, found {found}"))
+    })? as usize;
     let parts = obj
         .get("parts")
         .ok_or_else(|| ContactError::model("missing \"parts\""))?;
