@@ -8,7 +8,6 @@
 //! positive factor and every face of an arrangement is the same on both.
 
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 use std::fmt;
@@ -267,7 +266,7 @@ fn primitive_bits_beyond(r: &[BigRational], max_bits: u64) -> Option<u64> {
         if q.is_one() || (&den % q).is_zero() {
             continue;
         }
-        den = den.lcm(q);
+        den = super::wide::lcm_big(&den, q);
         if den.bits() > max_bits {
             return Some(den.bits());
         }
@@ -275,7 +274,7 @@ fn primitive_bits_beyond(r: &[BigRational], max_bits: u64) -> Option<u64> {
     let mut ints: Vec<BigInt> = r.iter().map(|x| x.numer() * (&den / x.denom())).collect();
     let mut g = BigInt::zero();
     for x in &ints {
-        g = g.gcd(x);
+        g = super::wide::gcd_big(&g, x);
     }
     if !g.is_zero() {
         for x in &mut ints {
@@ -291,13 +290,13 @@ pub fn primitive_row(r: &[BigRational]) -> (Vec<BigInt>, BigRational) {
     let mut den = BigInt::one();
     for x in r {
         if !x.denom().is_one() {
-            den = den.lcm(x.denom());
+            den = super::wide::lcm_big(&den, x.denom());
         }
     }
     let mut ints: Vec<BigInt> = r.iter().map(|x| x.numer() * (&den / x.denom())).collect();
     let mut g = BigInt::zero();
     for x in &ints {
-        g = g.gcd(x);
+        g = super::wide::gcd_big(&g, x);
     }
     if g.is_zero() {
         return (ints, BigRational::one());
@@ -306,7 +305,7 @@ pub fn primitive_row(r: &[BigRational]) -> (Vec<BigInt>, BigRational) {
         *x /= &g;
     }
     debug_assert!(g.is_positive());
-    (ints, BigRational::new(den, g))
+    (ints, super::wide::ratio_big(den, g))
 }
 
 #[cfg(test)]

@@ -541,9 +541,100 @@ impl Int for BigInt {
     }
 }
 
+/// The non-negative gcd of two big integers, fast when their sizes differ.
+///
+/// num-bigint's `gcd` is Stein's binary algorithm, which removes about one bit per pass over
+/// the larger number: `gcd(9, 10^3352)` costs ~11,000 passes of 200 words (a millisecond),
+/// and a rows file of such numbers took seconds to read. Here a Euclidean remainder is taken
+/// while one operand has 64 or more bits more than the other (each `O(n·m)` and removing at
+/// least 64 bits), numbers that fit in 64 bits finish with the machine gcd, and only
+/// operands of about the same size go to Stein's algorithm.
+///
+/// ```
+/// use apart::exact::wide::gcd_big;
+/// use num_bigint::BigInt;
+/// let big = num_traits::pow(BigInt::from(10), 3352) * 3;
+/// assert_eq!(gcd_big(&BigInt::from(-9), &big), BigInt::from(3));
+/// assert_eq!(gcd_big(&BigInt::from(0), &BigInt::from(-4)), BigInt::from(4));
+/// ```
+pub fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
+    let (mut a, mut b) = (a.magnitude().clone(), b.magnitude().clone());
+    loop {
+        if a < b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        if b.is_zero() {
+            return BigInt::from(a);
+        }
+        if let (Some(x), Some(y)) = (a.to_u64(), b.to_u64()) {
+            return BigInt::from(Integer::gcd(&x, &y));
+        }
+        if a.bits() >= b.bits() + 64 {
+            a %= &b;
+            continue;
+        }
+        return BigInt::from(Integer::gcd(&a, &b));
+    }
+}
+
+/// The non-negative lcm of two big integers (0 when either is 0), by [`gcd_big`].
+pub fn lcm_big(a: &BigInt, b: &BigInt) -> BigInt {
+    if a.is_zero() || b.is_zero() {
+        return <BigInt as Zero>::zero();
+    }
+    Signed::abs(&(a / gcd_big(a, b) * b))
+}
+
+/// `n / d` in lowest terms with a positive denominator, reduced by [`gcd_big`] (what
+/// `BigRational::new` does with Stein's gcd). Panics when `d` is zero, as `new` does.
+pub fn ratio_big(n: BigInt, d: BigInt) -> BigRational {
+    assert!(!d.is_zero(), "zero denominator");
+    let g = gcd_big(&n, &d);
+    let (mut n, mut d) = (n / &g, d / &g);
+    if d.is_negative() {
+        n = -n;
+        d = -d;
+    }
+    BigRational::new_raw(n, d)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `gcd_big`, `lcm_big` and `ratio_big` agree with num's on operands of every relative
+    /// size and sign (the fast paths: unbalanced, machine-sized, balanced, zero).
+    #[test]
+    fn big_gcd_agrees_with_num() {
+        fn next(x: &mut u64) -> u64 {
+            *x ^= *x << 13;
+            *x ^= *x >> 7;
+            *x ^= *x << 17;
+            *x
+        }
+        fn make(x: &mut u64, limbs: u64) -> BigInt {
+            let mut v = <BigInt as Zero>::zero();
+            for _ in 0..limbs {
+                v = (v << 64) + BigInt::from(next(x));
+            }
+            if next(x) % 2 == 0 { -v } else { v }
+        }
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..400 {
+            let (la, lb, lc) = (next(&mut x) % 12, next(&mut x) % 12, next(&mut x) % 4);
+            let common = make(&mut x, lc);
+            let a = make(&mut x, la) * &common;
+            let b = make(&mut x, lb) * &common;
+            assert_eq!(gcd_big(&a, &b), Integer::gcd(&a, &b), "{a} {b}");
+            assert_eq!(lcm_big(&a, &b), Integer::lcm(&a, &b), "{a} {b}");
+            if !b.is_zero() {
+                let r = ratio_big(a.clone(), b.clone());
+                assert_eq!(r, BigRational::new(a.clone(), b.clone()));
+                assert!(Signed::is_positive(r.denom()));
+                assert_eq!(gcd_big(r.numer(), r.denom()), <BigInt as One>::one());
+            }
+        }
+    }
 
     fn ring_laws<I: Int>(values: &[i64]) {
         for &a in values {
