@@ -282,9 +282,12 @@ fn div_i64(a: i64, b: i64) -> i64 {
 #[inline]
 fn div_i128(a: i128, b: i128) -> i128 {
     debug_assert!(a % b == 0, "inexact division {a} / {b}");
-    // both fit 64 bits: the hardware division is much faster than __divti3
-    if let (Ok(x), Ok(y)) = (i64::try_from(a), i64::try_from(b)) {
-        return (x / y) as i128;
+    // both fit 64 bits: the hardware division is much faster than __divti3 (but
+    // `i64::MIN / -1` is 2^63, which only the wide division holds)
+    if let (Ok(x), Ok(y)) = (i64::try_from(a), i64::try_from(b))
+        && let Some(q) = x.checked_div(y)
+    {
+        return q as i128;
     }
     a / b
 }
@@ -292,7 +295,9 @@ fn div_i128(a: i128, b: i128) -> i128 {
 #[inline]
 fn div_i256(a: I256, b: I256) -> I256 {
     debug_assert!(a % b == I256::ZERO, "inexact division");
-    if let (Ok(x), Ok(y)) = (i128::try_from(a), i128::try_from(b)) {
+    if let (Ok(x), Ok(y)) = (i128::try_from(a), i128::try_from(b))
+        && (x != i128::MIN || y != -1)
+    {
         return I256::from(div_i128(x, y));
     }
     a / b
@@ -601,6 +606,16 @@ pub fn ratio_big(n: BigInt, d: BigInt) -> BigRational {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The fast paths of the exact divisions keep the quotients that overflow the narrower
+    /// type (`i64::MIN / -1` panicked on a planar model with a coordinate of 2^63, fuzz).
+    #[test]
+    fn narrow_fast_paths_do_not_overflow() {
+        assert_eq!(div_i128(i64::MIN as i128, -1), 1i128 << 63);
+        assert_eq!(div_i128(-6, 3), -2);
+        let m = I256::from(i128::MIN);
+        assert_eq!(div_i256(m, I256::from(-1i128)), -m);
+    }
 
     /// `gcd_big`, `lcm_big` and `ratio_big` agree with num's on operands of every relative
     /// size and sign (the fast paths: unbalanced, machine-sized, balanced, zero).
