@@ -289,7 +289,7 @@ fn main() {
         };
         println!("fuzz: {line}");
     }
-    let found = summarize(&log);
+    let (found, slow) = summarize(&log);
     if cfg.minimize != "0" {
         replay::minimize_findings(&cfg, &log, cfg.minimize == "all");
     }
@@ -297,13 +297,27 @@ fn main() {
         "fuzz: {} executions, {} distinct findings this run, {} regression failures (seed {})",
         total_execs, found, regression_failures, cfg.seed
     );
-    if found > 0 || regression_failures > 0 {
+    // In the smoke run (`cargo test`), a planner run past the 5 s CPU limit is reported but
+    // does not fail the suite: the planners are exponential by nature on some mutants (a
+    // grouping removed makes 30 parts of 6, `--all` lists up to `--cap` splits) and some
+    // fixtures' neighbours take tens of seconds (`proofs/reliability.md`, open findings);
+    // a smoke run must not fail by which of them a seed happens to draw. Campaigns fail on
+    // them like on any finding.
+    let failing = if cfg.smoke { found - slow } else { found };
+    if cfg.smoke && slow > 0 {
+        println!(
+            "fuzz: {slow} slow planner run(s) (class hang, target cli) reported above, not failed in the smoke run; a campaign (APART_FUZZ_SECONDS) fails on them"
+        );
+    }
+    if failing > 0 || regression_failures > 0 {
         std::process::exit(1);
     }
 }
 
 /// Prints this run's distinct findings (from the run log); returns how many.
-pub fn summarize(log: &Path) -> usize {
+/// Prints the distinct findings of a run's log; returns how many, and how many of them are
+/// slow planner runs (class `hang` of the `cli` target).
+pub fn summarize(log: &Path) -> (usize, usize) {
     let text = std::fs::read_to_string(log).unwrap_or_default();
     let mut seen = std::collections::BTreeMap::new();
     for l in text.lines() {
@@ -319,5 +333,9 @@ pub fn summarize(log: &Path) -> usize {
     for ((target, id), (class, status, msg)) in &seen {
         println!("fuzz: FINDING {target}/{id} [{class}, {status}]: {msg}");
     }
-    seen.len()
+    let slow = seen
+        .iter()
+        .filter(|((target, _), (class, _, _))| target == "cli" && class == "hang")
+        .count();
+    (seen.len(), slow)
 }

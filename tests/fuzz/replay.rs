@@ -120,7 +120,7 @@ pub fn retriage(cfg: &Config, dir: &Path) -> i32 {
             }
         }
     }
-    let distinct = crate::summarize(&log);
+    let (distinct, _) = crate::summarize(&log);
     println!(
         "fuzz: retriaged {runs} stored inputs: {failing} still fail, {distinct} distinct findings"
     );
