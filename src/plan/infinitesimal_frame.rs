@@ -41,7 +41,7 @@ use crate::exact::linalg::null_space;
 use crate::exact::{Exact, RowSet};
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Zero};
 
 /// The grid of the centre: `L / 2^GRID_BITS`.
 const GRID_BITS: i64 = 8;
@@ -161,7 +161,7 @@ impl Frame {
             return frame;
         };
         // L = 2^l ≥ the largest distance, the centre on the grid L / 2^GRID_BITS
-        let l = largest_distance_log2(lines, k, &centre).map_or(0, |r| r.ceil() as i64);
+        let l = largest_distance_log2(lines, k, &centre).unwrap_or(0);
         let grid = pow2(l - GRID_BITS);
         for c in centre.iter_mut() {
             let steps = (&*c / &grid + BigRational::new(BigInt::one(), BigInt::from(2))).floor();
@@ -370,19 +370,20 @@ fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
     Some(c)
 }
 
-/// `log₂` of the largest distance from `c` to a line `[a, b]` with `a ≠ 0` (in the plane
+/// `⌈log₂⌉` of the largest distance from `c` to a line `[a, b]` with `a ≠ 0` (in the plane
 /// `|b − c × a| / |a|`, in space the part of `b − c × a` perpendicular to `a`, over `|a|`),
-/// from the lines re-centred exactly, in `f64` after scaling each by a power of two; `None`
-/// when every such line passes through `c`.
-fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Option<f64> {
+/// exactly: with `b' = (b − c × a)·D` (`D` the common denominator of `c`), the squared
+/// distance is `N / M` with `N = b'²`, `M = |a|² D²` in the plane and
+/// `N = |b'|²|a|² − (a·b')²`, `M = |a|⁴ D²` in space, and the result is the least `l` with
+/// `4^l · M ≥ N`. `None` when every such line passes through `c`.
+fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Option<i64> {
     // c = C / D, D > 0 the common denominator
     let big_d = c.iter().fold(BigInt::one(), |d, x| {
-        num_integer::Integer::lcm(&d, x.denom())
+        crate::exact::wide::lcm_big(&d, x.denom())
     });
     let big_c: Vec<BigInt> = c.iter().map(|x| x.numer() * (&big_d / x.denom())).collect();
-    let shift = |x: &BigInt| (x.bits() as i64 - 60).max(0);
-    let (sd, df) = (shift(&big_d), scaled_by(&big_d, shift(&big_d)));
-    let mut best: Option<f64> = None;
+    let dot = |x: &[BigInt], y: &[BigInt]| -> BigInt { x.iter().zip(y).map(|(p, q)| p * q).sum() };
+    let mut best: Option<i64> = None;
     for r in lines {
         let a = &r[..k];
         if a.iter().all(Zero::is_zero) {
@@ -399,38 +400,39 @@ fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> 
                 })
                 .collect()
         };
-        let sa = shift(a.iter().map(|x| x.abs()).max().as_ref().expect("k ≥ 2"));
-        let sb = shift(bt.iter().map(|x| x.abs()).max().as_ref().expect("k ≥ 2"));
-        let af: Vec<f64> = a.iter().map(|x| scaled_by(x, sa)).collect();
-        let bf: Vec<f64> = bt.iter().map(|x| scaled_by(x, sb)).collect();
-        let na = af.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let perp = if k == 2 {
-            bf[0].abs()
+        let a2 = dot(a, a);
+        let d2 = &big_d * &big_d;
+        let (n, m) = if k == 2 {
+            (&bt[0] * &bt[0], &a2 * &d2)
         } else {
-            let along = af.iter().zip(&bf).map(|(x, y)| x * y).sum::<f64>() / (na * na);
-            bf.iter()
-                .zip(&af)
-                .map(|(y, x)| (y - along * x).powi(2))
-                .sum::<f64>()
-                .sqrt()
+            let ab = dot(a, &bt);
+            (dot(&bt, &bt) * &a2 - &ab * &ab, &a2 * &a2 * &d2)
         };
-        if perp > 0.0 && na > 0.0 {
-            let d = (perp / na / df).log2() + (sb - sa - sd) as f64;
-            best = Some(best.map_or(d, |b| b.max(d)));
+        if n.is_zero() {
+            continue;
         }
+        // N / M < 2^(bits N − bits M + 1): start above, step down while 4^(l−1)·M ≥ N
+        let mut l = (n.bits() as i64 - m.bits() as i64 + 2).div_euclid(2);
+        let fits = |l: i64| {
+            if l >= 0 {
+                (&m << (2 * l) as usize) >= n
+            } else {
+                m >= (&n << (-2 * l) as usize)
+            }
+        };
+        while fits(l - 1) {
+            l -= 1;
+        }
+        debug_assert!(fits(l));
+        best = Some(best.map_or(l, |b| b.max(l)));
     }
     best
-}
-
-/// `x · 2^(−t)` as `f64`, `t ≥ 0` (the low bits dropped: a heuristic's value).
-fn scaled_by(x: &BigInt, t: i64) -> f64 {
-    let y: BigInt = if t > 0 { x >> t as usize } else { x.clone() };
-    y.to_f64().unwrap_or(0.0)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use num_traits::Signed;
     use crate::contact::generate::engine_model;
 
     fn q(n: i64, d: i64) -> BigRational {
