@@ -7,9 +7,11 @@
 //! 736 wrong splits in 13 049 nodes and 19 s (translated by `10²⁰/3`); exact: 34 splits, 673
 //! nodes. Termination is asserted by work counters (search nodes, LP pivots), never by time.
 
+use crate::metamorphic::contact_transforms::{Sim2OrSim3, sim_model};
+use crate::metamorphic::transforms::Sim3;
 use apart::blocking::PartSet;
 use apart::contact::generate::{engine_model, moved};
-use apart::contact::{Contact, ContactModel, contact_model_to_json};
+use apart::contact::{ContactModel, contact_model_to_json};
 use apart::exact::{Exact, NaiveF64, RobustF64, RowKernel};
 use apart::plan::{Infinitesimal, LocallyFree, SearchOptions};
 use num_bigint::BigInt;
@@ -25,55 +27,9 @@ fn q(n: i128, d: i128) -> BigRational {
 /// The model under `p ↦ s·p + t` (normals and axes unchanged, pitches scaled): an exact
 /// similarity, so the locally free splits and their kinds are the same.
 fn similar(m: &ContactModel, s: &BigRational, t: &[BigRational]) -> ContactModel {
-    fn map(c: &Contact, s: &BigRational, t: &[BigRational]) -> Contact {
-        let p = |v: &[BigRational]| -> Vec<BigRational> {
-            v.iter().zip(t).map(|(x, y)| x * s + y).collect()
-        };
-        match c {
-            Contact::Point {
-                parts,
-                point,
-                normal,
-            } => Contact::Point {
-                parts: *parts,
-                point: p(point),
-                normal: normal.clone(),
-            },
-            Contact::Polygon {
-                parts,
-                points,
-                normal,
-            } => Contact::Polygon {
-                parts: *parts,
-                points: points.iter().map(|x| p(x)).collect(),
-                normal: normal.clone(),
-            },
-            Contact::AnyOf(alts) => Contact::AnyOf(alts.iter().map(|a| map(a, s, t)).collect()),
-            Contact::Cylinder { parts, point, axis } => Contact::Cylinder {
-                parts: *parts,
-                point: p(point),
-                axis: axis.clone(),
-            },
-            Contact::Thread {
-                parts,
-                point,
-                axis,
-                pitch,
-            } => Contact::Thread {
-                parts: *parts,
-                point: p(point),
-                axis: axis.clone(),
-                pitch: pitch * s,
-            },
-        }
-    }
-    ContactModel::new(
-        m.name.clone(),
-        m.dimension,
-        m.parts.clone(),
-        m.contacts.iter().map(|c| map(c, s, t)).collect(),
-    )
-    .expect("a similarity keeps a contact model valid")
+    let t = [t[0].clone(), t[1].clone(), t[2].clone()];
+    let sim = Sim3::scaling(s.clone()).then(&Sim3::translation(t));
+    sim_model(m, &Sim2OrSim3::Three(sim))
 }
 
 /// The variants of the engine, with names.
