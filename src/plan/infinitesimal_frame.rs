@@ -432,8 +432,8 @@ fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use num_traits::Signed;
     use crate::contact::generate::engine_model;
+    use num_traits::Signed;
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())
