@@ -127,7 +127,7 @@ impl Scalar for BigInt {
         }
     }
     fn gcd(&self, o: &Self) -> Self {
-        Integer::gcd(self, o)
+        crate::exact::wide::gcd_big(self, o)
     }
     fn div_exact(&self, o: &Self) -> Self {
         self / o

@@ -23,11 +23,12 @@
 //! independent generators, hence extreme). Exact integer arithmetic throughout.
 
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{Signed, Zero};
 
 fn primitive(v: Vec<BigInt>) -> Vec<BigInt> {
-    let g = v.iter().fold(BigInt::zero(), |g, x| g.gcd(x));
+    let g = v
+        .iter()
+        .fold(BigInt::zero(), |g, x| crate::exact::wide::gcd_big(&g, x));
     if g.is_zero() || g == BigInt::from(1) {
         return v;
     }

@@ -683,7 +683,7 @@ pub fn primitive_ints(v: &[BigRational]) -> Vec<BigInt> {
 pub fn primitive_bigints(v: &[BigInt]) -> Vec<BigInt> {
     let g = v
         .iter()
-        .fold(BigInt::zero(), |g, x| num_integer::Integer::gcd(&g, x));
+        .fold(BigInt::zero(), |g, x| crate::exact::wide::gcd_big(&g, x));
     if g.is_zero() {
         return v.to_vec();
     }

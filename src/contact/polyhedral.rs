@@ -45,7 +45,6 @@ use crate::exact::text::quote;
 use crate::exact::{ExactBig, Kernel3};
 use crate::geom3::{Assembly3, Hull};
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 use std::fmt;
@@ -174,7 +173,9 @@ impl HPoint {
             w = -w;
             c = [-&c[0], -&c[1], -&c[2]];
         }
-        let g = c.iter().fold(w.clone(), |g, x| g.gcd(x));
+        let g = c
+            .iter()
+            .fold(w.clone(), |g, x| crate::exact::wide::gcd_big(&g, x));
         if !g.is_one() && !g.is_zero() {
             c = [&c[0] / &g, &c[1] / &g, &c[2] / &g];
             w /= &g;

@@ -14,8 +14,8 @@
 //! | `det(a, b, c)` sign | `i128` when all components `< 2^40` (`3·2^40·2^81 < 2^123`), else an `f64` filter with a proven bound, else `BigInt` | `BigInt` |
 
 use super::Sign;
+use super::wide::gcd_big;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{Signed, ToPrimitive, Zero};
 
 /// A primitive integer vector of R³ (gcd 1, or the zero vector), exact.
@@ -112,10 +112,14 @@ impl IntVec3 {
     pub fn from_i128(v: [i128; 3]) -> IntVec3 {
         let g = gcd_i128(gcd_i128(v[0], v[1]), v[2]);
         debug_assert!(g >= 0);
-        let v = if g > 1 {
-            [v[0] / g, v[1] / g, v[2] / g]
-        } else {
+        let v = if g <= 1 {
             v
+        } else if v.iter().all(|c| i64::try_from(*c).is_ok()) {
+            // a 64-bit division where it suffices (the 128-bit one is a library call)
+            let g = g as i64;
+            v.map(|c| (c as i64 / g) as i128)
+        } else {
+            [v[0] / g, v[1] / g, v[2] / g]
         };
         if v.iter().all(|c| c.abs() < SMALL) {
             IntVec3::Small([v[0] as i64, v[1] as i64, v[2] as i64])
@@ -126,7 +130,7 @@ impl IntVec3 {
 
     /// The primitive vector with the direction of `v`.
     pub fn from_big(v: [BigInt; 3]) -> IntVec3 {
-        let g = v[0].gcd(&v[1]).gcd(&v[2]);
+        let g = gcd_big(&gcd_big(&v[0], &v[1]), &v[2]);
         let v = if g > BigInt::from(1) {
             [&v[0] / &g, &v[1] / &g, &v[2] / &g]
         } else {

@@ -191,7 +191,7 @@ pub fn primitive(x: &BigRational, y: &BigRational) -> [BigInt; 2] {
     let d = x.denom().lcm(y.denom());
     let xi = x.numer() * (&d / x.denom());
     let yi = y.numer() * (&d / y.denom());
-    let g = xi.gcd(&yi);
+    let g = crate::exact::wide::gcd_big(&xi, &yi);
     if g.is_zero() {
         return [BigInt::zero(), BigInt::zero()];
     }

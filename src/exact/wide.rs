@@ -17,7 +17,7 @@
 
 use crate::exact::Sign;
 use crate::exact::row_kernel::{Classes, FxHasher, RowNum};
-use num_bigint::BigInt;
+use num_bigint::{BigInt, BigUint};
 use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
@@ -539,21 +539,25 @@ impl Int for BigInt {
         self.clone()
     }
     fn gcd(&self, o: &Self) -> Self {
-        Integer::gcd(self, o)
+        gcd_big(self, o)
     }
     fn bits(&self) -> u64 {
         BigInt::bits(self)
     }
 }
 
-/// The non-negative gcd of two big integers, fast when their sizes differ.
+/// The non-negative gcd of two big integers, by Lehmer's algorithm.
 ///
 /// num-bigint's `gcd` is Stein's binary algorithm, which removes about one bit per pass over
 /// the larger number: `gcd(9, 10^3352)` costs ~11,000 passes of 200 words (a millisecond),
-/// and a rows file of such numbers took seconds to read. Here a Euclidean remainder is taken
-/// while one operand has 64 or more bits more than the other (each `O(n·m)` and removing at
-/// least 64 bits), numbers that fit in 64 bits finish with the machine gcd, and only
-/// operands of about the same size go to Stein's algorithm.
+/// a rows file of such numbers took seconds to read, and on a model with a 1,400-bit grid
+/// 72% of `partition --motion infinitesimal --method rays` was spent there (fuzz, `perf`).
+/// Here a Euclidean remainder is taken while one operand has 64 or more bits more than the
+/// other (each `O(n·m)` and removing at least 64 bits), numbers that fit in 64 bits finish
+/// with the machine gcd, and operands of about the same size take Lehmer's steps (Knuth,
+/// TAOCP vol. 2, §4.5.2, Algorithm L): the quotients of the leading 63 bits, while they are
+/// provably those of the whole numbers, are composed into a 2×2 cofactor matrix applied to
+/// both numbers at once, removing ~30 bits per pass of four word-by-bignum products.
 ///
 /// ```
 /// use apart::exact::wide::gcd_big;
@@ -563,22 +567,82 @@ impl Int for BigInt {
 /// assert_eq!(gcd_big(&BigInt::from(0), &BigInt::from(-4)), BigInt::from(4));
 /// ```
 pub fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
-    let (mut a, mut b) = (a.magnitude().clone(), b.magnitude().clone());
+    BigInt::from(gcd_biguint(a.magnitude().clone(), b.magnitude().clone()))
+}
+
+fn gcd_biguint(mut a: BigUint, mut b: BigUint) -> BigUint {
     loop {
         if a < b {
             std::mem::swap(&mut a, &mut b);
         }
         if b.is_zero() {
-            return BigInt::from(a);
+            return a;
         }
         if let (Some(x), Some(y)) = (a.to_u64(), b.to_u64()) {
-            return BigInt::from(Integer::gcd(&x, &y));
+            return BigUint::from(Integer::gcd(&x, &y));
         }
-        if a.bits() >= b.bits() + 64 {
+        if a.bits() >= b.bits() + 64 || b.bits() <= 64 {
             a %= &b;
             continue;
         }
-        return BigInt::from(Integer::gcd(&a, &b));
+        match lehmer_matrix(&a, &b) {
+            None => a %= &b,
+            Some([p, q, r, s]) => {
+                let (na, nb) = (apply_row(&a, &b, p, q), apply_row(&a, &b, r, s));
+                a = na;
+                b = nb;
+            }
+        }
+    }
+}
+
+/// The cofactors `[A, B, C, D]` (`|·| ≤ 2^63`, bounded by the leading digits) of Lehmer's inner
+/// loop on the leading 63 bits of `a ≥ b` (`b` within 64 bits of `a`'s size): the pair
+/// `(A·a + B·b, C·a + D·b)` is a pair of consecutive remainders of Euclid's algorithm on
+/// `(a, b)`. `None` when not even the first quotient is certain (then one Euclidean step
+/// is taken).
+fn lehmer_matrix(a: &BigUint, b: &BigUint) -> Option<[i128; 4]> {
+    let shift = a.bits().saturating_sub(63);
+    let mut x = (a >> shift).to_u64().expect("63 bits") as i128;
+    let mut y = (b >> shift).to_u64().expect("63 bits") as i128;
+    let (mut p, mut q, mut r, mut s) = (1i128, 0i128, 0i128, 1i128);
+    // the quotient is the whole numbers' one when both ends of the interval holding
+    // `a / b` give it (Knuth's test; the ends are kept non-negative, so that integer
+    // division is the floor)
+    loop {
+        if y + r <= 0 || y + s <= 0 || x + p < 0 || x + q < 0 {
+            break;
+        }
+        let q1 = (x + p) / (y + r);
+        let q2 = (x + q) / (y + s);
+        if q1 != q2 {
+            break;
+        }
+        let t = p - q1 * r;
+        p = r;
+        r = t;
+        let t = q - q1 * s;
+        q = s;
+        s = t;
+        let t = x - q1 * y;
+        x = y;
+        y = t;
+    }
+    if q == 0 {
+        return None;
+    }
+    Some([p, q, r, s])
+}
+
+/// `p·a + q·b` for cofactors of opposite signs (or one zero) whose combination is known
+/// to be non-negative.
+fn apply_row(a: &BigUint, b: &BigUint, p: i128, q: i128) -> BigUint {
+    let (pa, qb) = (a * p.unsigned_abs(), b * q.unsigned_abs());
+    match (p < 0, q < 0) {
+        (false, false) => pa + qb,
+        (false, true) => pa - qb,
+        (true, false) => qb - pa,
+        (true, true) => unreachable!("Lehmer cofactors alternate in sign"),
     }
 }
 
@@ -648,6 +712,64 @@ mod tests {
                 assert!(Signed::is_positive(r.denom()));
                 assert_eq!(gcd_big(r.numer(), r.denom()), <BigInt as One>::one());
             }
+        }
+    }
+
+    /// Lehmer's steps on operands of the same size, where they act: random balanced pairs
+    /// with common factors, consecutive Fibonacci numbers (the most quotient steps), equal
+    /// and adjacent numbers, powers of two, and numbers whose leading 63 bits agree.
+    #[test]
+    fn lehmer_gcd_agrees_with_num_on_balanced_operands() {
+        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut make = |limbs: u64| {
+            let mut v = BigUint::zero();
+            for _ in 0..limbs {
+                v = (v << 64) + BigUint::from(next());
+            }
+            v
+        };
+        let mut pairs: Vec<(BigUint, BigUint)> = Vec::new();
+        for k in 0..300u64 {
+            let limbs = 2 + k % 30;
+            let common = make(k % 5);
+            let (a, b) = (make(limbs), make(limbs));
+            pairs.push((&a * &common, &b * &common));
+            // the same leading bits, different tails
+            let c = (&a >> 100u32 << 100u32) + make(1);
+            pairs.push((a.clone(), c));
+            pairs.push((a.clone(), &a + 1u32));
+            pairs.push((a.clone(), a.clone()));
+        }
+        let (mut f0, mut f1) = (BigUint::one(), BigUint::one());
+        for _ in 0..3000 {
+            let f2 = &f0 + &f1;
+            f0 = std::mem::replace(&mut f1, f2);
+        }
+        pairs.push((f1.clone(), f0.clone()));
+        pairs.push((&f1 * 6u32, &f0 * 6u32));
+        pairs.push((BigUint::one() << 1000u32, BigUint::one() << 999u32));
+        pairs.push((
+            (BigUint::one() << 1000u32) - 1u32,
+            (BigUint::one() << 999u32) - 1u32,
+        ));
+        for (a, b) in pairs {
+            let (ia, ib) = (BigInt::from(a.clone()), -BigInt::from(b.clone()));
+            assert_eq!(
+                gcd_big(&ia, &ib),
+                BigInt::from(Integer::gcd(&a, &b)),
+                "{a} {b}"
+            );
+            assert_eq!(
+                gcd_big(&ib, &ia),
+                BigInt::from(Integer::gcd(&a, &b)),
+                "{b} {a}"
+            );
         }
     }
 

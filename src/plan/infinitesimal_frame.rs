@@ -296,7 +296,7 @@ fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
     for l in lines {
         let g = l[..k]
             .iter()
-            .fold(BigInt::zero(), |g, x| num_integer::Integer::gcd(&g, x));
+            .fold(BigInt::zero(), |g, x| crate::exact::wide::gcd_big(&g, x));
         if g.is_zero() {
             continue;
         }
