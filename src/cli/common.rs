@@ -371,6 +371,20 @@ pub fn positive_usize(s: &str) -> Result<usize, String> {
     }
 }
 
+/// A duration in seconds, a positive decimal (`--time-limit 2.5`), at most a year.
+pub fn positive_seconds(s: &str) -> Result<std::time::Duration, String> {
+    let x: f64 = s.trim().parse().map_err(|_| {
+        format!(
+            "{} is not a number of seconds",
+            crate::exact::text::quote(s)
+        )
+    })?;
+    if !(x > 0.0 && x <= 366.0 * 86400.0) {
+        return Err("must be more than 0 and at most a year (31622400 s)".into());
+    }
+    Ok(std::time::Duration::from_secs_f64(x))
+}
+
 /// A flag value that must be a positive integer (a budget of 0 would decide nothing).
 pub fn positive_u64(s: &str) -> Result<u64, String> {
     match s.parse::<u64>() {

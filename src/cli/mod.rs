@@ -145,6 +145,11 @@ struct InputLimits {
     /// planners compute one blocked set per pair; default 2000000 planar, 10000 polyhedral).
     #[arg(long, global = true, value_name = "PAIRS")]
     max_piece_pairs: Option<u64>,
+    /// Stop after this many seconds of wall-clock time without an answer: one line naming
+    /// the input file and this flag on stderr, exit 2 (default: no limit). Bounds every
+    /// subcommand, whatever it is computing.
+    #[arg(long, global = true, value_name = "SECONDS", value_parser = common::positive_seconds)]
+    time_limit: Option<std::time::Duration>,
 }
 
 static MAX_PIECE_PAIRS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
@@ -217,6 +222,9 @@ where
         }
     };
     cli.limits.install();
+    if let Some(limit) = cli.limits.time_limit {
+        start_watchdog(limit);
+    }
     match cli.command {
         Command::Partition(a) => partition::run(&a),
         Command::Sequence(a) => sequence::run(&a),
@@ -262,6 +270,37 @@ fn clap_one_line(text: &str) -> String {
     lines.join("; ")
 }
 
+/// The input files read so far (the time limit's message names the first).
+static INPUTS: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// The `--time-limit` watchdog: a thread that sleeps until the limit and then ends the
+/// process with exit code 2 and one line on stderr naming the input file and the flag.
+///
+/// A thread rather than checks in the planners' loops, so that the bound holds in every
+/// computation (arrangements, searches, SAT, enumerations) without each having to poll a
+/// clock. Output already written stays written (the planners write their answer when it
+/// is complete; tables such as `scaling`'s are written row by row), and the exit code
+/// says the run did not finish. Only the binary should pass the flag to [`run`] (the
+/// watchdog ends the whole process).
+fn start_watchdog(limit: std::time::Duration) {
+    let _ = std::thread::Builder::new()
+        .name("time-limit".into())
+        .spawn(move || {
+            std::thread::sleep(limit);
+            let first = INPUTS
+                .lock()
+                .ok()
+                .and_then(|v| v.first().map(|p| format!("{}: ", p.display())))
+                .unwrap_or_default();
+            let line = crate::exact::text::one_line(&format!(
+                "{first}no answer within the time limit of {} s (stopped; raise --time-limit)",
+                limit.as_secs_f64()
+            ));
+            eprintln!("apart: {line}");
+            std::process::exit(2);
+        });
+}
+
 /// Reads a whole input file as UTF-8 text, without its byte-order mark; refuses (naming the
 /// file, the limit and `--max-input-bytes`) a file larger than the limit, reading no more
 /// than the limit (a device or a pipe that never ends is refused too).
@@ -276,6 +315,9 @@ pub fn read_input(path: &Path) -> Result<String, Error> {
             ),
         )
     };
+    if let Ok(mut v) = INPUTS.lock() {
+        v.push(path.to_path_buf());
+    }
     let file =
         std::fs::File::open(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
     if file

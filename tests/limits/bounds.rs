@@ -465,3 +465,64 @@ fn planners_refuse_too_many_piece_pairs_up_front() {
         &["1326 pairs", "limit of 100"],
     );
 }
+
+/// `--time-limit` bounds every subcommand, whatever it is computing: the bundled 40-part
+/// engine (`partition`: ~16 s building its S² arrangement), the 40-cube grid's
+/// enumerations (`partition --all`, `--motion infinitesimal --all --count`: over a minute
+/// each up to `--cap`), a SAT search; each stops at its limit with exit 2 and one line
+/// naming the file and the flag. Answers within the limit are unchanged.
+#[test]
+fn time_limit_stops_every_long_computation() {
+    let cases: [&[&str]; 4] = [
+        &["partition", "fixtures/contact/models/engine40_boxes.json"],
+        &[
+            "partition",
+            "--all",
+            "fixtures/contact/models/cube_grid_5x4x2.json",
+        ],
+        &[
+            "partition",
+            "--motion",
+            "infinitesimal",
+            "--all",
+            "--count",
+            "fixtures/contact/models/cube_grid_5x4x2_faces.json",
+        ],
+        &[
+            "sequence",
+            "--count",
+            "fixtures/contact/models/engine40_boxes.json",
+        ],
+    ];
+    for args in cases {
+        let file = args.last().unwrap();
+        let mut with: Vec<&str> = args.to_vec();
+        with.extend(["--time-limit", "0.5"]);
+        refused(
+            &with,
+            10,
+            Some(file),
+            &["no answer within the time limit of 0.5 s", "--time-limit"],
+        );
+    }
+    let (code, err) = apart_within(
+        &["partition", "--time-limit", "60", "fixtures/2d/stack.json"],
+        30,
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.is_empty(), "{err}");
+    // the flag's value is checked
+    for bad in ["0", "--time-limit=-1", "abc", "1e300"] {
+        let flag: Vec<&str> = if bad.starts_with("--") {
+            vec![bad]
+        } else {
+            vec!["--time-limit", bad]
+        };
+        refused(
+            &[&["partition"], &flag[..], &["fixtures/2d/stack.json"]].concat(),
+            10,
+            None,
+            &["--time-limit"],
+        );
+    }
+}
