@@ -7,7 +7,10 @@
 //! - `det6/{i64,i128,i256,bigint,chain,chain_sign}/{input}`: 6×6 Bareiss determinants on each
 //!   width of the widening chain, random and singular, small (|a| ≤ 7) and medium
 //!   (|a| ≤ 1000) entries; `chain` picks the width from the Hadamard bound;
-//! - `lp/{exact,naive}/d6/{m}`: one feasibility LP with certificate on contact rows.
+//! - `lp/{exact,naive}/d6/{m}`: one feasibility LP with certificate on contact rows;
+//! - `gcd/{lehmer,stein}/{bits}`: the gcd of two random numbers of the same size with a
+//!   common factor, `exact::wide::gcd_big` (Lehmer) beside num-bigint's (Stein's binary
+//!   algorithm); the numbers of a 1,400-bit grid made Stein's 72% of a rays search.
 //!
 //! Figures are recorded in `proofs/hyperplane_arrangement_counts.md`.
 
@@ -186,7 +189,34 @@ fn lp<K: RowKernel>(c: &mut Criterion) {
     g.finish();
 }
 
+fn gcd(c: &mut Criterion) {
+    use num_integer::Integer;
+    let mut g = c.benchmark_group("gcd");
+    g.warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1));
+    let mut l = Lcg(7);
+    let mut number = |bits: u64| {
+        let mut v = BigInt::from(1);
+        while v.bits() < bits {
+            v = (v << 30) + BigInt::from(l.next(0, (1 << 30) - 1));
+        }
+        v
+    };
+    for bits in [128u64, 512, 1400, 4096] {
+        let common = number(bits / 4);
+        let (a, b) = (number(bits) * &common, number(bits) * &common);
+        g.bench_function(BenchmarkId::new("lehmer", bits), |bn| {
+            bn.iter(|| apart::exact::wide::gcd_big(black_box(&a), black_box(&b)))
+        });
+        g.bench_function(BenchmarkId::new("stein", bits), |bn| {
+            bn.iter(|| Integer::gcd(black_box(&a), black_box(&b)))
+        });
+    }
+    g.finish();
+}
+
 fn benches(c: &mut Criterion) {
+    gcd(c);
     arrangement::<Exact>(c);
     arrangement::<RobustF64>(c);
     arrangement::<NaiveF64>(c);

@@ -41,6 +41,8 @@ pub struct RunResult {
     pub sig: String,
     /// Wall-clock time.
     pub elapsed: Duration,
+    /// CPU time (sampled every 10 ms after the first 200 ms; the wall-clock time below that).
+    pub cpu: Duration,
 }
 
 /// The code of a run that could not be started (not counted as a run of `apart`).
@@ -90,6 +92,7 @@ pub fn run_apart(
                 code: SKIPPED,
                 sig: format!("not run: {e}"),
                 elapsed: start.elapsed(),
+                cpu: Duration::ZERO,
             };
         }
     };
@@ -158,11 +161,17 @@ pub fn run_apart(
             &input_bytes,
         )
     };
+    let cpu = if cpu == 0 {
+        elapsed
+    } else {
+        Duration::from_millis(cpu)
+    };
     RunResult {
         finding,
         code,
         sig,
         elapsed,
+        cpu,
     }
 }
 
@@ -348,6 +357,103 @@ pub struct CliStats {
     pub findings: u64,
     /// Slowest acceptable run.
     pub slowest: Duration,
+    /// Runs past the timeout that calibration accepted (as slow as their parent, or an
+    /// enumeration whose work follows its bound), see [`calibrate`].
+    pub slow: u64,
+}
+
+/// How much longer than the timeout a parent may run when it is calibrated.
+const LONG_FACTOR: u32 = 12;
+/// A mutant may take this many times its parent's CPU time (AFL's calibration factor).
+const PARENT_FACTOR: u32 = 5;
+
+/// What calibration made of a run past the timeout.
+enum Verdict {
+    /// Not a hang: why.
+    Slow(String),
+    /// A hang: the finding's message.
+    Hang(String),
+}
+
+/// Calibrates a run that passed the timeout, as AFL calibrates its timeout on the seeds: a
+/// mutant is a hang when it runs longer than [`PARENT_FACTOR`] times its parent's CPU time
+/// on the same command (and longer than the timeout). The parent is run once per command,
+/// with [`LONG_FACTOR`] times the timeout; a parent beyond that is too slow to calibrate
+/// against and its mutants are not judged (counted as slow). Runs of `partition --all`
+/// (whose work follows `--cap` and `--budget`, the bounds of the enumeration) are then
+/// rerun with both bounds a tenth of their defaults: an answer within the timeout shows
+/// work that follows its bound (an enumeration of many answers), not a hang.
+#[allow(clippy::too_many_arguments)]
+fn calibrate(
+    cfg: &CliConfig,
+    cache: &mut std::collections::HashMap<(u64, String), Option<Duration>>,
+    t: Target,
+    parent: &[u8],
+    args: &[String],
+    input: &Path,
+    named: &[&Path],
+    tmp: &Path,
+    first: &str,
+) -> Verdict {
+    let timeout = cfg.limits.timeout;
+    let long = Limits {
+        timeout: timeout * LONG_FACTOR,
+        ..cfg.limits.clone()
+    };
+    let key = (findings::fnv(parent), command_shape(args));
+    let base = *cache.entry(key).or_insert_with(|| {
+        let p = tmp.join(format!("parent.{}", t.ext()));
+        std::fs::write(&p, parent).expect("write the parent");
+        let r = run_apart(args, &p, &[&p], tmp, &long);
+        (r.code != -1).then_some(r.cpu)
+    });
+    let Some(base) = base else {
+        return Verdict::Slow(format!(
+            "its parent takes over {} s too",
+            long.timeout.as_secs()
+        ));
+    };
+    let limit = (base * PARENT_FACTOR).clamp(timeout, long.timeout);
+    let mut hang = format!("{first}; its parent answers in {:.2} s", base.as_secs_f64());
+    if limit > timeout {
+        let again = Limits {
+            timeout: limit,
+            ..cfg.limits.clone()
+        };
+        let r = run_apart(args, input, named, tmp, &again);
+        if r.code != -1 {
+            return Verdict::Slow(format!(
+                "{:.1} s, within {PARENT_FACTOR}× its parent's {:.2} s",
+                r.cpu.as_secs_f64(),
+                base.as_secs_f64()
+            ));
+        }
+        hang = format!(
+            "{}: no answer within {:.0} s of CPU time ({PARENT_FACTOR}× its parent's {:.2} s)",
+            command_shape(args),
+            limit.as_secs_f64(),
+            base.as_secs_f64()
+        );
+    }
+    let enumeration = args.first().is_some_and(|a| a == "partition")
+        && args.iter().any(|a| a == "--all")
+        && !args.iter().any(|a| a == "--cap" || a == "--budget");
+    if enumeration {
+        let mut fewer = args.to_vec();
+        let at = fewer.len() - 1;
+        fewer.splice(
+            at..at,
+            ["--cap", "1000", "--budget", "500000"].map(String::from),
+        );
+        let r = run_apart(&fewer, input, named, tmp, &cfg.limits);
+        if r.finding.is_none() && matches!(r.code, 0 | 1) {
+            return Verdict::Slow(format!(
+                "an enumeration bounded by --cap and --budget: with a tenth of each it answers in {:.1} s",
+                r.cpu.as_secs_f64()
+            ));
+        }
+    }
+    Verdict::Hang(hang)
 }
 
 /// Per-format corpora (seeds and kept mutants).
@@ -404,6 +510,7 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
     let mut stats = CliStats::default();
     let mut seen: HashSet<String> = HashSet::new();
     let mut reported: HashSet<String> = HashSet::new();
+    let mut baselines = std::collections::HashMap::new();
     let dicts: Vec<Vec<String>> = corpora.per.iter().map(|(t, _, _)| dictionary(*t)).collect();
     let start = Instant::now();
     let small_limit = 4096;
@@ -486,7 +593,13 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
             continue;
         }
         let small = input_bytes.len() <= 3000;
-        let args = command(&mut rng, t, model.as_deref(), small);
+        let mut args = command(&mut rng, t, model.as_deref(), small);
+        // now and then a wall-clock bound (the global flag, before the file): the run must
+        // then stop with one line naming the file, whatever it was computing
+        if rng.chance(1, 16) {
+            let secs = *rng.pick(&["0.2", "1", "3"]);
+            args.splice(1..1, ["--time-limit".to_string(), secs.to_string()]);
+        }
         let mut named: Vec<&Path> = vec![&input];
         if let Some(m) = &model {
             named.push(m);
@@ -498,7 +611,38 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
         for o in &out_files {
             named.push(o);
         }
-        let r = run_apart(&args, &input, &named, &tmp, &cfg.limits);
+        let mut r = run_apart(&args, &input, &named, &tmp, &cfg.limits);
+        // a run past the timeout is calibrated against its parent (campaigns only: the
+        // smoke run inside `cargo test` reports it without failing)
+        if !cfg.smoke
+            && let Some((class, msg)) = r.finding.clone()
+            && class == "hang"
+        {
+            let parent = entries[pi].clone();
+            match calibrate(
+                cfg,
+                &mut baselines,
+                t,
+                &parent,
+                &args,
+                &input,
+                &named,
+                &tmp,
+                &msg,
+            ) {
+                Verdict::Slow(why) => {
+                    stats.slow += 1;
+                    println!(
+                        "fuzz: cli slow, not a hang: [{}] {}: {why}",
+                        t.name(),
+                        command_shape(&args)
+                    );
+                    r.finding = None;
+                    r.code = -1;
+                }
+                Verdict::Hang(m) => r.finding = Some(("hang".into(), m)),
+            }
+        }
         tally(&mut stats, &r);
         if cfg.verbose {
             println!(
@@ -562,6 +706,8 @@ fn tally(stats: &mut CliStats, r: &RunResult) {
     match (&r.finding, r.code) {
         (Some(_), _) => stats.findings += 1,
         (None, 0 | 1) => stats.answered += 1,
+        // stopped at the timeout and accepted by calibration (counted in `slow`)
+        (None, -1) => return,
         (None, _) => stats.refused += 1,
     }
     if r.finding.is_none() {

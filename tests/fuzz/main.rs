@@ -253,12 +253,13 @@ fn main() {
             let secs = start.elapsed().as_secs_f64();
             let (distinct, new) = findings::in_log(&log, t.name());
             format!(
-                "{:<10} {:>9} execs {:>8.1}/s  answered {} refused {}  findings: {} runs, {} distinct ({} new)  slowest clean run {:.2} s",
+                "{:<10} {:>9} execs {:>8.1}/s  answered {} refused {} slow {}  findings: {} runs, {} distinct ({} new)  slowest clean run {:.2} s",
                 t.name(),
                 s.execs,
                 s.execs as f64 / secs,
                 s.answered,
                 s.refused,
+                s.slow,
                 s.findings,
                 distinct,
                 new,
