@@ -162,6 +162,15 @@ impl Progress {
         }
     }
 
+    /// A new stage whose length is unknown (e.g. the arrangement built once every pair is
+    /// done): the message changes and the elapsed time keeps ticking.
+    pub fn phase(&self, message: &'static str) {
+        if let Some(b) = &self.bar {
+            b.set_message(message);
+            b.enable_steady_tick(std::time::Duration::from_millis(250));
+        }
+    }
+
     /// Removes the bar.
     pub fn finish(&self) {
         if let Some(b) = &self.bar {

@@ -101,7 +101,14 @@ fn answer<N: Describe>(
         ));
     }
     let mut js = Vec::new();
+    // each split's free directions are an arrangement of its own (in 3D, the blocked
+    // regions between its two sides): with --all, many of them
+    let progress = Progress::new(
+        args.quiet || splits.len() < 2,
+        "free directions of each split",
+    );
     for (k, s) in splits.iter().enumerate() {
+        progress.update(k, splits.len());
         let free = ndbg.free_set(&s.moving, &s.rest);
         text.push_str(&format!(
             "split {}: {{{}}} moves away from {{{}}}\n",
@@ -116,6 +123,7 @@ fn answer<N: Describe>(
             json!({"moving": names_of(names, &s.moving), "directions": ndbg.free_entries(&free)}),
         );
     }
+    progress.finish();
     let mut out = json!({
         "partitionable": !splits.is_empty(),
         "splits": js,
@@ -165,8 +173,13 @@ fn solve3<K: Kernel3>(
     args: &PartitionArgs,
 ) -> Result<Answer, Error> {
     let progress = Progress::new(args.quiet, "blocked regions");
-    let ndbg = TranslationNdbg3::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
-        .map_err(|e| Error::file(&args.file, e))?;
+    let ndbg = TranslationNdbg3::<K>::with_progress(asm, &mut |d, t| {
+        progress.update(d, t);
+        if d == t {
+            progress.phase("arrangement on S² of the blocked regions");
+        }
+    })
+    .map_err(|e| Error::file(&args.file, e))?;
     progress.finish();
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
     Ok(answer(

@@ -112,11 +112,20 @@ impl<K: Kernel3> TranslationNdbg3<K> {
                     label: (j * n + i) as u32,
                     regions: Vec::new(),
                 };
+                // a blocked region repeated (pieces repeated in a part) adds nothing to the
+                // union: kept once, or 300 copies of a piece made 4,800 pairs of one
+                // arrangement (175 s; fuzz) where 16 distinct ones take milliseconds
+                let mut distinct = std::collections::HashSet::new();
                 for pa in &pieces[i] {
                     for pb in &pieces[j] {
                         piece_pairs += 1;
                         match blocked_region::<K>(pb, pa).1 {
                             Blocked3::Region(h) => {
+                                let mut key: Vec<K::DirKey> = h.iter().map(K::key3).collect();
+                                key.sort_unstable();
+                                if !distinct.insert(key) {
+                                    continue;
+                                }
                                 back.regions.push(h.iter().map(|x| K::neg3(x)).collect());
                                 fwd.regions.push(h);
                             }

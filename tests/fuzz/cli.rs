@@ -381,8 +381,9 @@ enum Verdict {
 /// with [`LONG_FACTOR`] times the timeout; a parent beyond that is too slow to calibrate
 /// against and its mutants are not judged (counted as slow). Runs of `partition --all`
 /// (whose work follows `--cap` and `--budget`, the bounds of the enumeration) are then
-/// rerun with both bounds a tenth of their defaults: an answer within the timeout shows
-/// work that follows its bound (an enumeration of many answers), not a hang.
+/// rerun with `--cap 10 --budget 50000`: an answer within the timeout shows that the work
+/// before the enumeration is prompt and the rest follows the bound (many answers, each
+/// costing its own free set), not a hang.
 #[allow(clippy::too_many_arguments)]
 fn calibrate(
     cfg: &CliConfig,
@@ -435,7 +436,7 @@ fn calibrate(
             base.as_secs_f64()
         );
     }
-    let enumeration = args.first().is_some_and(|a| a == "partition")
+    let enumeration = args.iter().any(|a| a == "partition")
         && args.iter().any(|a| a == "--all")
         && !args.iter().any(|a| a == "--cap" || a == "--budget");
     if enumeration {
@@ -443,12 +444,12 @@ fn calibrate(
         let at = fewer.len() - 1;
         fewer.splice(
             at..at,
-            ["--cap", "1000", "--budget", "500000"].map(String::from),
+            ["--cap", "10", "--budget", "50000"].map(String::from),
         );
         let r = run_apart(&fewer, input, named, tmp, &cfg.limits);
         if r.finding.is_none() && matches!(r.code, 0 | 1) {
             return Verdict::Slow(format!(
-                "an enumeration bounded by --cap and --budget: with a tenth of each it answers in {:.1} s",
+                "an enumeration bounded by --cap and --budget: with --cap 10 --budget 50000 it answers in {:.1} s",
                 r.cpu.as_secs_f64()
             ));
         }
@@ -594,11 +595,12 @@ pub fn fuzz(cfg: &CliConfig) -> CliStats {
         }
         let small = input_bytes.len() <= 3000;
         let mut args = command(&mut rng, t, model.as_deref(), small);
-        // now and then a wall-clock bound (the global flag, before the file): the run must
-        // then stop with one line naming the file, whatever it was computing
+        // now and then a wall-clock bound (the global flag, before the subcommand: clap
+        // refuses it between `gadget` and `verify`): the run must then stop with one line
+        // naming the file, whatever it was computing
         if rng.chance(1, 16) {
             let secs = *rng.pick(&["0.2", "1", "3"]);
-            args.splice(1..1, ["--time-limit".to_string(), secs.to_string()]);
+            args.splice(0..0, ["--time-limit".to_string(), secs.to_string()]);
         }
         let mut named: Vec<&Path> = vec![&input];
         if let Some(m) = &model {

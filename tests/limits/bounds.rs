@@ -467,7 +467,7 @@ fn planners_refuse_too_many_piece_pairs_up_front() {
 }
 
 /// `--time-limit` bounds every subcommand, whatever it is computing: the bundled 40-part
-/// engine (`partition`: ~16 s building its S² arrangement), the 40-cube grid's
+/// engine (`partition`: ~13 s building its S² arrangement), the 40-cube grid's
 /// enumerations (`partition --all`, `--motion infinitesimal --all --count`: over a minute
 /// each up to `--cap`), a SAT search; each stops at its limit with exit 2 and one line
 /// naming the file and the flag. Answers within the limit are unchanged.
