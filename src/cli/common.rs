@@ -380,18 +380,22 @@ pub fn positive_usize(s: &str) -> Result<usize, String> {
     }
 }
 
-/// A duration in seconds, a positive decimal (`--time-limit 2.5`), at most a year.
+/// A duration in seconds, a positive exact decimal or fraction (`--time-limit 2.5`), at most
+/// a year; read exactly (no float) and rounded down to whole nanoseconds.
 pub fn positive_seconds(s: &str) -> Result<std::time::Duration, String> {
-    let x: f64 = s.trim().parse().map_err(|_| {
+    use num_traits::{Signed, ToPrimitive};
+    let x = crate::exact::parse_rational(s.trim()).map_err(|_| {
         format!(
             "{} is not a number of seconds",
             crate::exact::text::quote(s)
         )
     })?;
-    if !(x > 0.0 && x <= 366.0 * 86400.0) {
-        return Err("must be more than 0 and at most a year (31622400 s)".into());
+    let nanos = (x * num_bigint::BigInt::from(1_000_000_000u32)).floor();
+    let year = 366u64 * 86_400 * 1_000_000_000;
+    match nanos.to_integer().to_u64() {
+        Some(n) if nanos.is_positive() && n <= year => Ok(std::time::Duration::from_nanos(n)),
+        _ => Err("must be at least 1 ns and at most a year (31622400 s)".into()),
     }
-    Ok(std::time::Duration::from_secs_f64(x))
 }
 
 /// A flag value that must be a positive integer (a budget of 0 would decide nothing).

@@ -294,11 +294,22 @@ fn start_watchdog(limit: std::time::Duration) {
                 .unwrap_or_default();
             let line = crate::exact::text::one_line(&format!(
                 "{first}no answer within the time limit of {} s (stopped; raise --time-limit)",
-                limit.as_secs_f64()
+                seconds_text(limit)
             ));
             eprintln!("apart: {line}");
             std::process::exit(2);
         });
+}
+
+/// A duration as exact decimal seconds (`0.5`, `2`, `0.000000001`).
+fn seconds_text(d: std::time::Duration) -> String {
+    match d.subsec_nanos() {
+        0 => d.as_secs().to_string(),
+        n => {
+            let frac = format!("{n:09}");
+            format!("{}.{}", d.as_secs(), frac.trim_end_matches('0'))
+        }
+    }
 }
 
 /// Reads a whole input file as UTF-8 text, without its byte-order mark; refuses (naming the
