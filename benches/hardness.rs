@@ -8,7 +8,7 @@ use apart::hardness::cnf::{count_models, random_ksat, solve};
 use apart::hardness::gadget::verify::split_pieces;
 use apart::hardness::gadget::{Gadget, VerifyOptions, verify};
 use apart::hardness::sidon::{erdos_turan, sidon_violation};
-use apart::plan::FreeSpace2;
+use apart::motion::FreeSpace2;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 

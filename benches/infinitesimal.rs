@@ -2,7 +2,7 @@
 //! infinitesimal rigid motion (Wilson et al. 1995, Section 6):
 //!
 //! - `infinitesimal/{exact,robust,naive}/{c}`: the exact cone search
-//!   (`plan::infinitesimal_search`) on random models of face-face contacts (four coplanar
+//!   (`plan/infinitesimal/search.rs`) on random models of face-face contacts (four coplanar
 //!   points each, `c` point-plane rows, `c/3` parts: the `faces` family of
 //!   `apart scaling --motion infinitesimal`);
 //! - `infinitesimal/{exact,robust,naive}/engine40`: all 34 locally free splits of the 40-part

@@ -9,5 +9,6 @@ pub mod geom2;
 pub mod geom3;
 pub mod hardness;
 pub mod io;
+pub mod motion;
 pub mod plan;
 pub mod relational;

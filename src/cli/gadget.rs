@@ -599,7 +599,7 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
     Ok(Outcome::from_bool(v.all_ok()))
 }
 
-fn stats_json(s: &crate::plan::FreeSpaceStats) -> Value {
+fn stats_json(s: &crate::motion::FreeSpaceStats) -> Value {
     json!({
         "obstacles": s.obstacles,
         "obstacle_bits": s.obstacle_bits,

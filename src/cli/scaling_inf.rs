@@ -9,7 +9,7 @@
 //! beside the general-position closed forms `2·Σ_{i<6} C(h−1, i)` cells and `2·C(h, 5)` rays
 //! for the same number `h` of distinct hyperplanes), the ray
 //! NDBG planner (rays of the arrangement, a blocking graph at each: the paper's method) and
-//! the exact cone search (`plan::infinitesimal_search`: no arrangement).
+//! the exact cone search (`plan/infinitesimal/search.rs`: no arrangement).
 
 use super::Error;
 use super::scaling::median;

@@ -4,7 +4,7 @@
 //! complete DPLL solver and model counter); [`sidon`]: integer sequences with distinct
 //! differences (Erdős–Turán, powers of two) and their checker; [`gadget`]: the 3-SAT →
 //! planar partitioning reduction (the assembly, its picture, and its exact verification
-//! with the translational motion planner [`crate::plan::FreeSpace2`]).
+//! with the translational motion planner [`crate::motion::FreeSpace2`]).
 //!
 //! May depend on `exact`, `geom2`, `plan`, `blocking`; nothing here prints.
 

@@ -10,7 +10,7 @@
 //! points, and every path it returns must pass the independent swept-region check.
 
 use super::strategies::{arb_rect_scene, rect};
-use apart::plan::{FreeSpace2, check_translation_path, translation_obstacles};
+use apart::motion::{FreeSpace2, check_translation_path, translation_obstacles};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::ToPrimitive;
@@ -285,7 +285,7 @@ proptest! {
 
 #[test]
 fn bad_polygons_are_errors() {
-    use apart::plan::FreeSpaceError;
+    use apart::motion::FreeSpaceError;
     let sq = rect(0, 0, 1, 1);
     let cw: Vec<[BigInt; 2]> = sq.iter().rev().cloned().collect();
     let dup = vec![sq[0].clone(), sq[0].clone(), sq[1].clone(), sq[2].clone()];

@@ -1,7 +1,7 @@
 //! Float kernels on models far from the origin, very large or very small (issue 10, "float
 //! kernels that hang"): the 40-part engine translated by `10¹⁰/3`-sized offsets, scaled by
 //! `10^±10`, turned and moved far. Before the float kernels computed in a frame fitted to the
-//! model (`src/plan/infinitesimal_frame.rs`), rounding drowned the force parts of the rows in
+//! model (`src/plan/infinitesimal/frame.rs`), rounding drowned the force parts of the rows in
 //! the rounding error of their moments: `naive` listed 10 000 wrong splits in 65 051 nodes and
 //! 28 s (translated by `10¹⁰/3`) or 179 710 nodes and 60 s (scaled by `10⁻¹⁰`), `robust`
 //! 736 wrong splits in 13 049 nodes and 19 s (translated by `10²⁰/3`); exact: 34 splits, 673

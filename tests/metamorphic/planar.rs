@@ -1,4 +1,4 @@
-//! Planar single-translation planning (`src/plan/translate2.rs`): every split with its exact
+//! Planar single-translation planning (`src/plan/translation/planar.rs`): every split with its exact
 //! free directions, and the AND/OR graph of all disassemblies with its number of assembly
 //! trees, are invariant under every transform of [`variants2`] (directions mapped by the
 //! linear part, arcs reversed by a reflection).

@@ -1,4 +1,4 @@
-//! Spatial single-translation planning (`src/plan/translate3.rs`): every split with its
+//! Spatial single-translation planning (`src/plan/translation/spatial.rs`): every split with its
 //! exact free set on S² (isolated directions, free circles and arcs exactly, free faces by
 //! count and by a direction inside each, free on the other side), and the AND/OR graph with
 //! its number of assembly trees, are invariant under every transform of [`variants3`]:

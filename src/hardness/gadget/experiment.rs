@@ -14,7 +14,7 @@
 use super::layout::Gadget;
 use super::verify::split_pieces;
 use crate::geom2::Assembly2;
-use crate::plan::{FreeSpace2, RatPoint2, check_rotation_clearance, rotate90};
+use crate::motion::{FreeSpace2, RatPoint2, check_rotation_clearance, rotate90};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 

@@ -6,7 +6,7 @@
 //! generated positions, a removal path for a satisfying assignment (translations checked
 //! by swept regions, the 90° turn by a clearance disk), and for every assignment of a
 //! small formula, passage through the AND/OR mechanism iff the assignment satisfies the
-//! formula, decided by the motion planner [`crate::plan::FreeSpace2`];
+//! formula, decided by the motion planner [`crate::motion::FreeSpace2`];
 //! [`experiment`]: partitionability decided by brute force over subsets, for the hardness
 //! experiment. The design and its correctness argument: `proofs/np_hardness.md`.
 //!

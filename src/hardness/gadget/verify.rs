@@ -32,10 +32,11 @@ use crate::exact::Exact;
 use crate::geom2::Assembly2;
 use crate::hardness::cnf::{count_models_bounded, evaluate, solve_bounded};
 use crate::hardness::sidon::sidon_violation;
-use crate::plan::{
-    FreeSpace2, FreeSpaceStats, RatPoint2, TranslationNdbg2, check_rotation_clearance,
-    check_translation_path, partition_one, rotate90, translation_obstacles,
+use crate::motion::{
+    FreeSpace2, FreeSpaceStats, RatPoint2, check_rotation_clearance, check_translation_path,
+    rotate90, translation_obstacles,
 };
+use crate::plan::{TranslationNdbg2, partition_one};
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
 

@@ -32,7 +32,7 @@
 //! (the arrangement method of [`crate::plan::InfinitesimalNdbg`] is, at `O(m·c⁵)`), but output
 //! sensitive in practice: blocked branches are pruned at the first part that blocks them.
 
-use super::infinitesimal_cone::{Engine, EngineError, EngineStats, Found, Group};
+use super::cone::{Engine, EngineError, EngineStats, Found, Group};
 use crate::contact::PairConstraint;
 use crate::exact::Sign;
 use crate::exact::lp::{Constraint, Lp};

@@ -1,6 +1,6 @@
 //! The planar graph of the free boundary: kept edge pieces merged per supporting line.
 //!
-//! The free parts of the supporting lines ([`super::motion2_prune`]), split at every
+//! The free parts of the supporting lines ([`super::prune`]), split at every
 //! point where something happens, are the edges of a planar straight-line graph whose
 //! edges meet only at their endpoints; vertices shared by several lines are numbered once. Every vertex and every edge lies in the closed
 //! free space. Each edge records on which sides an obstacle lies along it: an obstacle
@@ -10,8 +10,8 @@
 //!
 //! Complexity: O(P) expected for P free points (hashing).
 
-use super::motion2_num::{HPoint, Line, PInt};
-use super::motion2_prune::LineFree;
+use super::num::{HPoint, Line, PInt};
+use super::prune::LineFree;
 use std::collections::HashMap;
 
 /// An edge of the free-boundary graph, `a < b` lexicographically.

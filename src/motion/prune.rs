@@ -20,8 +20,8 @@
 //! bounding-volume hierarchy over the obstacles' boxes) and O(|O'|) per candidate, plus a
 //! sort of the breakpoints per cluster.
 
-use super::motion2_index::{Bvh, IBox};
-use super::motion2_num::{HPoint, Line, PInt, Param, cross, dot, sub2};
+use super::index::{Bvh, IBox};
+use super::num::{HPoint, Line, PInt, Param, cross, dot, sub2};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 

@@ -10,7 +10,7 @@
 //!
 //! [`Infinitesimal`] is the planner: [`Infinitesimal::locally_free`] lists every locally free
 //! split of a subassembly (up to a cap, then counts them) by the exact branch-and-prune search
-//! over the parts described in `src/plan/infinitesimal_search.rs`, and
+//! over the parts described in `src/plan/infinitesimal/search.rs`, and
 //! [`Infinitesimal::first_free`] stops at the first. It also implements
 //! [`Ndbg`]: its cells are witness twists whose blocking graphs show every locally free
 //! subassembly, so [`crate::plan::partition_all`], [`crate::plan::disassemble`] and
@@ -20,22 +20,27 @@
 //!
 //! Every computation runs on a [`RowKernel`]: the exact kernels are the oracle, the float
 //! kernels see rounded rows ([`RowKernel::seen_rows`]), in twist coordinates fitted to the
-//! model (`src/plan/infinitesimal_frame.rs`: about its centre, lengths in units of its size,
+//! model (`src/plan/infinitesimal/frame.rs`: about its centre, lengths in units of its size,
 //! so that a model far from the origin, or very large or small, is not drowned in rounding
 //! error); [`ContactRows::check_twist`] re-checks any answer exactly on the model's rows.
 
-#[path = "infinitesimal_frame.rs"]
+mod cone;
 mod frame;
+mod rays;
+mod search;
 
-use super::infinitesimal_cone::{Engine, EngineError, EngineStats, Group};
-use super::infinitesimal_search::{Mode, RawOutput, SearchTask, Spec, engine_bits};
+pub use cone::EngineStats;
+pub use rays::{DEFAULT_MAX_LINES, InfinitesimalNdbg, RayCell, RaysError};
+
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::contact::model::{primitive_bigints, primitive_ints};
 use crate::contact::{ContactModel, ContactRows};
 use crate::exact::row_kernel::{RowNum, RowTask};
 use crate::exact::{KernelError, RowKernel, RowSet, Sign};
+use cone::{Engine, EngineError, Group};
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
+use search::{Mode, RawOutput, SearchTask, Spec, engine_bits};
 use std::collections::HashSet;
 use std::fmt;
 use std::marker::PhantomData;
@@ -253,7 +258,7 @@ impl<K: RowKernel> Infinitesimal<K> {
     /// The planner of compiled contact rows.
     ///
     /// The exact kernels compute on the rows as given; the float kernels in a frame fitted to
-    /// the model (`src/plan/infinitesimal_frame.rs`: twists about a centre of the model,
+    /// the model (`src/plan/infinitesimal/frame.rs`: twists about a centre of the model,
     /// lengths in units of its size), so that where a model is placed and how large it is
     /// does not decide what rounding does to its rows. Witness twists are reported about the
     /// origin either way.

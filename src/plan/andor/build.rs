@@ -6,9 +6,9 @@
 //! modified to generate all feasible assembly sequences"). A hyperarc carries
 //! a cell its moving side moves in.
 
-use super::andor::AndOrGraph;
-use super::partition::{CellSplit, partition_all};
+use super::graph::AndOrGraph;
 use crate::blocking::{Ndbg, PartSet};
+use crate::plan::partition::{CellSplit, partition_all};
 
 /// Bounds on the size of a generated AND/OR graph.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

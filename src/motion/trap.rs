@@ -11,13 +11,13 @@
 //! endpoints), are the adjacency of the cell complex of the free space.
 //!
 //! A trapezoid is free iff its bottom edge is free above and its top edge free below
-//! ([`super::motion2_graph::GEdge`] flags); unbounded trapezoids are free.
+//! ([`super::graph::GEdge`] flags); unbounded trapezoids are free.
 //!
 //! Complexity: O((V + E) log E) comparisons plus O(active) work per x-coordinate to
 //! rebuild the status (a sorted vector).
 
-use super::motion2_graph::Graph;
-use super::motion2_num::{PInt, cross};
+use super::graph::Graph;
+use super::num::{PInt, cross};
 use crate::exact::Sign;
 
 /// A trapezoid: `x` bounds as vertices whose x-coordinate it is (`None`: infinite), and

@@ -12,9 +12,9 @@
 //!
 //! [`FreeSpace2`] builds `F` as an exact cell complex:
 //! 1. the free part of every supporting line of obstacle edges, every free interval
-//!    knowing on which sides an obstacle lies ([`super::motion2_prune`]);
-//! 2. the planar graph of those intervals ([`super::motion2_graph`]);
-//! 3. its vertical decomposition ([`super::motion2_trap`]): trapezoids, free or not by the
+//!    knowing on which sides an obstacle lies ([`super::prune`]);
+//! 2. the planar graph of those intervals ([`super::graph`]);
+//! 3. its vertical decomposition ([`super::trap`]): trapezoids, free or not by the
 //!    flags of their bottom and top edges;
 //! 4. cells = graph vertices (all free), graph edges (all free), free trapezoids;
 //!    adjacency = incidence; connected components by union-find; paths by breadth-first
@@ -22,8 +22,8 @@
 //!    closure of one convex cell, so every segment is free).
 //!
 //! Arithmetic is exact: `i128` when the obstacle coordinates have at most
-//! [`super::motion2_num::I128_MAX_BITS`] bits (no predicate can overflow up to 23 bits;
-//! beyond, predicates detect overflow and recompute on big integers — see `motion2_num`),
+//! [`super::num::I128_MAX_BITS`] bits (no predicate can overflow up to 23 bits;
+//! beyond, predicates detect overflow and recompute on big integers — see `num`),
 //! `BigInt` otherwise. Paths can be checked independently by
 //! [`super::check_translation_path`], which never looks at the arrangement.
 //!
@@ -36,14 +36,14 @@
 //! O(P log P) for `P` free points — the free boundary, not the full arrangement of all
 //! obstacle edges.
 
-use super::motion2_graph::{Graph, build_graph};
-use super::motion2_index::Bvh;
-use super::motion2_num::{HPoint, I128_MAX_BITS, PInt};
+use super::graph::{Graph, build_graph};
+use super::index::Bvh;
+use super::num::{HPoint, I128_MAX_BITS, PInt};
 
 /// A progress callback: `(stage, done, total)`.
 pub(crate) type Progress<'a> = &'a mut dyn FnMut(&'static str, usize, usize);
-use super::motion2_prune::{Obstacle, prune_lines};
-use super::motion2_trap::{Bound, CellRef, Decomposition, Portal, decompose};
+use super::prune::{Obstacle, prune_lines};
+use super::trap::{Bound, CellRef, Decomposition, Portal, decompose};
 use crate::blocking::PartSet;
 use crate::exact::{ExactBig, Sign, bits};
 use crate::geom2::{Assembly2, minkowski_difference};
@@ -82,7 +82,7 @@ pub struct CObstacle2 {
 /// ```
 /// use apart::blocking::PartSet;
 /// use apart::io::read_assembly2;
-/// use apart::plan::{FreeSpace2, c_obstacles};
+/// use apart::motion::{FreeSpace2, c_obstacles};
 /// use num_rational::BigRational;
 /// // a peg in a slot: the peg only slides out upwards
 /// let asm = read_assembly2(r#"{"parts": [
@@ -587,7 +587,7 @@ impl FreeSpace2 {
     /// counter-clockwise.
     ///
     /// ```
-    /// use apart::plan::FreeSpace2;
+    /// use apart::motion::FreeSpace2;
     /// use num_bigint::BigInt;
     /// use num_rational::BigRational;
     /// let r = |x0: i64, y0: i64, x1: i64, y1: i64| -> Vec<[BigInt; 2]> {

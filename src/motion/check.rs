@@ -21,9 +21,9 @@
 //! Complexity: per path segment, O(|A| log |A|) for the hull and O(|A| + |B|) per fixed
 //! piece whose box meets the swept box.
 
-use super::motion2::RatPoint2;
-use super::motion2_index::{Bvh, IBox};
-use super::motion2_num::PInt;
+use super::free_space::RatPoint2;
+use super::index::{Bvh, IBox};
+use super::num::PInt;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
@@ -147,7 +147,7 @@ fn ceil_i64(x: &BigRational) -> i64 {
 /// a convex `fixed` piece.
 ///
 /// ```
-/// use apart::plan::check_translation_path;
+/// use apart::motion::check_translation_path;
 /// use num_bigint::BigInt;
 /// use num_rational::BigRational;
 /// let r = |x0: i64, y0: i64, x1: i64, y1: i64| -> Vec<[BigInt; 2]> {

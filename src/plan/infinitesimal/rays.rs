@@ -29,7 +29,7 @@
 //! its graph: the paper's `O(m·c⁵)`. Exact, and the method of the paper, but only practical
 //! for moderate models; [`crate::plan::Infinitesimal`] is the fast path.
 
-use super::infinitesimal::{CutCone, Infinitesimal, InfinitesimalError};
+use super::{CutCone, Infinitesimal, InfinitesimalError};
 use crate::arrangement::hyperplane::{Arrangement, ArrangementError, Options, SignVector};
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::contact::ContactRows;
