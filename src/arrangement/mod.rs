@@ -10,7 +10,7 @@ mod sort;
 
 pub use s1::{IndexArc, S1Arrangement, ccw_cmp_from, covers_open, covers_point, in_closed_arc};
 pub use s2::{
-    CircleArc, S2Arrangement, S2Edge, S2Vertex, SphericalRegion, TrueEdge, TrueFace, arc_midpoint,
-    ccw_cmp_on_circle, in_region, in_set, on_arc,
+    CircleArc, S2Arrangement, S2Edge, S2SanityError, S2Vertex, SphericalRegion, TrueEdge, TrueFace,
+    arc_midpoint, ccw_cmp_on_circle, in_region, in_set, on_arc,
 };
 pub use sort::merge_sort_by;
