@@ -581,118 +581,122 @@ pub fn engine_model() -> ContactModel {
         b
     };
     let down = [0, 0, -1];
+    // the head face of a fastener: the square of half-width 1 about its axis, in the plane
+    // `axis coordinate = plane`, corners counter-clockwise in the other two coordinates
+    let head_face = |p: [i64; 3], axis: usize, plane: i64| -> [[i64; 3]; 4] {
+        let (u, v) = match axis {
+            0 => (1, 2),
+            1 => (0, 2),
+            _ => (0, 1),
+        };
+        [(-1, -1), (1, -1), (1, 1), (-1, 1)].map(|(du, dv)| {
+            let mut c = p;
+            c[axis] = plane;
+            c[u] += du;
+            c[v] += dv;
+            c
+        })
+    };
+    // (name, parts it passes through, part it screws into, a point of its axis, the axis
+    // (0, 1, 2: x, y, z), the plane of its head face, the sign of that face's outward normal)
+    let mut fasteners: Vec<(String, Vec<usize>, usize, [i64; 3], usize, i64, i64)> = Vec::new();
     for (k, (bx, by)) in [(1, 1), (15, 1), (1, 7), (15, 7)].into_iter().enumerate() {
-        let c = [
-            [bx - 1, by - 1, 14],
-            [bx + 1, by - 1, 14],
-            [bx + 1, by + 1, 14],
-            [bx - 1, by + 1, 14],
-        ];
-        bolt(
-            &mut names,
-            &mut contacts,
-            &format!("head_bolt{k}"),
-            &[head, gasket],
+        fasteners.push((
+            format!("head_bolt{k}"),
+            vec![head, gasket],
             block,
             [bx, by, 0],
-            z,
-            c,
-            z,
-        );
+            2,
+            14,
+            1,
+        ));
     }
     for (k, bx) in [4, 12].into_iter().enumerate() {
-        let c = [
-            [bx - 1, 3, 15],
-            [bx + 1, 3, 15],
-            [bx + 1, 5, 15],
-            [bx - 1, 5, 15],
-        ];
-        bolt(
-            &mut names,
-            &mut contacts,
-            &format!("cover_bolt{k}"),
-            &[cover],
+        fasteners.push((
+            format!("cover_bolt{k}"),
+            vec![cover],
             head,
             [bx, 4, 0],
-            z,
-            c,
-            z,
-        );
+            2,
+            15,
+            1,
+        ));
     }
     for (k, bx) in [2, 14].into_iter().enumerate() {
-        let c = [
-            [bx - 1, 3, -1],
-            [bx + 1, 3, -1],
-            [bx + 1, 5, -1],
-            [bx - 1, 5, -1],
-        ];
+        fasteners.push((
+            format!("pan_bolt{k}"),
+            vec![pan],
+            crankcase,
+            [bx, 4, 0],
+            2,
+            -1,
+            -1,
+        ));
+    }
+    fasteners.extend([
+        (
+            "intake_bolt".into(),
+            vec![intake],
+            head,
+            [8, 0, 13],
+            1,
+            10,
+            1,
+        ),
+        (
+            "exhaust_bolt".into(),
+            vec![exhaust],
+            head,
+            [6, 0, 13],
+            1,
+            -2,
+            -1,
+        ),
+        (
+            "pump_bolt".into(),
+            vec![pump, timing],
+            block,
+            [0, 4, 7],
+            0,
+            -3,
+            -1,
+        ),
+        (
+            "alternator_bolt".into(),
+            vec![alternator],
+            block,
+            [11, 0, 6],
+            1,
+            -2,
+            -1,
+        ),
+        (
+            "starter_bolt".into(),
+            vec![starter],
+            crankcase,
+            [5, 0, 2],
+            1,
+            10,
+            1,
+        ),
+    ]);
+    for (name, through, into, p, axis, plane, sign) in &fasteners {
+        let (mut ax, mut n) = ([0; 3], [0; 3]);
+        ax[*axis] = 1;
+        n[*axis] = *sign;
+        let square = head_face(*p, *axis, *plane);
         bolt(
             &mut names,
             &mut contacts,
-            &format!("pan_bolt{k}"),
-            &[pan],
-            crankcase,
-            [bx, 4, 0],
-            z,
-            c,
-            down,
+            name,
+            through,
+            *into,
+            *p,
+            ax,
+            square,
+            n,
         );
     }
-    bolt(
-        &mut names,
-        &mut contacts,
-        "intake_bolt",
-        &[intake],
-        head,
-        [8, 0, 13],
-        y,
-        [[7, 10, 12], [9, 10, 12], [9, 10, 14], [7, 10, 14]],
-        y,
-    );
-    bolt(
-        &mut names,
-        &mut contacts,
-        "exhaust_bolt",
-        &[exhaust],
-        head,
-        [6, 0, 13],
-        y,
-        [[5, -2, 12], [7, -2, 12], [7, -2, 14], [5, -2, 14]],
-        [0, -1, 0],
-    );
-    bolt(
-        &mut names,
-        &mut contacts,
-        "pump_bolt",
-        &[pump, timing],
-        block,
-        [0, 4, 7],
-        x,
-        [[-3, 3, 6], [-3, 5, 6], [-3, 5, 8], [-3, 3, 8]],
-        [-1, 0, 0],
-    );
-    bolt(
-        &mut names,
-        &mut contacts,
-        "alternator_bolt",
-        &[alternator],
-        block,
-        [11, 0, 6],
-        y,
-        [[10, -2, 5], [12, -2, 5], [12, -2, 7], [10, -2, 7]],
-        [0, -1, 0],
-    );
-    bolt(
-        &mut names,
-        &mut contacts,
-        "starter_bolt",
-        &[starter],
-        crankcase,
-        [5, 0, 2],
-        y,
-        [[4, 10, 1], [6, 10, 1], [6, 10, 3], [4, 10, 3]],
-        y,
-    );
     // the flywheel on the crankshaft's end: centred by a cylinder, against the end face,
     // held by a bolt on the axis, located by a round key on an offset axis
     let fly = id(&mut names, "flywheel");
@@ -711,7 +715,7 @@ pub fn engine_model() -> ContactModel {
         crank,
         [0, 4, 2],
         x,
-        [[18, 3, 1], [18, 5, 1], [18, 5, 3], [18, 3, 3]],
+        head_face([0, 4, 2], 0, 18),
         x,
     );
     let key = id(&mut names, "flywheel_key");
@@ -732,28 +736,8 @@ pub fn engine_model() -> ContactModel {
         let p = id(&mut names, &format!("plug{k}"));
         let cx = 3 + 3 * k;
         contacts.push(thread(p, head, [cx, 4, 0], z));
-        contacts.push(face(
-            p,
-            head,
-            [
-                [cx - 1, 3, 13],
-                [cx + 1, 3, 13],
-                [cx + 1, 5, 13],
-                [cx - 1, 5, 13],
-            ],
-            z,
-        ));
-        contacts.push(face(
-            p,
-            cover,
-            [
-                [cx - 1, 3, 14],
-                [cx + 1, 3, 14],
-                [cx + 1, 5, 14],
-                [cx - 1, 5, 14],
-            ],
-            down,
-        ));
+        contacts.push(face(p, head, head_face([cx, 4, 0], 2, 13), z));
+        contacts.push(face(p, cover, head_face([cx, 4, 0], 2, 14), down));
     }
     // the oil filter screws onto the crankcase; the dipstick slides in its tube
     contacts.push(thread(filter, crankcase, [10, 0, 2], y));
