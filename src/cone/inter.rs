@@ -25,7 +25,7 @@ fn ratio_sign<T: Scalar>(w: &V3<T>, l: &V3<T>) -> Sign {
 /// Arguments: a cone `c` and a primitive integer vector `v` (a zero `v` is no
 /// constraint and returns `c`). Returns the intersection in its shape's
 /// representation; every new ray is a cross product of two input vectors, so
-/// the degree bound of [`super::scalar`] holds through any number of calls.
+/// the degree bound of `scalar.rs` holds through any number of calls.
 ///
 /// Complexity: O(1) for every shape but POLYGONAL, O(k) for a polygonal cone
 /// with `k` facets.

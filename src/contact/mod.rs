@@ -16,7 +16,7 @@
 //! - [`local`]: the contact of two *parts* at a point, merged from the blocked cones of every
 //!   piece pair there, so that answers (allowed motions and their kinds) do not depend on how
 //!   a part is cut into convex pieces;
-//! - [`simplify`]: exact merging of coplanar contacts and removal of implied alternatives;
+//! - [`mod@simplify`]: exact merging of coplanar contacts and removal of implied alternatives;
 //! - [`cone`]: the blocked cone of two touching convex pieces and its facet normals, the
 //!   geometric core of both;
 //! - [`generate`]: random contact models (degenerate on purpose) and an engine-like

@@ -1,7 +1,7 @@
 //! The relational model of Homem de Mello & Sanderson and its AND/OR generator
 //! (`001_a124ce9673c39761.txt`, Sections 3–6).
 //!
-//! [`format`]: the JSON format ⟨P, C, A, R, attribute functions⟩ and its
+//! [`mod@format`]: the JSON format ⟨P, C, A, R, attribute functions⟩ and its
 //! validation; [`connections`]: the graph of connections and the subassembly
 //! predicate; [`cutsets`]: all decompositions of a subassembly, each once;
 //! the feasibility predicates — [`local`] (geometric, exact cones),
