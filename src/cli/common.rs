@@ -59,30 +59,9 @@ pub fn load_assembly2(path: &Path) -> Result<Assembly2, Error> {
     Ok(a)
 }
 
-/// Runs a generic function on the kernel chosen (exact picks the machine-integer kernel when
-/// the model's grid fits it, big integers otherwise).
-#[macro_export]
-#[doc(hidden)]
-macro_rules! with_kernel {
-    ($choice:expr, $fits:expr, $f:ident, $($arg:expr),*) => {
-        match $choice {
-            $crate::cli::KernelChoice::Exact => {
-                if $fits { $f::<$crate::exact::Exact>($($arg),*) } else { $f::<$crate::exact::ExactBig>($($arg),*) }
-            }
-            $crate::cli::KernelChoice::Robust => $f::<$crate::exact::RobustF64>($($arg),*),
-            $crate::cli::KernelChoice::Naive => $f::<$crate::exact::NaiveF64>($($arg),*),
-        }
-    };
-}
-
 /// The name of a kernel choice for a model, as printed.
 pub fn kernel_label(choice: KernelChoice, fits_i64: bool) -> &'static str {
-    match choice {
-        KernelChoice::Exact if fits_i64 => "exact",
-        KernelChoice::Exact => "exact (big integers)",
-        KernelChoice::Robust => "robust",
-        KernelChoice::Naive => "naive",
-    }
+    crate::exact::KernelChoice::from(choice).label(fits_i64)
 }
 
 /// Part names of a set.

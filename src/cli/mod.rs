@@ -110,6 +110,16 @@ pub enum KernelChoice {
     Naive,
 }
 
+impl From<KernelChoice> for crate::exact::KernelChoice {
+    fn from(c: KernelChoice) -> crate::exact::KernelChoice {
+        match c {
+            KernelChoice::Exact => crate::exact::KernelChoice::Exact,
+            KernelChoice::Robust => crate::exact::KernelChoice::Robust,
+            KernelChoice::Naive => crate::exact::KernelChoice::Naive,
+        }
+    }
+}
+
 #[derive(Parser, Debug)]
 #[command(name = "apart", version, about = "Exact assembly partitioning and sequencing", long_about = None)]
 struct Cli {

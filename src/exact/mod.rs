@@ -13,6 +13,7 @@
 //! input text uses it), and the byte-order mark every reader strips.
 
 pub mod certificate;
+mod dispatch;
 mod grid;
 mod intvec;
 mod kernel;
@@ -26,6 +27,7 @@ mod sign;
 pub mod text;
 pub mod wide;
 
+pub use dispatch::{KernelChoice, KernelId};
 pub use grid::{DEFAULT_MAX_GRID_BITS, Grid, GridTooLarge, bits, max_grid_bits, set_max_grid_bits};
 pub use intvec::IntVec3;
 pub use kernel::{

@@ -99,11 +99,7 @@ impl SeparationPlanner for SingleTranslation {
         ];
         let asm = Assembly2::new(None, parts)
             .map_err(|e| format!("the planar geometry is not a valid assembly: {e}"))?;
-        if asm.fits_exact_i64() {
-            Self::free::<crate::exact::Exact>(&asm)
-        } else {
-            Self::free::<crate::exact::ExactBig>(&asm)
-        }
+        crate::with_exact_kernel!(asm.fits_exact_i64(), Self::free, &asm)
     }
     fn name(&self) -> String {
         "exact single translation (NDBG on S¹)".into()

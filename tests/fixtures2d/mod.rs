@@ -11,7 +11,7 @@
 
 use apart::blocking::{Ndbg, PartSet};
 use apart::cli::common::free_json;
-use apart::exact::{Exact, ExactBig, Kernel, NaiveF64, RobustF64};
+use apart::exact::{ExactBig, Kernel, NaiveF64, RobustF64};
 use apart::geom2::Assembly2;
 use apart::io::read_assembly2;
 use apart::plan::{AndOrLimits, TranslationNdbg2, and_or_graph, disassemble, partition_all};
@@ -99,11 +99,7 @@ fn every_fixture_on_every_kernel() {
         )
         .unwrap();
         let want = canonical(&expected);
-        let exact = if asm.fits_exact_i64() {
-            answer::<Exact>(&asm)
-        } else {
-            answer::<ExactBig>(&asm)
-        };
+        let exact = apart::with_exact_kernel!(asm.fits_exact_i64(), answer, &asm);
         assert_eq!(exact, want, "{}: exact kernel", file.display());
         // the big-integer kernel must agree with the machine-integer one on every fixture
         assert_eq!(

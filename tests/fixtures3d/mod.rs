@@ -8,7 +8,7 @@
 
 use apart::blocking::{Ndbg, PartSet};
 use apart::cli::common::{Model, load_model};
-use apart::exact::{Exact, ExactBig, Kernel3, NaiveF64, RobustF64};
+use apart::exact::{Exact, Kernel3, NaiveF64, RobustF64};
 use apart::geom3::Assembly3;
 use apart::plan::{
     AndOrLimits, FreeCell3, TranslationNdbg3, and_or_graph, disassemble, partition_all,
@@ -147,11 +147,8 @@ fn check(file: &Path) {
     let with_sequence = expected.get("sequence").is_some();
     let want = canonical(&expected);
     let probes = expected["splits"].clone();
-    let (exact, ok) = if asm.fits_exact_i64() {
-        answer::<Exact>(&asm, with_sequence, &probes)
-    } else {
-        answer::<ExactBig>(&asm, with_sequence, &probes)
-    };
+    let (exact, ok) =
+        apart::with_exact_kernel!(asm.fits_exact_i64(), answer, &asm, with_sequence, &probes);
     assert_eq!(exact, want, "{}: exact kernel", file.display());
     assert!(
         ok,

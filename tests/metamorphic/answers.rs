@@ -11,7 +11,7 @@ use super::transforms::{Sim2, Sim3};
 use super::{Check, fail};
 use apart::blocking::{Ndbg, PartSet};
 use apart::contact::ContactRows;
-use apart::exact::{Exact, ExactBig, IntVec3, Kernel, Kernel3, Sign};
+use apart::exact::{Exact, IntVec3, Kernel, Kernel3, Sign};
 use apart::geom2::Assembly2;
 use apart::geom3::Assembly3;
 use apart::plan::{
@@ -80,11 +80,7 @@ pub type Translation2 = BTreeMap<Side, BTreeSet<Dir2>>;
 /// The single-translation answer of a planar assembly (exact kernel: machine integers when
 /// the grid fits them, big integers otherwise), splits by side.
 pub fn translation2(asm: &Assembly2, anchor: &str) -> Translation2 {
-    if asm.fits_exact_i64() {
-        translation2_k::<Exact>(asm, anchor)
-    } else {
-        translation2_k::<ExactBig>(asm, anchor)
-    }
+    apart::with_exact_kernel!(asm.fits_exact_i64(), translation2_k, asm, anchor)
 }
 
 fn translation2_k<K: Kernel>(asm: &Assembly2, anchor: &str) -> Translation2 {
@@ -368,11 +364,7 @@ pub type Translation3 = BTreeMap<Side, Free3>;
 
 /// The single-translation answer of a polyhedral assembly.
 pub fn translation3(asm: &Assembly3, anchor: &str) -> Translation3 {
-    if asm.fits_exact_i64() {
-        translation3_k::<Exact>(asm, anchor)
-    } else {
-        translation3_k::<ExactBig>(asm, anchor)
-    }
+    apart::with_exact_kernel!(asm.fits_exact_i64(), translation3_k, asm, anchor)
 }
 
 fn translation3_k<K: Kernel3<Dir = IntVec3>>(asm: &Assembly3, anchor: &str) -> Translation3 {
@@ -611,26 +603,18 @@ pub fn trees<N: Ndbg>(ndbg: &N, names: &[String]) -> Trees {
 
 /// The trees of a planar assembly under single translations.
 pub fn trees2(asm: &Assembly2) -> Trees {
-    if asm.fits_exact_i64() {
-        trees(&TranslationNdbg2::<Exact>::new(asm).unwrap(), &asm.names())
-    } else {
-        trees(
-            &TranslationNdbg2::<ExactBig>::new(asm).unwrap(),
-            &asm.names(),
-        )
+    fn on<K: Kernel>(asm: &Assembly2) -> Trees {
+        trees(&TranslationNdbg2::<K>::new(asm).unwrap(), &asm.names())
     }
+    apart::with_exact_kernel!(asm.fits_exact_i64(), on, asm)
 }
 
 /// The trees of a polyhedral assembly under single translations.
 pub fn trees3(asm: &Assembly3) -> Trees {
-    if asm.fits_exact_i64() {
-        trees(&TranslationNdbg3::<Exact>::new(asm).unwrap(), &asm.names())
-    } else {
-        trees(
-            &TranslationNdbg3::<ExactBig>::new(asm).unwrap(),
-            &asm.names(),
-        )
+    fn on<K: Kernel3<Dir = IntVec3>>(asm: &Assembly3) -> Trees {
+        trees(&TranslationNdbg3::<K>::new(asm).unwrap(), &asm.names())
     }
+    apart::with_exact_kernel!(asm.fits_exact_i64(), on, asm)
 }
 
 /// The trees relation: the same graph by names, the same count.

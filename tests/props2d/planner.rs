@@ -83,11 +83,7 @@ pub fn check(g: &Generated) -> Result<(), TestCaseError> {
     let oracle = Oracle::new(&g.pieces);
     let n = asm.parts.len();
     let all = (1u64 << n) - 1;
-    let exact = if asm.fits_exact_i64() {
-        planner::<Exact>(&asm)
-    } else {
-        planner::<ExactBig>(&asm)
-    };
+    let exact = apart::with_exact_kernel!(asm.fits_exact_i64(), planner, &asm);
     let found: BTreeSet<u64> = exact.keys().copied().collect();
     prop_assert_eq!(&found, &oracle.splits(), "splits of {}", json);
     for (&moving, free) in &exact {
@@ -114,11 +110,7 @@ pub fn check(g: &Generated) -> Result<(), TestCaseError> {
         }
     }
     // partition_one: some split exactly when there is one, and a real one
-    let one = if asm.fits_exact_i64() {
-        first_split::<Exact>(&asm)
-    } else {
-        first_split::<ExactBig>(&asm)
-    };
+    let one = apart::with_exact_kernel!(asm.fits_exact_i64(), first_split, &asm);
     match one {
         None => prop_assert!(found.is_empty(), "partition_one found nothing; {}", json),
         Some(s) => prop_assert!(found.contains(&s), "partition_one; {}", json),

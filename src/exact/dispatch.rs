@@ -1,0 +1,108 @@
+//! The kernel table: which kernel runs a model, given the kernel asked for and the model's
+//! bound. Every place that picks a kernel for a model — the command line, the tests, the
+//! relational model's planner hook — goes through [`KernelChoice::resolve`] (or the macros
+//! [`with_kernel!`](crate::with_kernel) and [`with_exact_kernel!`](crate::with_exact_kernel)
+//! built on it); no caller picks [`ExactBig`](super::ExactBig) by hand.
+//!
+//! | asked for | model's grid fits [`EXACT_I64_BITS`](super::EXACT_I64_BITS) | kernel | label |
+//! |---|---|---|---|
+//! | exact | yes | [`Exact`](super::Exact) (`i64` coordinates, `i128` predicates) | `exact` |
+//! | exact | no | [`ExactBig`](super::ExactBig) (big integers) | `exact (big integers)` |
+//! | robust | either | [`RobustF64`](super::RobustF64) | `robust` |
+//! | naive | either | [`NaiveF64`](super::NaiveF64) | `naive` |
+//!
+//! Rows (the infinitesimal planner, hyperplane arrangements) need no such choice: the exact
+//! kernels widen by themselves there, from a bound proven on the input ([`super::wide`]).
+
+/// The kernel asked for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum KernelChoice {
+    /// Exact integer arithmetic: the oracle.
+    #[default]
+    Exact,
+    /// `f64` coordinates with Shewchuk's adaptive predicates.
+    Robust,
+    /// Plain `f64` with a relative epsilon.
+    Naive,
+}
+
+/// The kernel that runs a model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum KernelId {
+    /// [`super::Exact`].
+    Exact,
+    /// [`super::ExactBig`].
+    ExactBig,
+    /// [`super::RobustF64`].
+    RobustF64,
+    /// [`super::NaiveF64`].
+    NaiveF64,
+}
+
+impl KernelChoice {
+    /// The kernel that runs a model whose grid fits [`super::Exact`]'s bound (`fits_i64`) or
+    /// not.
+    ///
+    /// ```
+    /// use apart::exact::{KernelChoice, KernelId};
+    /// assert_eq!(KernelChoice::Exact.resolve(true), KernelId::Exact);
+    /// assert_eq!(KernelChoice::Exact.resolve(false), KernelId::ExactBig);
+    /// assert_eq!(KernelChoice::Naive.resolve(false), KernelId::NaiveF64);
+    /// ```
+    pub fn resolve(self, fits_i64: bool) -> KernelId {
+        match self {
+            KernelChoice::Exact if fits_i64 => KernelId::Exact,
+            KernelChoice::Exact => KernelId::ExactBig,
+            KernelChoice::Robust => KernelId::RobustF64,
+            KernelChoice::Naive => KernelId::NaiveF64,
+        }
+    }
+
+    /// The name of the kernel that runs such a model, as printed in answers.
+    pub fn label(self, fits_i64: bool) -> &'static str {
+        match self.resolve(fits_i64) {
+            KernelId::Exact => "exact",
+            KernelId::ExactBig => "exact (big integers)",
+            KernelId::RobustF64 => "robust",
+            KernelId::NaiveF64 => "naive",
+        }
+    }
+}
+
+/// Runs a function generic over the kernel on the kernel of the table
+/// ([`KernelChoice::resolve`]): `with_kernel!(choice, fits_i64, f, args…)` calls
+/// `f::<K>(args…)`. `choice` is anything convertible into a [`KernelChoice`]; `f` is a
+/// function name or a path such as `Self::f`.
+///
+/// ```
+/// use apart::exact::{Kernel, KernelChoice};
+/// fn name<K: Kernel>() -> &'static str { std::any::type_name::<K>().rsplit("::").next().unwrap() }
+/// assert_eq!(apart::with_kernel!(KernelChoice::Exact, true, name,), "Exact");
+/// assert_eq!(apart::with_kernel!(KernelChoice::Exact, false, name,), "ExactBig");
+/// assert_eq!(apart::with_kernel!(KernelChoice::Robust, true, name,), "RobustF64");
+/// ```
+#[macro_export]
+macro_rules! with_kernel {
+    ($choice:expr, $fits:expr, $($f:ident)::+, $($arg:expr),*) => {
+        match $crate::exact::KernelChoice::from($choice).resolve($fits) {
+            $crate::exact::KernelId::Exact => $($f)::+::<$crate::exact::Exact>($($arg),*),
+            $crate::exact::KernelId::ExactBig => $($f)::+::<$crate::exact::ExactBig>($($arg),*),
+            $crate::exact::KernelId::RobustF64 => $($f)::+::<$crate::exact::RobustF64>($($arg),*),
+            $crate::exact::KernelId::NaiveF64 => $($f)::+::<$crate::exact::NaiveF64>($($arg),*),
+        }
+    };
+}
+
+/// [`with_kernel!`](crate::with_kernel) with the exact choice: `f::<Exact>` when the model
+/// fits the machine-integer bound, `f::<ExactBig>` otherwise — the oracle of every test
+/// and experiment.
+#[macro_export]
+macro_rules! with_exact_kernel {
+    ($fits:expr, $($f:ident)::+, $($arg:expr),*) => {
+        if $fits {
+            $($f)::+::<$crate::exact::Exact>($($arg),*)
+        } else {
+            $($f)::+::<$crate::exact::ExactBig>($($arg),*)
+        }
+    };
+}
