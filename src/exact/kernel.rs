@@ -40,18 +40,82 @@ pub const F64_MAX_MAGNITUDE: f64 = 3.273390607896142e150;
 /// Relative tolerance of [`NaiveF64`].
 pub const NAIVE_EPS: f64 = 1e-9;
 
-/// A coordinate could not be represented in a kernel.
+/// A kernel could not represent its input, or a kernel computation could not be answered.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct KernelError {
-    /// The kernel's name.
-    pub kernel: &'static str,
-    /// What went wrong.
-    pub message: String,
+pub enum KernelError {
+    /// A grid coordinate at or beyond `2^bits` in absolute value, for [`Exact`]'s `i64`
+    /// coordinates.
+    GridBeyondI64 {
+        /// The grid coordinate.
+        grid: BigInt,
+        /// The bound's exponent ([`EXACT_I64_BITS`]).
+        bits: u64,
+    },
+    /// A coordinate beyond the `f64` range of a float kernel ([`F64_MAX_MAGNITUDE`]).
+    BeyondF64 {
+        /// The kernel's name.
+        kernel: &'static str,
+        /// The coordinate.
+        value: BigRational,
+        /// Its position `(row, column)` when it is an entry of a row set.
+        entry: Option<(usize, usize)>,
+    },
+    /// A determinant asked of a row set that is not square.
+    NotSquare {
+        /// The kernel's name.
+        kernel: &'static str,
+        /// The rows' dimension (the rows a determinant needs).
+        dimension: usize,
+        /// The rows given.
+        rows: usize,
+    },
+    /// The null space of a ray's hyperplanes does not meet its sign vector (a float kernel's
+    /// inconsistent answer; unreachable in exact arithmetic).
+    RayOutsideSignVector {
+        /// The kernel's name.
+        kernel: &'static str,
+    },
+}
+
+impl KernelError {
+    /// The name of the kernel that could not answer.
+    pub fn kernel(&self) -> &'static str {
+        match self {
+            KernelError::GridBeyondI64 { .. } => Exact::NAME,
+            KernelError::BeyondF64 { kernel, .. }
+            | KernelError::NotSquare { kernel, .. }
+            | KernelError::RayOutsideSignVector { kernel } => kernel,
+        }
+    }
 }
 
 impl std::fmt::Display for KernelError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "kernel {}: {}", self.kernel, self.message)
+        write!(f, "kernel {}: ", self.kernel())?;
+        match self {
+            KernelError::GridBeyondI64 { grid, bits } => {
+                write!(
+                    f,
+                    "grid coordinate {grid} is beyond 2^{bits} (use ExactBig)"
+                )
+            }
+            KernelError::BeyondF64 { value, entry, .. } => {
+                if let Some((i, j)) = entry {
+                    write!(f, "rows[{i}][{j}]: ")?;
+                }
+                write!(
+                    f,
+                    "coordinate {} is beyond the f64 range of this kernel",
+                    short_number(value)
+                )
+            }
+            KernelError::NotSquare {
+                dimension, rows, ..
+            } => write!(f, "a determinant needs {dimension} rows, got {rows}"),
+            KernelError::RayOutsideSignVector { .. } => {
+                f.write_str("the null space of a ray's hyperplanes does not meet its sign vector")
+            }
+        }
     }
 }
 
@@ -229,11 +293,9 @@ impl Kernel for Exact {
     fn coord(grid: &BigInt, _value: &BigRational) -> Result<i64, KernelError> {
         match grid.to_i64() {
             Some(v) if v.unsigned_abs() < (1u64 << EXACT_I64_BITS) => Ok(v),
-            _ => Err(KernelError {
-                kernel: "exact",
-                message: format!(
-                    "grid coordinate {grid} is beyond 2^{EXACT_I64_BITS} (use ExactBig)"
-                ),
+            _ => Err(KernelError::GridBeyondI64 {
+                grid: grid.clone(),
+                bits: EXACT_I64_BITS,
             }),
         }
     }
@@ -311,12 +373,10 @@ fn f64_coord(kernel: &'static str, value: &BigRational) -> Result<f64, KernelErr
     if v.is_finite() && v.abs() <= F64_MAX_MAGNITUDE {
         Ok(v)
     } else {
-        Err(KernelError {
+        Err(KernelError::BeyondF64 {
             kernel,
-            message: format!(
-                "coordinate {} is beyond the f64 range of this kernel",
-                short_number(value)
-            ),
+            value: value.clone(),
+            entry: None,
         })
     }
 }

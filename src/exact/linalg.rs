@@ -434,13 +434,10 @@ pub fn null_space<K: RowKernel>(rows: &RowSet) -> Result<Vec<Vec<BigRational>>, 
 /// ```
 pub fn det_sign<K: RowKernel>(rows: &RowSet) -> Result<Sign, KernelError> {
     if rows.len() != rows.dimension() {
-        return Err(KernelError {
+        return Err(KernelError::NotSquare {
             kernel: K::NAME,
-            message: format!(
-                "a determinant needs {} rows, got {}",
-                rows.dimension(),
-                rows.len()
-            ),
+            dimension: rows.dimension(),
+            rows: rows.len(),
         });
     }
     K::run_rows(rows, DetSignRowTask)

@@ -416,9 +416,13 @@ fn rounded<K: Kernel<Coord = f64>>(rows: &RowSet) -> Result<Vec<Vec<f64>>, Kerne
             r.iter()
                 .enumerate()
                 .map(|(j, x)| {
-                    K::coord(&zero, x).map_err(|e| KernelError {
-                        kernel: e.kernel,
-                        message: format!("rows[{i}][{j}]: {}", e.message),
+                    K::coord(&zero, x).map_err(|e| match e {
+                        KernelError::BeyondF64 { kernel, value, .. } => KernelError::BeyondF64 {
+                            kernel,
+                            value,
+                            entry: Some((i, j)),
+                        },
+                        other => other,
                     })
                 })
                 .collect()
@@ -563,6 +567,15 @@ mod tests {
         )
         .unwrap();
         let e = NaiveF64::seen_rows(&huge).unwrap_err();
-        assert!(e.message.starts_with("rows[0][0]"), "{e}");
+        assert!(
+            matches!(
+                e,
+                KernelError::BeyondF64 {
+                    entry: Some((0, 0)),
+                    ..
+                }
+            ),
+            "{e}"
+        );
     }
 }

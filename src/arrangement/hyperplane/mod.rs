@@ -21,7 +21,7 @@ pub mod faces;
 pub mod flats;
 mod signs;
 
-pub use signs::{BitSet, SignVector};
+pub use signs::{BitSet, SignParseError, SignVector};
 
 use crate::exact::{KernelError, RowKernel, RowSet, Sign, linalg};
 use num_rational::BigRational;
@@ -384,10 +384,7 @@ fn ray_direction<K: RowKernel>(
     // unreachable in exact arithmetic (the ray's line is the null space of its chain, and the
     // reference row is nonzero on it); a float kernel's inconsistent answer is an error, not
     // a zero "direction"
-    Err(KernelError {
-        kernel: K::NAME,
-        message: "the null space of a ray's hyperplanes does not meet its sign vector".into(),
-    })
+    Err(KernelError::RayOutsideSignVector { kernel: K::NAME })
 }
 
 #[cfg(test)]
