@@ -8,7 +8,9 @@ mod s1;
 mod s2;
 mod sort;
 
-pub use s1::{IndexArc, S1Arrangement, ccw_cmp_from, covers_open, covers_point, in_closed_arc};
+pub use s1::{
+    IndexArc, S1Arrangement, S1SanityError, ccw_cmp_from, covers_open, covers_point, in_closed_arc,
+};
 pub use s2::{
     CircleArc, S2Arrangement, S2Edge, S2SanityError, S2Vertex, SphericalRegion, TrueEdge, TrueFace,
     arc_midpoint, ccw_cmp_on_circle, in_region, in_set, on_arc,

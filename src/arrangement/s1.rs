@@ -15,6 +15,51 @@
 use crate::exact::{Kernel, Sign};
 use crate::geom2::OpenArc;
 use std::cmp::Ordering;
+use std::fmt;
+
+/// The first invariant an S¹ arrangement violates ([`S1Arrangement::sanity_check`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum S1SanityError {
+    /// Critical directions `index` and `index + 1` are not strictly increasing.
+    OutOfOrder {
+        /// The first of the two directions.
+        index: usize,
+    },
+    /// An arc whose endpoints are not two distinct critical directions.
+    InvalidEndpoints {
+        /// The arc's index.
+        arc: usize,
+        /// The arc.
+        value: IndexArc,
+    },
+    /// An arc of angle more than π.
+    BeyondHalfCircle {
+        /// The arc's index.
+        arc: usize,
+        /// The arc.
+        value: IndexArc,
+    },
+}
+
+impl fmt::Display for S1SanityError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            S1SanityError::OutOfOrder { index } => write!(
+                f,
+                "critical directions out of order: {index} then {}",
+                index + 1
+            ),
+            S1SanityError::InvalidEndpoints { value, .. } => {
+                write!(f, "arc {value:?} has invalid endpoints")
+            }
+            S1SanityError::BeyondHalfCircle { value, .. } => {
+                write!(f, "arc {value:?} spans more than a half-circle")
+            }
+        }
+    }
+}
+
+impl std::error::Error for S1SanityError {}
 
 /// An open arc with its endpoints as indices of critical directions, and a label
 /// (the caller's: e.g. the ordered pair of parts whose blocked set it is part of).
@@ -103,26 +148,23 @@ impl<K: Kernel> S1Arrangement<K> {
 
     /// Checks the invariants: directions strictly increasing in the kernel's order (exact
     /// kernels: no two equal), arcs with valid endpoints, distinct and of angle at most π.
-    pub fn sanity_check(&self) -> Result<(), String> {
+    pub fn sanity_check(&self) -> Result<(), S1SanityError> {
         let k = self.directions.len() as u32;
-        for w in self.directions.windows(2) {
+        for (index, w) in self.directions.windows(2).enumerate() {
             if K::dir_cmp(&w[0], &w[1]) != Ordering::Less && K::EXACT {
-                return Err(format!(
-                    "critical directions out of order: {:?} then {:?}",
-                    w[0], w[1]
-                ));
+                return Err(S1SanityError::OutOfOrder { index });
             }
         }
-        for a in &self.arcs {
+        for (i, a) in self.arcs.iter().enumerate() {
             if a.from >= k || a.to >= k || a.from == a.to {
-                return Err(format!("arc {a:?} has invalid endpoints"));
+                return Err(S1SanityError::InvalidEndpoints { arc: i, value: *a });
             }
             let (f, t) = (
                 &self.directions[a.from as usize],
                 &self.directions[a.to as usize],
             );
             if K::EXACT && K::cross_sign(f, t) == Sign::Negative {
-                return Err(format!("arc {a:?} spans more than a half-circle"));
+                return Err(S1SanityError::BeyondHalfCircle { arc: i, value: *a });
             }
         }
         Ok(())

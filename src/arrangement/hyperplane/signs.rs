@@ -324,17 +324,35 @@ impl fmt::Debug for SignVector {
     }
 }
 
+/// A character of a sign vector's text that is not `+`, `0` or `-`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SignParseError {
+    /// Its position (in characters).
+    pub position: usize,
+    /// The character.
+    pub found: char,
+}
+
+impl fmt::Display for SignParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "'{}' is not a sign (+, 0 or -)", self.found)
+    }
+}
+
+impl std::error::Error for SignParseError {}
+
 impl std::str::FromStr for SignVector {
-    type Err = String;
+    type Err = SignParseError;
     /// Reads `+`, `0`, `-` per entry.
-    fn from_str(s: &str) -> Result<SignVector, String> {
-        let signs: Result<Vec<Sign>, String> = s
+    fn from_str(s: &str) -> Result<SignVector, SignParseError> {
+        let signs: Result<Vec<Sign>, SignParseError> = s
             .chars()
-            .map(|c| match c {
+            .enumerate()
+            .map(|(position, c)| match c {
                 '+' => Ok(Sign::Positive),
                 '0' => Ok(Sign::Zero),
                 '-' => Ok(Sign::Negative),
-                other => Err(format!("'{other}' is not a sign (+, 0 or -)")),
+                found => Err(SignParseError { position, found }),
             })
             .collect();
         Ok(SignVector::from_signs(&signs?))
@@ -368,7 +386,13 @@ mod tests {
         b.insert(3);
         b.insert(69);
         assert_eq!(b.iter().collect::<Vec<_>>(), vec![3, 69]);
-        assert!("+x".parse::<SignVector>().is_err());
+        assert_eq!(
+            "+x".parse::<SignVector>(),
+            Err(SignParseError {
+                position: 1,
+                found: 'x'
+            })
+        );
         // expansion to rows, by masks (many rows per hyperplane) and by the loop
         let map: Vec<Option<(usize, Sign)>> = (0..200)
             .map(|i| match i % 5 {
