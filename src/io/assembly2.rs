@@ -13,79 +13,53 @@
 //! mark is skipped. Limits: digits per number ([`crate::exact::max_digits`]) and the size
 //! of the common grid ([`crate::exact::max_grid_bits`]).
 
+use super::error::{Assembly2JsonError, InputError, VertexAt};
 use super::json::{check_grid, json_kind, number_from_json};
-use crate::exact::text::{quote, strip_bom};
-use crate::geom2::{Assembly2, AssemblyError, PartInput, RatPoint};
+use crate::exact::text::strip_bom;
+use crate::geom2::{Assembly2, PartInput, RatPoint};
 use serde_json::Value;
-use std::fmt;
-
-/// An input problem, naming the part when there is one.
-#[derive(Clone, Debug, PartialEq)]
-pub struct InputError {
-    /// The message (already names the part, polygon and vertex where relevant).
-    pub message: String,
-}
-
-impl fmt::Display for InputError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for InputError {}
-
-impl From<AssemblyError> for InputError {
-    fn from(e: AssemblyError) -> InputError {
-        InputError {
-            message: e.to_string(),
-        }
-    }
-}
-
-fn err(message: impl Into<String>) -> InputError {
-    InputError {
-        message: message.into(),
-    }
-}
 
 /// Parses JSON text (a leading byte-order mark skipped), with the line and column of a
 /// syntax error.
 pub fn parse_json(text: &str) -> Result<Value, InputError> {
-    serde_json::from_str(strip_bom(text)).map_err(|e| err(format!("invalid JSON: {e}")))
+    Ok(serde_json::from_str(strip_bom(text))?)
 }
 
-fn point(v: &Value, at: &dyn Fn() -> String) -> Result<RatPoint, InputError> {
-    let a = v.as_array().ok_or_else(|| {
-        err(format!(
-            "{}: a vertex must be [x, y], found {}",
-            at(),
-            json_kind(v)
-        ))
-    })?;
+fn point(v: &Value, at: &dyn Fn() -> VertexAt) -> Result<RatPoint, Assembly2JsonError> {
+    let a = v
+        .as_array()
+        .ok_or_else(|| Assembly2JsonError::VertexNotArray {
+            at: at(),
+            found: json_kind(v),
+        })?;
     if a.len() != 2 {
-        return Err(err(format!(
-            "{}: a vertex must have 2 coordinates, found {}",
-            at(),
-            a.len()
-        )));
+        return Err(Assembly2JsonError::VertexLength {
+            at: at(),
+            found: a.len(),
+        });
     }
-    let c = |k: usize| number_from_json(&a[k]).map_err(|e| err(format!("{}: {e}", at())));
+    let c = |k: usize| {
+        number_from_json(&a[k])
+            .map_err(|source| Assembly2JsonError::Coordinate { at: at(), source })
+    };
     Ok([c(0)?, c(1)?])
 }
 
-fn ring(v: &Value, part: &str, k: usize) -> Result<Vec<RatPoint>, InputError> {
-    let a = v.as_array().ok_or_else(|| {
-        err(format!(
-            "part {}: polygon {k} must be an array of vertices, found {}",
-            quote(part),
-            json_kind(v)
-        ))
-    })?;
+fn ring(v: &Value, part: &str, k: usize) -> Result<Vec<RatPoint>, Assembly2JsonError> {
+    let a = v
+        .as_array()
+        .ok_or_else(|| Assembly2JsonError::PolygonNotArray {
+            part: part.to_string(),
+            polygon: k,
+            found: json_kind(v),
+        })?;
     a.iter()
         .enumerate()
         .map(|(i, p)| {
-            point(p, &|| {
-                format!("part {}: polygon {k} vertex {i}", quote(part))
+            point(p, &|| VertexAt {
+                part: part.to_string(),
+                ring: k,
+                vertex: i,
             })
         })
         .collect()
@@ -93,74 +67,57 @@ fn ring(v: &Value, part: &str, k: usize) -> Result<Vec<RatPoint>, InputError> {
 
 /// Reads the parts of a planar assembly from a parsed JSON document.
 pub fn parts_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput>), InputError> {
-    let obj = doc.as_object().ok_or_else(|| {
-        err(format!(
-            "the document must be an object, found {}",
-            json_kind(doc)
-        ))
+    Ok(parts2(doc)?)
+}
+
+fn parts2(doc: &Value) -> Result<(Option<String>, Vec<PartInput>), Assembly2JsonError> {
+    use Assembly2JsonError as E;
+    let obj = doc.as_object().ok_or(E::NotAnObject {
+        found: json_kind(doc),
     })?;
     let name = match obj.get("name") {
         None | Some(Value::Null) => None,
         Some(Value::String(s)) => Some(s.clone()),
         Some(other) => {
-            return Err(err(format!(
-                "\"name\" must be a string, found {}",
-                json_kind(other)
-            )));
+            return Err(E::NameNotString {
+                found: json_kind(other),
+            });
         }
     };
-    let parts = obj.get("parts").ok_or_else(|| err("missing \"parts\""))?;
-    let parts = parts.as_array().ok_or_else(|| {
-        err(format!(
-            "\"parts\" must be an array, found {}",
-            json_kind(parts)
-        ))
+    let parts = obj.get("parts").ok_or(E::MissingParts)?;
+    let parts = parts.as_array().ok_or(E::PartsNotArray {
+        found: json_kind(parts),
     })?;
     let mut out = Vec::with_capacity(parts.len());
     for (i, p) in parts.iter().enumerate() {
-        let po = p.as_object().ok_or_else(|| {
-            err(format!(
-                "part {i} must be an object, found {}",
-                json_kind(p)
-            ))
+        let po = p.as_object().ok_or(E::PartNotObject {
+            part: i,
+            found: json_kind(p),
         })?;
         let pname = match po.get("name") {
             Some(Value::String(s)) => s.clone(),
             Some(other) => {
-                return Err(err(format!(
-                    "part {i}: \"name\" must be a string, found {}",
-                    json_kind(other)
-                )));
+                return Err(E::PartNameNotString {
+                    part: i,
+                    found: json_kind(other),
+                });
             }
-            None => return Err(err(format!("part {i} has no \"name\""))),
+            None => return Err(E::PartWithoutName { part: i }),
         };
         let polygons = match (po.get("polygon"), po.get("polygons")) {
             (Some(r), None) => vec![ring(r, &pname, 0)?],
             (None, Some(rs)) => {
-                let rs = rs.as_array().ok_or_else(|| {
-                    err(format!(
-                        "part {}: \"polygons\" must be an array of polygons, found {}",
-                        quote(&pname),
-                        json_kind(rs)
-                    ))
+                let rs = rs.as_array().ok_or_else(|| E::PolygonsNotArray {
+                    part: pname.clone(),
+                    found: json_kind(rs),
                 })?;
                 rs.iter()
                     .enumerate()
                     .map(|(k, r)| ring(r, &pname, k))
                     .collect::<Result<_, _>>()?
             }
-            (Some(_), Some(_)) => {
-                return Err(err(format!(
-                    "part {} has both \"polygon\" and \"polygons\"",
-                    quote(&pname)
-                )));
-            }
-            (None, None) => {
-                return Err(err(format!(
-                    "part {} has neither \"polygon\" nor \"polygons\"",
-                    quote(&pname)
-                )));
-            }
+            (Some(_), Some(_)) => return Err(E::BothPolygonKeys { part: pname }),
+            (None, None) => return Err(E::NoPolygonKey { part: pname }),
         };
         out.push(PartInput {
             name: pname,
@@ -173,12 +130,15 @@ pub fn parts_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput>), 
 /// Reads and validates a planar assembly from JSON text.
 ///
 /// ```
-/// use apart::io::read_assembly2;
+/// use apart::io::{Assembly2JsonError, InputError, VertexAt, read_assembly2};
 /// let a = read_assembly2(r#"{"parts": [{"name": "A", "polygon": [[0,0],[1,0],[1,1],[0,1]]},
 ///                                      {"name": "B", "polygon": [[1,0],["2",0],[2,"1"],[1,1]]}]}"#).unwrap();
 /// assert_eq!(a.names(), vec!["A", "B"]);
 /// let e = read_assembly2(r#"{"parts": [{"name": "A", "polygon": [[0,0],[1,"x"],[1,1]]}]}"#).unwrap_err();
-/// assert!(e.message.contains("part \"A\": polygon 0 vertex 1"));
+/// assert!(matches!(
+///     e,
+///     InputError::Assembly2Json(Assembly2JsonError::Coordinate { at: VertexAt { ring: 0, vertex: 1, .. }, .. })
+/// ));
 /// ```
 pub fn read_assembly2(text: &str) -> Result<Assembly2, InputError> {
     let doc = parse_json(text)?;
@@ -193,8 +153,7 @@ pub fn assembly2_from_json(doc: &Value) -> Result<Assembly2, InputError> {
         parts
             .iter()
             .flat_map(|p| p.polygons.iter().flatten().flatten()),
-    )
-    .map_err(|e| err(e.to_string()))?;
+    )?;
     Ok(Assembly2::new(name, parts)?)
 }
 

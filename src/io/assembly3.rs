@@ -28,26 +28,22 @@
 //!   truncated): a misspelt `o` or a stray byte would otherwise change the assembly
 //!   without a word.
 
-use super::assembly2::InputError;
+use super::error::{Assembly3JsonError, InputError, ObjError, VertexAt};
 use super::json::{check_grid, json_kind, number_from_json};
 use crate::exact::parse_rational;
-use crate::exact::text::{quote, strip_bom};
+use crate::exact::text::strip_bom;
 use crate::geom3::{Assembly3, PartInput3, PieceInput, RatPoint3};
 use serde_json::Value;
 
-fn err(message: impl Into<String>) -> InputError {
-    InputError {
-        message: message.into(),
-    }
-}
-
 /// Reads the parts of a polyhedral assembly from a parsed JSON document.
 pub fn parts3_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>), InputError> {
-    let obj = doc.as_object().ok_or_else(|| {
-        err(format!(
-            "the document must be an object, found {}",
-            json_kind(doc)
-        ))
+    Ok(parts3(doc)?)
+}
+
+fn parts3(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>), Assembly3JsonError> {
+    use Assembly3JsonError as E;
+    let obj = doc.as_object().ok_or(E::NotAnObject {
+        found: json_kind(doc),
     })?;
     let name = obj
         .get("name")
@@ -56,50 +52,49 @@ pub fn parts3_from_json(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>)
     let parts = obj
         .get("parts")
         .and_then(|p| p.as_array())
-        .ok_or_else(|| err("missing \"parts\" array"))?;
+        .ok_or(E::MissingParts)?;
     let mut out = Vec::new();
     for (i, p) in parts.iter().enumerate() {
         let pname = p
             .get("name")
             .and_then(|n| n.as_str())
-            .ok_or_else(|| err(format!("part {i} has no \"name\" string")))?
+            .ok_or(E::PartWithoutName { part: i })?
             .to_string();
-        let pieces = p.get("pieces").and_then(|x| x.as_array()).ok_or_else(|| {
-            err(format!(
-                "part {}: \"pieces\" must be an array of pieces",
-                quote(&pname)
-            ))
-        })?;
+        let pieces =
+            p.get("pieces")
+                .and_then(|x| x.as_array())
+                .ok_or_else(|| E::PiecesNotArray {
+                    part: pname.clone(),
+                })?;
         let mut pp = Vec::new();
         for (k, piece) in pieces.iter().enumerate() {
             let verts = piece
                 .get("vertices")
                 .and_then(|x| x.as_array())
-                .ok_or_else(|| {
-                    err(format!(
-                        "part {}: piece {k} has no \"vertices\" array",
-                        quote(&pname)
-                    ))
+                .ok_or_else(|| E::PieceWithoutVertices {
+                    part: pname.clone(),
+                    piece: k,
                 })?;
             let mut vs = Vec::new();
             for (vi, v) in verts.iter().enumerate() {
-                let at = || format!("part {}: piece {k} vertex {vi}", quote(&pname));
-                let a = v.as_array().ok_or_else(|| {
-                    err(format!(
-                        "{}: a vertex must be [x, y, z], found {}",
-                        at(),
-                        json_kind(v)
-                    ))
+                let at = || VertexAt {
+                    part: pname.clone(),
+                    ring: k,
+                    vertex: vi,
+                };
+                let a = v.as_array().ok_or_else(|| E::VertexNotArray {
+                    at: at(),
+                    found: json_kind(v),
                 })?;
                 if a.len() != 3 {
-                    return Err(err(format!(
-                        "{}: a vertex must have 3 coordinates, found {}",
-                        at(),
-                        a.len()
-                    )));
+                    return Err(E::VertexLength {
+                        at: at(),
+                        found: a.len(),
+                    });
                 }
-                let c =
-                    |j: usize| number_from_json(&a[j]).map_err(|e| err(format!("{}: {e}", at())));
+                let c = |j: usize| {
+                    number_from_json(&a[j]).map_err(|source| E::Coordinate { at: at(), source })
+                };
                 vs.push([c(0)?, c(1)?, c(2)?]);
             }
             let pname_k = piece
@@ -147,9 +142,8 @@ fn validate3(name: Option<String>, parts: Vec<PartInput3>) -> Result<Assembly3, 
         parts
             .iter()
             .flat_map(|p| p.pieces.iter().flat_map(|k| k.vertices.iter().flatten())),
-    )
-    .map_err(|e| err(e.to_string()))?;
-    Assembly3::new(name, parts).map_err(|e| err(e.to_string()))
+    )?;
+    Ok(Assembly3::new(name, parts)?)
 }
 
 /// OBJ statements that are read and ignored: they do not change the solids (see the module
@@ -184,12 +178,16 @@ pub const OBJ_FREE_FORM: &[&str] = &[
 
 /// Reads the parts of an OBJ file (see the module docs).
 pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), InputError> {
+    Ok(obj_parts(text)?)
+}
+
+fn obj_parts(text: &str) -> Result<(Option<String>, Vec<PartInput3>), ObjError> {
     let mut verts: Vec<RatPoint3> = Vec::new();
     let mut parts: Vec<(String, Vec<ObjPiece>)> = Vec::new();
     let mut saw_o = false;
     for (ln, raw) in strip_bom(text).lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("").trim();
-        let at = || format!("line {}", ln + 1);
+        let line_no = ln + 1;
         let mut it = line.split_whitespace();
         let Some(kw) = it.next() else { continue };
         match kw {
@@ -197,7 +195,7 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 saw_o = true;
                 let n: Vec<&str> = it.collect();
                 if n.is_empty() {
-                    return Err(err(format!("{}: 'o' needs a name", at())));
+                    return Err(ObjError::PartWithoutName { line: line_no });
                 }
                 parts.push((n.join(" "), Vec::new()));
             }
@@ -217,7 +215,7 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                     parts.push((pname, Vec::new()));
                 }
                 let Some(part) = parts.last_mut() else {
-                    return Err(err(format!("{}: 'g' before any part", at())));
+                    return Err(ObjError::GroupBeforePart { line: line_no });
                 };
                 let k = part.1.len();
                 part.1.push(ObjPiece {
@@ -233,22 +231,23 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             "v" => {
                 let c: Vec<&str> = it.collect();
                 if !matches!(c.len(), 3 | 4 | 6) {
-                    return Err(err(format!(
-                        "{}: a vertex is 'v x y z', 'v x y z w' or 'v x y z r g b', found {} numbers",
-                        at(),
-                        c.len()
-                    )));
+                    return Err(ObjError::VertexArity {
+                        line: line_no,
+                        found: c.len(),
+                    });
                 }
-                let num = |s: &str| parse_rational(s).map_err(|e| err(format!("{}: {e}", at())));
+                let num = |s: &str| {
+                    parse_rational(s).map_err(|source| ObjError::Number {
+                        line: line_no,
+                        source,
+                    })
+                };
                 let p = [num(c[0])?, num(c[1])?, num(c[2])?];
                 // `v x y z w` (a weight) or `v x y z r g b` (a colour, ignored)
                 if c.len() == 4 {
                     let w = num(c[3])?;
                     if w != num_rational::BigRational::from_integer(1.into()) {
-                        return Err(err(format!(
-                            "{}: homogeneous vertex weights other than 1 are not supported",
-                            at()
-                        )));
+                        return Err(ObjError::Weight { line: line_no });
                     }
                 }
                 verts.push(p);
@@ -272,21 +271,24 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
                 let mut face = Vec::new();
                 for tok in it {
                     let first = tok.split('/').next().unwrap_or("");
-                    let i: i64 = first
-                        .parse()
-                        .map_err(|_| err(format!("{}: bad face index {}", at(), quote(tok))))?;
+                    let i: i64 = first.parse().map_err(|_| ObjError::BadFaceIndex {
+                        line: line_no,
+                        token: tok.to_string(),
+                    })?;
                     let idx = if i > 0 { i - 1 } else { verts.len() as i64 + i };
                     if idx < 0 || idx as usize >= verts.len() {
-                        return Err(err(format!("{}: face index {i} refers to no vertex", at())));
+                        return Err(ObjError::FaceIndexOutOfRange {
+                            line: line_no,
+                            index: i,
+                        });
                     }
                     face.push(idx as usize);
                 }
                 if face.len() < 3 {
-                    return Err(err(format!(
-                        "{}: a face needs at least 3 vertices, found {}",
-                        at(),
-                        face.len()
-                    )));
+                    return Err(ObjError::ShortFace {
+                        line: line_no,
+                        found: face.len(),
+                    });
                 }
                 if parts.is_empty() {
                     parts.push(("part0".to_string(), Vec::new()));
@@ -303,19 +305,16 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             }
             kw if OBJ_IGNORED.contains(&kw) => {}
             kw if OBJ_FREE_FORM.contains(&kw) => {
-                return Err(err(format!(
-                    "{}: free-form geometry ({}) is not supported: give the pieces as vertices and faces",
-                    at(),
-                    quote(kw)
-                )));
+                return Err(ObjError::FreeForm {
+                    line: line_no,
+                    keyword: kw.to_string(),
+                });
             }
             _ => {
-                return Err(err(format!(
-                    "{}: unknown OBJ statement {} (expected o, g, v, f, or one that is ignored: {})",
-                    at(),
-                    quote(line),
-                    OBJ_IGNORED.join(" ")
-                )));
+                return Err(ObjError::UnknownStatement {
+                    line: line_no,
+                    statement: line.to_string(),
+                });
             }
         }
     }
@@ -345,7 +344,7 @@ pub fn parts3_from_obj(text: &str) -> Result<(Option<String>, Vec<PartInput3>), 
             });
         }
         if pp.is_empty() {
-            return Err(err(format!("part {} has no vertices", quote(&pname))));
+            return Err(ObjError::PartWithoutVertices { part: pname });
         }
         out.push(PartInput3 {
             name: pname,
@@ -371,6 +370,14 @@ pub fn is_assembly3_json(doc: &Value) -> bool {
 #[cfg(test)]
 mod tests {
     use super::parts3_from_obj;
+    use crate::io::{InputError, ObjError};
+
+    fn obj_error(text: &str) -> ObjError {
+        match parts3_from_obj(text) {
+            Err(InputError::Obj(e)) => e,
+            other => panic!("expected an OBJ error, got {other:?}"),
+        }
+    }
 
     #[test]
     fn obj_vertices_after_a_part_make_its_piece_and_colours_are_ignored() {
@@ -384,9 +391,11 @@ mod tests {
                 .all(|p| p.pieces.len() == 1 && p.pieces[0].vertices.len() == 4)
         );
         // a weight other than 1 is refused; a part without vertices is an error, not dropped
-        assert!(parts3_from_obj("o A\nv 0 0 0 2\n").is_err());
-        let e = parts3_from_obj("o A\no B\nv 0 0 0\n").unwrap_err();
-        assert!(e.to_string().contains("part \"A\" has no vertices"), "{e}");
+        assert_eq!(obj_error("o A\nv 0 0 0 2\n"), ObjError::Weight { line: 2 });
+        assert_eq!(
+            obj_error("o A\no B\nv 0 0 0\n"),
+            ObjError::PartWithoutVertices { part: "A".into() }
+        );
     }
 
     #[test]
@@ -405,27 +414,46 @@ mod tests {
             parts3_from_obj(&format!("o A\ng A_0\n{tet}")).unwrap()
         );
         // unknown: the line and the statement, quoted
-        let e = parts3_from_obj(&format!("o A\n{tet}0 PIECE\n"))
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.starts_with("line 10: unknown OBJ statement \"0 PIECE\""),
-            "{e}"
+        assert_eq!(
+            obj_error(&format!("o A\n{tet}0 PIECE\n")),
+            ObjError::UnknownStatement {
+                line: 10,
+                statement: "0 PIECE".into()
+            }
         );
         // a byte-order mark in the middle (two files concatenated) is not a statement
-        let e = parts3_from_obj("o A\n\u{feff}o B\n")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("line 2") && e.contains("\\u{feff}o B"), "{e}");
-        // free-form geometry is refused, a long statement truncated
-        let e = parts3_from_obj("cstype bspline\n").unwrap_err().to_string();
-        assert!(e.contains("line 1") && e.contains("free-form"), "{e}");
-        let e = parts3_from_obj(&"x".repeat(100_000))
-            .unwrap_err()
-            .to_string();
+        let e = obj_error("o A\n\u{feff}o B\n");
+        assert_eq!(
+            e,
+            ObjError::UnknownStatement {
+                line: 2,
+                statement: "\u{feff}o B".into()
+            }
+        );
+        // the message shows it escaped
+        assert!(e.to_string().contains("\\u{feff}o B"), "{e}");
+        // free-form geometry is refused, a long statement truncated in the message
+        assert_eq!(
+            obj_error("cstype bspline\n"),
+            ObjError::FreeForm {
+                line: 1,
+                keyword: "cstype".into()
+            }
+        );
+        let e = obj_error(&"x".repeat(100_000));
+        assert!(
+            matches!(&e, ObjError::UnknownStatement { line: 1, statement } if statement.len() == 100_000)
+        );
+        let e = e.to_string();
         assert!(e.len() < 400 && e.contains("(100000 characters)"), "{e}");
         // vertex arity, short faces
-        assert!(parts3_from_obj("o A\nv 0 0 0 1 1\n").is_err());
-        assert!(parts3_from_obj("o A\nv 0 0 0\nv 1 0 0\nf 1 2\n").is_err());
+        assert_eq!(
+            obj_error("o A\nv 0 0 0 1 1\n"),
+            ObjError::VertexArity { line: 2, found: 5 }
+        );
+        assert_eq!(
+            obj_error("o A\nv 0 0 0\nv 1 0 0\nf 1 2\n"),
+            ObjError::ShortFace { line: 4, found: 2 }
+        );
     }
 }

@@ -5,12 +5,15 @@
 
 mod assembly2;
 mod assembly3;
+mod error;
 pub mod json;
 pub mod svg;
 
 pub use assembly2::{
-    InputError, assembly2_from_json, assembly2_to_json, parse_json, parts_from_json, read_assembly2,
+    assembly2_from_json, assembly2_to_json, parse_json, parts_from_json, read_assembly2,
 };
 pub use assembly3::{
-    assembly3_from_json, is_assembly3_json, parts3_from_json, parts3_from_obj, read_obj,
+    OBJ_FREE_FORM, OBJ_IGNORED, assembly3_from_json, is_assembly3_json, parts3_from_json,
+    parts3_from_obj, read_obj,
 };
+pub use error::{Assembly2JsonError, Assembly3JsonError, InputError, ObjError, VertexAt};
