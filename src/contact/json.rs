@@ -22,8 +22,10 @@
 //! per number ([`crate::exact::max_digits`]), and the common grid of all the model's numbers
 //! ([`crate::exact::max_grid_bits`]), which bounds the bit size of every contact row.
 
-use super::model::{Contact, ContactError, ContactModel, Vector};
-use crate::exact::text::{quote, quote_inner};
+use super::error::{
+    ContactField, ContactJsonError, ContactJsonProblem, ContactPairProblem, DimensionFound,
+};
+use super::model::{Contact, ContactModel, Vector};
 use crate::exact::{format_rational, parse_rational};
 use num_rational::BigRational;
 use num_traits::{One, ToPrimitive};
@@ -31,13 +33,27 @@ use serde_json::{Map, Value, json};
 
 use crate::io::json::json_kind as kind;
 
-fn number(v: &Value) -> Result<BigRational, String> {
+fn number(
+    v: &Value,
+    field: ContactField,
+    index: Option<usize>,
+) -> Result<BigRational, ContactPairProblem> {
     let r = match v {
         Value::Number(n) => parse_rational(&n.to_string()),
         Value::String(s) => parse_rational(s),
-        other => return Err(format!("expected a number, found {}", kind(other))),
+        other => {
+            return Err(ContactPairProblem::NotANumber {
+                field,
+                index,
+                found: kind(other),
+            });
+        }
     };
-    r.map_err(|e| e.to_string())
+    r.map_err(|source| ContactPairProblem::Number {
+        field,
+        index,
+        source,
+    })
 }
 
 /// Every number of a contact (for the grid check).
@@ -55,13 +71,14 @@ fn numbers(c: &Contact) -> Vec<&BigRational> {
     }
 }
 
-fn vector(v: &Value, what: &str) -> Result<Vector, String> {
-    let a = v
-        .as_array()
-        .ok_or_else(|| format!("{what} must be an array of numbers, found {}", kind(v)))?;
+fn vector(v: &Value, field: ContactField) -> Result<Vector, ContactPairProblem> {
+    let a = v.as_array().ok_or(ContactPairProblem::NotAVector {
+        field,
+        found: kind(v),
+    })?;
     a.iter()
         .enumerate()
-        .map(|(i, x)| number(x).map_err(|e| format!("{what}[{i}]: {e}")))
+        .map(|(i, x)| number(x, field, Some(i)))
         .collect()
 }
 
@@ -75,106 +92,107 @@ fn parse_contact(
     k: usize,
     names: &[String],
     depth: usize,
-) -> Result<Contact, ContactError> {
-    let at = |m: String| ContactError::at(k, m);
+) -> Result<Contact, ContactJsonError> {
+    use ContactJsonProblem as P;
+    let at = |problem: ContactJsonProblem| ContactJsonError::Contact {
+        contact: k,
+        problem,
+    };
     let obj = v
         .as_object()
-        .ok_or_else(|| at(format!("must be an object, found {}", kind(v))))?;
+        .ok_or_else(|| at(P::NotAnObject { found: kind(v) }))?;
     if let Some(alts) = obj.get("any_of") {
         if depth > 32 {
-            return Err(at("any_of nested too deeply".into()));
+            return Err(at(P::AnyOfTooDeep));
         }
         let a = alts
             .as_array()
-            .ok_or_else(|| at(format!("\"any_of\" must be an array, found {}", kind(alts))))?;
+            .ok_or_else(|| at(P::AnyOfNotArray { found: kind(alts) }))?;
         return Ok(Contact::AnyOf(
             a.iter()
                 .map(|x| parse_contact(x, k, names, depth + 1))
                 .collect::<Result<_, _>>()?,
         ));
     }
-    let parts = obj
-        .get("parts")
-        .ok_or_else(|| at("missing \"parts\" (or \"any_of\")".into()))?;
-    let pa = parts.as_array().filter(|a| a.len() == 2).ok_or_else(|| {
-        at(format!(
-            "\"parts\" must be an array of two part names, found {}",
-            kind(parts)
-        ))
-    })?;
+    let parts = obj.get("parts").ok_or_else(|| at(P::MissingParts))?;
+    let pa = parts
+        .as_array()
+        .filter(|a| a.len() == 2)
+        .ok_or_else(|| at(P::PartsNotPair { found: kind(parts) }))?;
     let mut idx = [0usize; 2];
     for (s, p) in pa.iter().enumerate() {
-        let name = p
-            .as_str()
-            .ok_or_else(|| at(format!("\"parts\"[{s}] must be a name, found {}", kind(p))))?;
-        idx[s] = names
-            .iter()
-            .position(|n| n == name)
-            .ok_or_else(|| at(format!("unknown part {}", quote(name))))?;
+        let name = p.as_str().ok_or_else(|| {
+            at(P::PartNotName {
+                index: s,
+                found: kind(p),
+            })
+        })?;
+        idx[s] = names.iter().position(|n| n == name).ok_or_else(|| {
+            at(P::UnknownPart {
+                name: name.to_string(),
+            })
+        })?;
     }
     if idx[0] == idx[1] {
-        return Err(at(format!("both parts are {}", quote(&names[idx[0]]))));
+        return Err(at(P::SameParts {
+            name: names[idx[0]].clone(),
+        }));
     }
-    let pair = || {
-        ContactError::at(k, String::new()).with_parts(
-            quote_inner(&names[idx[0]], '"'),
-            quote_inner(&names[idx[1]], '"'),
-        )
+    let fail = |problem: ContactPairProblem| ContactJsonError::Pair {
+        contact: k,
+        parts: [names[idx[0]].clone(), names[idx[1]].clone()],
+        problem,
     };
-    let fail = |m: String| {
-        let mut e = pair();
-        e.message = m;
-        e
-    };
-    let field = |key: &str| -> Result<&Value, ContactError> {
+    let field = |key: &'static str| -> Result<&Value, ContactJsonError> {
         obj.get(key)
-            .ok_or_else(|| fail(format!("missing \"{key}\"")))
+            .ok_or_else(|| fail(ContactPairProblem::Missing { key }))
     };
+    let normal = || vector(field("normal")?, ContactField::Key("normal")).map_err(fail);
     if let Some(p) = obj.get("point") {
         return Ok(Contact::Point {
             parts: idx,
-            point: vector(p, "\"point\"").map_err(fail)?,
-            normal: vector(field("normal")?, "\"normal\"").map_err(fail)?,
+            point: vector(p, ContactField::Key("point")).map_err(fail)?,
+            normal: normal()?,
         });
     }
     if let Some(p) = obj.get("polygon") {
-        let arr = p.as_array().ok_or_else(|| {
-            fail(format!(
-                "\"polygon\" must be an array of points, found {}",
-                kind(p)
-            ))
-        })?;
+        let arr = p
+            .as_array()
+            .ok_or_else(|| fail(ContactPairProblem::PolygonNotArray { found: kind(p) }))?;
         return Ok(Contact::Polygon {
             parts: idx,
             points: arr
                 .iter()
                 .enumerate()
-                .map(|(i, x)| vector(x, &format!("\"polygon\"[{i}]")))
+                .map(|(i, x)| vector(x, ContactField::PolygonVertex(i)))
                 .collect::<Result<_, _>>()
                 .map_err(fail)?,
-            normal: vector(field("normal")?, "\"normal\"").map_err(fail)?,
+            normal: normal()?,
         });
     }
-    let sub = |key: &str| -> Result<Option<&Map<String, Value>>, ContactError> {
+    let sub = |key: &'static str| -> Result<Option<&Map<String, Value>>, ContactJsonError> {
         match obj.get(key) {
             None => Ok(None),
             Some(Value::Object(o)) => Ok(Some(o)),
-            Some(other) => Err(fail(format!(
-                "\"{key}\" must be an object, found {}",
-                kind(other)
-            ))),
+            Some(other) => Err(fail(ContactPairProblem::NotAnObject {
+                key,
+                found: kind(other),
+            })),
         }
     };
-    let get = |o: &Map<String, Value>, outer: &str, key: &str| -> Result<Vector, ContactError> {
+    let get = |o: &Map<String, Value>,
+               outer: &'static str,
+               key: &'static str|
+     -> Result<Vector, ContactJsonError> {
         let v = o
             .get(key)
-            .ok_or_else(|| fail(format!("\"{outer}\" needs \"{key}\"")))?;
-        vector(v, &format!("\"{outer}\".\"{key}\"")).map_err(fail)
+            .ok_or_else(|| fail(ContactPairProblem::MissingNested { outer, key }))?;
+        vector(v, ContactField::Nested(outer, key)).map_err(fail)
     };
     if let Some(c) = sub("cylinder")? {
         let axis = match c.get("axis") {
             None => None,
-            Some(a) => Some(vector(a, "\"cylinder\".\"axis\"").map_err(fail)?),
+            Some(a) => Some(vector(a, ContactField::Nested("cylinder", "axis")).map_err(fail)?),
         };
         return Ok(Contact::Cylinder {
             parts: idx,
@@ -183,79 +201,66 @@ fn parse_contact(
         });
     }
     if let Some(t) = sub("thread")? {
-        let pitch = t
-            .get("pitch")
-            .ok_or_else(|| fail("\"thread\" needs \"pitch\"".into()))?;
+        let pitch = t.get("pitch").ok_or_else(|| {
+            fail(ContactPairProblem::MissingNested {
+                outer: "thread",
+                key: "pitch",
+            })
+        })?;
         return Ok(Contact::Thread {
             parts: idx,
             point: get(t, "thread", "point")?,
             axis: get(t, "thread", "axis")?,
-            pitch: number(pitch).map_err(|e| fail(format!("\"thread\".\"pitch\": {e}")))?,
+            pitch: number(pitch, ContactField::Nested("thread", "pitch"), None).map_err(fail)?,
         });
     }
-    Err(fail(
-        "needs \"point\", \"polygon\", \"cylinder\" or \"thread\"".into(),
-    ))
-}
-
-impl ContactError {
-    /// The same error, naming the contact's two parts.
-    pub fn with_parts(mut self, a: String, b: String) -> ContactError {
-        self.parts = Some([a, b]);
-        self
-    }
+    Err(fail(ContactPairProblem::NoGeometry))
 }
 
 /// Reads and validates a contact model from a parsed JSON document.
 ///
 /// ```
-/// use apart::contact::contact_model_from_json;
+/// use apart::contact::{ContactJsonError, ContactJsonProblem, contact_model_from_json};
 /// let doc = serde_json::from_str(r#"{"dimension": 2, "parts": ["A", "B"],
 ///     "contacts": [{"parts": ["A", "B"], "point": [0, "1/2"], "normal": [0, 1]}]}"#).unwrap();
 /// let m = contact_model_from_json(&doc).unwrap();
 /// assert_eq!(m.contacts.len(), 1);
 /// let bad = serde_json::from_str(r#"{"dimension": 2, "parts": ["A", "B"],
 ///     "contacts": [{"parts": ["A", "C"], "point": [0, 0], "normal": [0, 1]}]}"#).unwrap();
-/// assert_eq!(contact_model_from_json(&bad).unwrap_err().to_string(), "contact 0: unknown part \"C\"");
+/// assert_eq!(
+///     contact_model_from_json(&bad).unwrap_err(),
+///     ContactJsonError::Contact {
+///         contact: 0,
+///         problem: ContactJsonProblem::UnknownPart { name: "C".into() }
+///     }
+/// );
 /// ```
-pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactError> {
-    let obj = doc.as_object().ok_or_else(|| {
-        ContactError::model(format!(
-            "the document must be an object, found {}",
-            kind(doc)
-        ))
-    })?;
+pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactJsonError> {
+    use ContactJsonError as E;
+    let obj = doc
+        .as_object()
+        .ok_or_else(|| E::NotAnObject { found: kind(doc) })?;
     let name = match obj.get("name") {
         None | Some(Value::Null) => None,
         Some(Value::String(s)) => Some(s.clone()),
         Some(other) => {
-            return Err(ContactError::model(format!(
-                "\"name\" must be a string, found {}",
-                kind(other)
-            )));
+            return Err(E::NameNotString { found: kind(other) });
         }
     };
-    let dim = obj
-        .get("dimension")
-        .ok_or_else(|| ContactError::model("missing \"dimension\" (2 or 3)"))?;
+    let dim = obj.get("dimension").ok_or(E::MissingDimension)?;
     let dimension = dim.as_u64().filter(|d| *d == 2 || *d == 3).ok_or_else(|| {
-        // a number as written (cut when long), anything else by its kind: the value
+        // a number as written (cut when shown), anything else by its kind: the value
         // may be a whole document
         let found = match dim {
-            Value::Number(n) => crate::exact::text::quote(&n.to_string()),
-            other => kind(other).to_string(),
+            Value::Number(n) => DimensionFound::Number(n.to_string()),
+            other => DimensionFound::Kind(kind(other)),
         };
-        ContactError::model(format!("\"dimension\" must be 2 or 3, found {found}"))
+        E::Dimension { found }
     })? as usize;
-    let parts = obj
-        .get("parts")
-        .ok_or_else(|| ContactError::model("missing \"parts\""))?;
-    let parts = parts.as_array().ok_or_else(|| {
-        ContactError::model(format!(
-            "\"parts\" must be an array of names, found {}",
-            kind(parts)
-        ))
-    })?;
+    let parts = obj.get("parts").ok_or(E::MissingParts)?;
+    let parts = parts
+        .as_array()
+        .ok_or_else(|| E::PartsNotArray { found: kind(parts) })?;
     let names: Vec<String> = parts
         .iter()
         .enumerate()
@@ -263,44 +268,35 @@ pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactError
             Value::String(s) => Ok(s.clone()),
             Value::Object(o) => match o.get("name") {
                 Some(Value::String(s)) => Ok(s.clone()),
-                _ => Err(ContactError::model(format!("part {i} has no \"name\""))),
+                _ => Err(E::PartWithoutName { part: i }),
             },
-            other => Err(ContactError::model(format!(
-                "part {i} must be a name, found {}",
-                kind(other)
-            ))),
+            other => Err(E::PartNotName {
+                part: i,
+                found: kind(other),
+            }),
         })
         .collect::<Result<_, _>>()?;
-    // names checked here, quoted in the messages, before the model's own validation
+    // names checked here, before the model's own validation
     let mut seen = std::collections::HashSet::new();
     for (i, n) in names.iter().enumerate() {
         if n.is_empty() {
-            return Err(ContactError::model(format!("part {i} has an empty name")));
+            return Err(E::EmptyPartName { part: i });
         }
         if !seen.insert(n.as_str()) {
-            return Err(ContactError::model(format!(
-                "two parts are named {}",
-                quote(n)
-            )));
+            return Err(E::DuplicatePartName { name: n.clone() });
         }
     }
-    let contacts = obj
-        .get("contacts")
-        .ok_or_else(|| ContactError::model("missing \"contacts\""))?;
-    let contacts = contacts.as_array().ok_or_else(|| {
-        ContactError::model(format!(
-            "\"contacts\" must be an array, found {}",
-            kind(contacts)
-        ))
+    let contacts = obj.get("contacts").ok_or(E::MissingContacts)?;
+    let contacts = contacts.as_array().ok_or_else(|| E::ContactsNotArray {
+        found: kind(contacts),
     })?;
     let parsed = contacts
         .iter()
         .enumerate()
         .map(|(k, c)| parse_contact(c, k, &names, 0))
         .collect::<Result<Vec<_>, _>>()?;
-    crate::io::json::check_grid(parsed.iter().flat_map(numbers))
-        .map_err(|e| ContactError::model(e.to_string()))?;
-    ContactModel::new(name, dimension, names, parsed)
+    crate::io::json::check_grid(parsed.iter().flat_map(numbers))?;
+    Ok(ContactModel::new(name, dimension, names, parsed)?)
 }
 
 fn num_json(x: &BigRational) -> Value {

@@ -26,6 +26,7 @@
 //! [`local`]); nothing here prints.
 
 pub mod cone;
+pub mod error;
 pub mod generate;
 pub mod json;
 pub mod local;
@@ -34,11 +35,14 @@ pub mod planar;
 pub mod polyhedral;
 pub mod simplify;
 
+pub use error::{
+    ContactError, ContactField, ContactJsonError, ContactJsonProblem, ContactPairProblem,
+    ContactProblem, ContactVector, DimensionFound, PolyhedralContactError,
+};
 pub use json::{contact_model_from_json, contact_model_to_json, is_contact_model_json};
 pub use model::{
-    Contact, ContactError, ContactModel, ContactRows, PairConstraint, Suggestion, point_plane_row,
-    twist_names,
+    Contact, ContactModel, ContactRows, PairConstraint, Suggestion, point_plane_row, twist_names,
 };
 pub use planar::planar_contacts;
-pub use polyhedral::{PolyhedralContactError, polyhedral_contacts};
+pub use polyhedral::polyhedral_contacts;
 pub use simplify::simplify;

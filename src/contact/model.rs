@@ -20,12 +20,11 @@
 //! (R³ or R⁶) and one [`PairConstraint`] per contact, oriented from the lower part index to
 //! the higher. Complexity: `O(total points · d)` rational operations.
 
-use crate::exact::text::quote;
+use super::error::{ContactError, ContactProblem, ContactVector};
 use crate::exact::{Exact, RowSet, Sign, linalg};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::Zero;
-use std::fmt;
 
 /// An exact vector of R² or R³.
 pub type Vector = Vec<BigRational>;
@@ -102,57 +101,6 @@ impl Contact {
         }
     }
 }
-
-/// Why a contact model is invalid: the contact (when there is one) and the problem.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ContactError {
-    /// Index of the contact in the model's list, if the problem is in a contact.
-    pub contact: Option<usize>,
-    /// The two parts of the contact, when known.
-    pub parts: Option<[String; 2]>,
-    /// The problem.
-    pub message: String,
-}
-
-impl ContactError {
-    /// An error about the model as a whole.
-    pub fn model(message: impl Into<String>) -> ContactError {
-        ContactError {
-            contact: None,
-            parts: None,
-            message: message.into(),
-        }
-    }
-
-    /// An error about contact `k`.
-    pub fn at(k: usize, message: impl Into<String>) -> ContactError {
-        ContactError {
-            contact: Some(k),
-            parts: None,
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for ContactError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (self.contact, &self.parts) {
-            (Some(k), Some([a, b])) => {
-                write!(
-                    f,
-                    "contact {k} ({}, {}): {}",
-                    quote(a),
-                    quote(b),
-                    self.message
-                )
-            }
-            (Some(k), None) => write!(f, "contact {k}: {}", self.message),
-            (None, _) => f.write_str(&self.message),
-        }
-    }
-}
-
-impl std::error::Error for ContactError {}
 
 /// A validated contact model.
 #[derive(Clone, Debug, PartialEq)]
@@ -269,11 +217,6 @@ fn dot(a: &[BigRational], b: &[BigRational]) -> BigRational {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-fn fmt_vec(v: &[BigRational]) -> String {
-    let s: Vec<String> = v.iter().map(crate::exact::text::number).collect();
-    format!("({})", s.join(", "))
-}
-
 impl ContactModel {
     /// Validates a contact model.
     ///
@@ -284,12 +227,15 @@ impl ContactModel {
     /// two parts, threads only in space.
     ///
     /// ```
-    /// use apart::contact::{Contact, ContactModel};
+    /// use apart::contact::{Contact, ContactError, ContactModel, ContactProblem};
     /// use num_rational::BigRational;
     /// let q = |x: i64| BigRational::from_integer(x.into());
     /// let c = Contact::Point { parts: [0, 1], point: vec![q(0), q(0)], normal: vec![q(0), q(0)] };
     /// let e = ContactModel::new(None, 2, vec!["A".into(), "B".into()], vec![c]).unwrap_err();
-    /// assert_eq!(e.to_string(), "contact 0 (\"A\", \"B\"): the normal is zero");
+    /// assert!(matches!(
+    ///     e,
+    ///     ContactError::Contact { contact: 0, problem: ContactProblem::ZeroNormal, .. }
+    /// ));
     /// ```
     pub fn new(
         name: Option<String>,
@@ -298,26 +244,18 @@ impl ContactModel {
         contacts: Vec<Contact>,
     ) -> Result<ContactModel, ContactError> {
         if dimension != 2 && dimension != 3 {
-            return Err(ContactError::model(format!(
-                "\"dimension\" must be 2 or 3, found {dimension}"
-            )));
+            return Err(ContactError::Dimension { found: dimension });
         }
         if parts.len() < 2 {
-            return Err(ContactError::model(format!(
-                "a contact model needs at least 2 parts, this one has {}",
-                parts.len()
-            )));
+            return Err(ContactError::TooFewParts { found: parts.len() });
         }
         let mut seen = std::collections::HashSet::new();
         for (i, p) in parts.iter().enumerate() {
             if p.is_empty() {
-                return Err(ContactError::model(format!("part {i} has an empty name")));
+                return Err(ContactError::EmptyPartName { part: i });
             }
             if !seen.insert(p.as_str()) {
-                return Err(ContactError::model(format!(
-                    "two parts are named {}",
-                    quote(p)
-                )));
+                return Err(ContactError::DuplicatePartName { name: p.clone() });
             }
         }
         let model = ContactModel {
@@ -338,12 +276,8 @@ impl ContactModel {
             .map_or_else(|| format!("#{i}"), |s| s.clone())
     }
 
-    fn pair_text(&self, parts: [usize; 2]) -> String {
-        format!(
-            "({}, {})",
-            quote(&self.part_name(parts[0])),
-            quote(&self.part_name(parts[1]))
-        )
+    fn pair_names(&self, parts: [usize; 2]) -> [String; 2] {
+        [self.part_name(parts[0]), self.part_name(parts[1])]
     }
 
     fn validate(&self, k: usize, c: &Contact) -> Result<(), ContactError> {
@@ -351,31 +285,32 @@ impl ContactModel {
         let n = self.parts.len();
         let check_parts = |parts: [usize; 2]| -> Result<(), ContactError> {
             if parts[0] >= n || parts[1] >= n {
-                return Err(ContactError::at(k, "names a part that does not exist"));
+                return Err(ContactError::UnknownPart { contact: k });
             }
             if parts[0] == parts[1] {
-                return Err(ContactError::at(
-                    k,
-                    format!("both parts are {}", quote(&self.parts[parts[0]])),
-                ));
+                return Err(ContactError::SameParts {
+                    contact: k,
+                    part: self.parts[parts[0]].clone(),
+                });
             }
             Ok(())
         };
-        let err = |parts: [usize; 2], m: String| ContactError {
-            contact: Some(k),
-            parts: Some([self.part_name(parts[0]), self.part_name(parts[1])]),
-            message: m,
+        let err = |parts: [usize; 2], problem: ContactProblem| ContactError::Contact {
+            contact: k,
+            parts: self.pair_names(parts),
+            problem,
         };
-        let check_len = |parts: [usize; 2], what: &str, v: &[BigRational]| {
+        let check_len = |parts: [usize; 2], vector: ContactVector, v: &[BigRational]| {
             if v.len() == d {
                 Ok(())
             } else {
                 Err(err(
                     parts,
-                    format!(
-                        "{what} has {} coordinates, the model has dimension {d}",
-                        v.len()
-                    ),
+                    ContactProblem::Length {
+                        vector,
+                        found: v.len(),
+                        dimension: d,
+                    },
                 ))
             }
         };
@@ -386,10 +321,10 @@ impl ContactModel {
                 normal,
             } => {
                 check_parts(*parts)?;
-                check_len(*parts, "the point", point)?;
-                check_len(*parts, "the normal", normal)?;
+                check_len(*parts, ContactVector::Point, point)?;
+                check_len(*parts, ContactVector::Normal, normal)?;
                 if normal.iter().all(Zero::is_zero) {
-                    return Err(err(*parts, "the normal is zero".into()));
+                    return Err(err(*parts, ContactProblem::ZeroNormal));
                 }
                 Ok(())
             }
@@ -399,26 +334,26 @@ impl ContactModel {
                 normal,
             } => {
                 check_parts(*parts)?;
-                check_len(*parts, "the normal", normal)?;
+                check_len(*parts, ContactVector::Normal, normal)?;
                 if normal.iter().all(Zero::is_zero) {
-                    return Err(err(*parts, "the normal is zero".into()));
+                    return Err(err(*parts, ContactProblem::ZeroNormal));
                 }
                 if points.is_empty() {
-                    return Err(err(*parts, "the polygon has no vertex".into()));
+                    return Err(err(*parts, ContactProblem::NoPolygonVertex));
                 }
                 for (i, p) in points.iter().enumerate() {
-                    check_len(*parts, &format!("polygon vertex {i}"), p)?;
+                    check_len(*parts, ContactVector::PolygonVertex(i), p)?;
                 }
                 let h = dot(normal, &points[0]);
                 for (i, p) in points.iter().enumerate().skip(1) {
                     if dot(normal, p) != h {
                         return Err(err(
                             *parts,
-                            format!(
-                                "polygon vertex {i} {} is not in the plane through vertex 0 perpendicular to the normal {}",
-                                fmt_vec(p),
-                                fmt_vec(normal)
-                            ),
+                            ContactProblem::NotInPlane {
+                                vertex: i,
+                                point: p.clone(),
+                                normal: normal.clone(),
+                            },
                         ));
                     }
                 }
@@ -427,21 +362,19 @@ impl ContactModel {
             Contact::AnyOf(_) => {
                 let alts = c.alternatives();
                 if alts.is_empty() {
-                    return Err(ContactError::at(k, "any_of has no alternative"));
+                    return Err(ContactError::EmptyAnyOf { contact: k });
                 }
                 let first = alts[0]
                     .parts()
-                    .ok_or_else(|| ContactError::at(k, "any_of has no alternative"))?;
+                    .ok_or(ContactError::EmptyAnyOf { contact: k })?;
                 for (i, a) in alts.iter().enumerate() {
                     match a {
                         Contact::Point { .. } | Contact::Polygon { .. } => {}
                         _ => {
-                            return Err(ContactError::at(
-                                k,
-                                format!(
-                                    "any_of alternative {i} must be a point or polygon contact"
-                                ),
-                            ));
+                            return Err(ContactError::AlternativeKind {
+                                contact: k,
+                                alternative: i,
+                            });
                         }
                     }
                     self.validate(k, a)?;
@@ -449,33 +382,27 @@ impl ContactModel {
                     let same = (p[0] == first[0] && p[1] == first[1])
                         || (p[0] == first[1] && p[1] == first[0]);
                     if !same {
-                        return Err(ContactError::at(
-                            k,
-                            format!(
-                                "any_of alternative {i} is between {}, alternative 0 between {}: alternatives must be between the same two parts",
-                                self.pair_text(p),
-                                self.pair_text(first)
-                            ),
-                        ));
+                        return Err(ContactError::AlternativeParts {
+                            contact: k,
+                            alternative: i,
+                            parts: self.pair_names(p),
+                            first: self.pair_names(first),
+                        });
                     }
                 }
                 Ok(())
             }
             Contact::Cylinder { parts, point, axis } => {
                 check_parts(*parts)?;
-                check_len(*parts, "the point", point)?;
+                check_len(*parts, ContactVector::Point, point)?;
                 match (d, axis) {
                     (2, None) => Ok(()),
-                    (2, Some(_)) => Err(err(
-                        *parts,
-                        "a planar cylinder (pin) has no axis: it is perpendicular to the plane"
-                            .into(),
-                    )),
-                    (_, None) => Err(err(*parts, "the cylinder needs an axis".into())),
+                    (2, Some(_)) => Err(err(*parts, ContactProblem::PinWithAxis)),
+                    (_, None) => Err(err(*parts, ContactProblem::CylinderWithoutAxis)),
                     (_, Some(a)) => {
-                        check_len(*parts, "the axis", a)?;
+                        check_len(*parts, ContactVector::Axis, a)?;
                         if a.iter().all(Zero::is_zero) {
-                            return Err(err(*parts, "the axis is zero".into()));
+                            return Err(err(*parts, ContactProblem::ZeroAxis));
                         }
                         Ok(())
                     }
@@ -486,12 +413,12 @@ impl ContactModel {
             } => {
                 check_parts(*parts)?;
                 if d != 3 {
-                    return Err(err(*parts, "threads exist only in space".into()));
+                    return Err(err(*parts, ContactProblem::PlanarThread));
                 }
-                check_len(*parts, "the point", point)?;
-                check_len(*parts, "the axis", axis)?;
+                check_len(*parts, ContactVector::Point, point)?;
+                check_len(*parts, ContactVector::Axis, axis)?;
                 if axis.iter().all(Zero::is_zero) {
-                    return Err(err(*parts, "the axis is zero".into()));
+                    return Err(err(*parts, ContactProblem::ZeroAxis));
                 }
                 Ok(())
             }

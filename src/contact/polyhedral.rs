@@ -39,30 +39,14 @@
 //! big integers.
 
 use super::cone::blocked_generators;
+use super::error::PolyhedralContactError;
 use super::local::{BlockedCone, point_contacts};
 use super::model::{Contact, ContactModel};
-use crate::exact::text::quote;
 use crate::exact::{ExactBig, Kernel3};
 use crate::geom3::{Assembly3, Hull};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
-use std::fmt;
-
-/// Why contacts could not be computed (only for inputs that are not valid assemblies).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct PolyhedralContactError {
-    /// The message, naming the parts and pieces.
-    pub message: String,
-}
-
-impl fmt::Display for PolyhedralContactError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for PolyhedralContactError {}
 
 type V3 = [BigInt; 3];
 
@@ -367,13 +351,12 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
     for part in &asm.parts {
         let mut ps = Vec::new();
         for (k, v) in part.pieces.iter().enumerate() {
-            ps.push(Piece::new(v).ok_or_else(|| PolyhedralContactError {
-                message: format!(
-                    "part {}: piece {} is flat",
-                    quote(&part.name),
-                    quote(&part.piece_names.get(k).cloned().unwrap_or_default())
-                ),
-            })?);
+            ps.push(
+                Piece::new(v).ok_or_else(|| PolyhedralContactError::FlatPiece {
+                    part: part.name.clone(),
+                    piece: part.piece_names.get(k).cloned().unwrap_or_default(),
+                })?,
+            );
         }
         pieces.push(ps);
     }
@@ -402,14 +385,12 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
                     }
                     let pts = contact_points(p, q);
                     let Some(first) = pts.first() else { continue };
-                    let overlap = || PolyhedralContactError {
-                        message: format!(
-                            "parts {} and {} overlap (pieces {} and {})",
-                            quote(&asm.parts[i].name),
-                            quote(&asm.parts[j].name),
-                            quote(&asm.parts[i].piece_names.get(a).cloned().unwrap_or_default()),
-                            quote(&asm.parts[j].piece_names.get(b).cloned().unwrap_or_default())
-                        ),
+                    let overlap = || PolyhedralContactError::Overlap {
+                        parts: [asm.parts[i].name.clone(), asm.parts[j].name.clone()],
+                        pieces: [
+                            asm.parts[i].piece_names.get(a).cloned().unwrap_or_default(),
+                            asm.parts[j].piece_names.get(b).cloned().unwrap_or_default(),
+                        ],
                     };
                     let moving: Vec<Vec<BigInt>> = p.verts.iter().map(|v| v.to_vec()).collect();
                     let fixed: Vec<Vec<BigInt>> = q.verts.iter().map(|v| v.to_vec()).collect();
@@ -453,9 +434,10 @@ pub fn polyhedral_contacts(asm: &Assembly3) -> Result<ContactModel, PolyhedralCo
             }
         }
     }
-    ContactModel::new(asm.name.clone(), 3, asm.names(), contacts).map_err(|e| {
-        PolyhedralContactError {
-            message: e.to_string(),
-        }
-    })
+    Ok(ContactModel::new(
+        asm.name.clone(),
+        3,
+        asm.names(),
+        contacts,
+    )?)
 }
