@@ -12,7 +12,6 @@
 use super::bits::Bits;
 use super::model::Model;
 use std::collections::HashMap;
-use std::fmt;
 
 /// A decomposition under test: `assembly = moving ∪ fixed`, disjoint, both subassemblies.
 #[derive(Clone, Copy, Debug)]
@@ -44,17 +43,7 @@ impl<B: Bits> Decomposition<'_, B> {
     }
 }
 
-/// A predicate failed to answer (missing geometry, a planner error …).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct FeasibilityError(pub String);
-
-impl fmt::Display for FeasibilityError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for FeasibilityError {}
+pub use super::error::FeasibilityError;
 
 /// A predicate on decompositions (GEOMETRIC-FEASIBILITY, MECHANICAL-FEASIBILITY, an oracle …).
 pub trait DecompositionPredicate<B: Bits> {

@@ -48,69 +48,18 @@
 //! [`crate::exact::max_digits`] digits, and the placed polygons a common grid within
 //! [`crate::exact::max_grid_bits`].
 
+pub use super::error::ModelError;
+use super::error::{Entity, ModelNumber, ModelProblem as P};
 use super::model::*;
 use crate::cone::primitive_rational;
-use crate::exact::text::{bare_list, quote_list, quote_with};
+use crate::exact::text::quote_with;
 use crate::io::json::{check_grid, json_kind, number_from_json};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 use serde_json::{Map, Value};
 use std::collections::{BTreeSet, HashMap};
-use std::fmt;
 
-/// A violation of the format or of the model's constraints, naming the entity.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ModelError {
-    /// The entity (`contact 'C1'`), if the error concerns one.
-    pub entity: Option<String>,
-    /// The problem.
-    pub message: String,
-}
-
-impl ModelError {
-    fn at(entity: impl Into<String>, message: impl Into<String>) -> ModelError {
-        ModelError {
-            entity: Some(entity.into()),
-            message: message.into(),
-        }
-    }
-    fn top(message: impl Into<String>) -> ModelError {
-        ModelError {
-            entity: None,
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match &self.entity {
-            Some(e) => write!(f, "{e}: {}", self.message),
-            None => f.write_str(&self.message),
-        }
-    }
-}
-
-impl std::error::Error for ModelError {}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
-    Part,
-    Contact,
-    Attachment,
-    Relationship,
-}
-
-impl Kind {
-    fn word(self) -> &'static str {
-        match self {
-            Kind::Part => "part",
-            Kind::Contact => "contact",
-            Kind::Attachment => "attachment",
-            Kind::Relationship => "relationship",
-        }
-    }
-}
+use super::error::EntityKind as Kind;
 
 /// User text in the relational modules' messages: single-quoted, escaped and truncated
 /// ([`quote_with`]).
@@ -118,80 +67,99 @@ pub(crate) fn q(text: &str) -> String {
     quote_with(text, '\'')
 }
 
-fn ent(kind: Kind, name: &str) -> String {
-    format!("{} {}", kind.word(), q(name))
+fn ent(kind: Kind, name: &str) -> Entity {
+    Entity::named(kind, name)
 }
 
-fn object<'a>(v: &'a Value, what: &str) -> Result<&'a Map<String, Value>, ModelError> {
+fn numbered(kind: Kind, index: usize) -> Entity {
+    Entity::Numbered { kind, index }
+}
+
+fn object<'a>(v: &'a Value, who: &Entity) -> Result<&'a Map<String, Value>, ModelError> {
     v.as_object().ok_or_else(|| {
-        ModelError::top(format!(
-            "{what}: expected an object, found {}",
-            json_kind(v)
-        ))
+        ModelError::at(
+            who.clone(),
+            P::NotAnObject {
+                found: json_kind(v),
+            },
+        )
     })
 }
 
-fn check_keys(o: &Map<String, Value>, allowed: &[&str], who: &str) -> Result<(), ModelError> {
+fn check_keys(
+    o: &Map<String, Value>,
+    allowed: &'static [&'static str],
+    who: &Entity,
+) -> Result<(), ModelError> {
     for k in o.keys() {
         if !allowed.contains(&k.as_str()) {
             return Err(ModelError::at(
-                who,
-                format!(
-                    "unknown field {} (expected one of: {})",
-                    q(k),
-                    allowed.join(", ")
-                ),
+                who.clone(),
+                P::UnknownField {
+                    field: k.clone(),
+                    allowed,
+                },
             ));
         }
     }
     Ok(())
 }
 
-fn string(o: &Map<String, Value>, key: &str, who: &str) -> Result<Option<String>, ModelError> {
+fn string(
+    o: &Map<String, Value>,
+    key: &'static str,
+    who: &Entity,
+) -> Result<Option<String>, ModelError> {
     match o.get(key) {
         None | Some(Value::Null) => Ok(None),
         Some(Value::String(s)) => Ok(Some(s.clone())),
         Some(v) => Err(ModelError::at(
-            who,
-            format!("'{key}' must be a string, found {}", json_kind(v)),
+            who.clone(),
+            P::NotAString {
+                key,
+                found: json_kind(v),
+            },
         )),
     }
 }
 
 fn strings(
     o: &Map<String, Value>,
-    key: &str,
-    who: &str,
+    key: &'static str,
+    who: &Entity,
 ) -> Result<Option<Vec<String>>, ModelError> {
+    let not_names = |v: &Value| {
+        ModelError::at(
+            who.clone(),
+            P::NotANameList {
+                key,
+                found: json_kind(v),
+            },
+        )
+    };
     match o.get(key) {
         None | Some(Value::Null) => Ok(None),
         Some(Value::Array(a)) => a
             .iter()
             .map(|v| match v {
                 Value::String(s) => Ok(s.clone()),
-                _ => Err(ModelError::at(
-                    who,
-                    format!("'{key}' must be a list of names, found {}", json_kind(v)),
-                )),
+                _ => Err(not_names(v)),
             })
             .collect::<Result<Vec<_>, _>>()
             .map(Some),
-        Some(v) => Err(ModelError::at(
-            who,
-            format!("'{key}' must be a list of names, found {}", json_kind(v)),
-        )),
+        Some(v) => Err(not_names(v)),
     }
 }
 
-fn number(v: &Value, who: &str, what: &str) -> Result<BigRational, ModelError> {
-    number_from_json(v).map_err(|e| ModelError::at(who, format!("{what}: {e}")))
+fn number(v: &Value, who: &Entity, what: ModelNumber) -> Result<BigRational, ModelError> {
+    number_from_json(v).map_err(|source| ModelError::at(who.clone(), P::Number { what, source }))
 }
 
-fn vec3(v: &Value, who: &str, what: &str) -> Result<[BigRational; 3], ModelError> {
+fn vec3(v: &Value, who: &Entity, what: ModelNumber) -> Result<[BigRational; 3], ModelError> {
     let a = v
         .as_array()
         .filter(|a| a.len() == 3)
-        .ok_or_else(|| ModelError::at(who, format!("{what} must be a list of 3 numbers")))?;
+        .ok_or_else(|| ModelError::at(who.clone(), P::NotAVector3 { what }))?;
     Ok([
         number(&a[0], who, what)?,
         number(&a[1], who, what)?,
@@ -199,14 +167,14 @@ fn vec3(v: &Value, who: &str, what: &str) -> Result<[BigRational; 3], ModelError
     ])
 }
 
-fn entries<'a>(root: &'a Map<String, Value>, key: &str) -> Result<&'a [Value], ModelError> {
+fn entries<'a>(root: &'a Map<String, Value>, key: &'static str) -> Result<&'a [Value], ModelError> {
     match root.get(key) {
         None | Some(Value::Null) => Ok(&[]),
         Some(Value::Array(a)) => Ok(a),
-        Some(v) => Err(ModelError::top(format!(
-            "'{key}' must be a list, found {}",
-            json_kind(v)
-        ))),
+        Some(v) => Err(ModelError::top(P::NotAList {
+            key,
+            found: json_kind(v),
+        })),
     }
 }
 
@@ -221,14 +189,13 @@ struct RawRel {
 
 /// Reads and validates a relational model from JSON text.
 pub fn parse_model(text: &str) -> Result<Model, ModelError> {
-    let v: Value = serde_json::from_str(crate::exact::text::strip_bom(text))
-        .map_err(|e| ModelError::top(format!("not valid JSON: {e}")))?;
+    let v: Value = serde_json::from_str(crate::exact::text::strip_bom(text))?;
     model_from_json(&v)
 }
 
 /// Reads and validates a relational model from a JSON value.
 pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
-    let root = object(v, "the model")?;
+    let root = object(v, &Entity::Model)?;
     check_keys(
         root,
         &[
@@ -239,22 +206,16 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             "attachments",
             "relationships",
         ],
-        "the model",
+        &Entity::Model,
     )?;
-    let name = string(root, "name", "the model")?;
+    let name = string(root, "name", &Entity::Model)?;
     let mut names: HashMap<String, (Kind, usize)> = HashMap::new();
     let mut register = |n: &str, k: Kind, i: usize| -> Result<(), ModelError> {
         if n.is_empty() {
-            return Err(ModelError::at(
-                format!("{} #{}", k.word(), i + 1),
-                "empty name",
-            ));
+            return Err(ModelError::at(numbered(k, i), P::EmptyName));
         }
         if let Some((k0, _)) = names.get(n) {
-            return Err(ModelError::at(
-                ent(k, n),
-                format!("name already used by a {}", k0.word()),
-            ));
+            return Err(ModelError::at(ent(k, n), P::NameUsed { by: *k0 }));
         }
         names.insert(n.to_string(), (k, i));
         Ok(())
@@ -264,9 +225,9 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     let mut parts = Vec::new();
     let mut part_lists: Vec<[NameList; 2]> = Vec::new();
     for (i, pv) in entries(root, "parts")?.iter().enumerate() {
-        let o = object(pv, &format!("part #{}", i + 1))?;
-        let pname = string(o, "name", &format!("part #{}", i + 1))?
-            .ok_or_else(|| ModelError::at(format!("part #{}", i + 1), "missing 'name'"))?;
+        let o = object(pv, &numbered(Kind::Part, i))?;
+        let pname = string(o, "name", &numbered(Kind::Part, i))?
+            .ok_or_else(|| ModelError::at(numbered(Kind::Part, i), P::MissingName))?;
         let who = ent(Kind::Part, &pname);
         check_keys(
             o,
@@ -282,11 +243,11 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
         register(&pname, Kind::Part, i)?;
         let shape = match o.get("shape") {
             None | Some(Value::Null) => None,
-            Some(s) => Some(parse_shape(s, &who)?),
+            Some(s) => Some(parse_shape(s, &pname)?),
         };
         let location = match o.get("location") {
             None | Some(Value::Null) => None,
-            Some(l) => Some(parse_location(l, &who)?),
+            Some(l) => Some(parse_location(l, &pname)?),
         };
         part_lists.push([
             strings(o, "part_contact_relationships", &who)?,
@@ -299,7 +260,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
         });
     }
     if parts.is_empty() {
-        return Err(ModelError::top("the model has no parts"));
+        return Err(ModelError::top(P::NoParts));
     }
 
     // Contacts (geometry read now, relationships resolved later).
@@ -316,9 +277,9 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     let mut raw_contacts = Vec::new();
     let mut relationships: Vec<RawRel> = Vec::new();
     for (i, cv) in entries(root, "contacts")?.iter().enumerate() {
-        let o = object(cv, &format!("contact #{}", i + 1))?;
-        let cname = string(o, "name", &format!("contact #{}", i + 1))?
-            .ok_or_else(|| ModelError::at(format!("contact #{}", i + 1), "missing 'name'"))?;
+        let o = object(cv, &numbered(Kind::Contact, i))?;
+        let cname = string(o, "name", &numbered(Kind::Contact, i))?
+            .ok_or_else(|| ModelError::at(numbered(Kind::Contact, i), P::MissingName))?;
         let who = ent(Kind::Contact, &cname);
         check_keys(
             o,
@@ -338,7 +299,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             &who,
         )?;
         register(&cname, Kind::Contact, i)?;
-        let t = string(o, "type", &who)?.ok_or_else(|| ModelError::at(&who, "missing 'type'"))?;
+        let t =
+            string(o, "type", &who)?.ok_or_else(|| ModelError::at(who.clone(), P::MissingType))?;
         let kind = match t.as_str() {
             "planar" => ContactKind::Planar,
             "cylindrical" => ContactKind::Cylindrical,
@@ -346,98 +308,79 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             "threaded-cylindrical" | "threaded" => ContactKind::ThreadedCylindrical,
             other => {
                 return Err(ModelError::at(
-                    &who,
-                    format!(
-                        "unknown contact type {} (expected planar, cylindrical, slot, threaded-cylindrical)",
-                        q(other)
-                    ),
+                    who.clone(),
+                    P::UnknownContactType {
+                        found: other.to_string(),
+                    },
                 ));
             }
         };
         let normal = match o.get("normal") {
             None | Some(Value::Null) => None,
-            Some(n) => Some(vec3(n, &who, "'normal'")?),
+            Some(n) => Some(vec3(n, &who, ModelNumber::Normal)?),
         };
         let axis = match o.get("axis") {
             None | Some(Value::Null) => None,
             Some(Value::Array(a)) if a.len() == 2 => Some((
-                vec3(&a[0], &who, "axis point")?,
-                vec3(&a[1], &who, "axis direction")?,
+                vec3(&a[0], &who, ModelNumber::AxisPoint)?,
+                vec3(&a[1], &who, ModelNumber::AxisDirection)?,
             )),
             Some(Value::Object(a)) => {
-                check_keys(a, &["point", "direction"], &format!("{who} axis"))?;
-                let p = a
-                    .get("point")
-                    .ok_or_else(|| ModelError::at(&who, "axis: missing 'point'"))?;
-                let d = a
-                    .get("direction")
-                    .ok_or_else(|| ModelError::at(&who, "axis: missing 'direction'"))?;
+                check_keys(
+                    a,
+                    &["point", "direction"],
+                    &Entity::Axis {
+                        contact: cname.clone(),
+                    },
+                )?;
+                let missing = |key| ModelError::at(who.clone(), P::AxisMissing { key });
+                let p = a.get("point").ok_or_else(|| missing("point"))?;
+                let d = a.get("direction").ok_or_else(|| missing("direction"))?;
                 Some((
-                    vec3(p, &who, "axis point")?,
-                    vec3(d, &who, "axis direction")?,
+                    vec3(p, &who, ModelNumber::AxisPoint)?,
+                    vec3(d, &who, ModelNumber::AxisDirection)?,
                 ))
             }
             Some(_) => {
-                return Err(ModelError::at(
-                    &who,
-                    "'axis' must be [point, direction] or {\"point\": …, \"direction\": …}",
-                ));
+                return Err(ModelError::at(who.clone(), P::AxisShape));
             }
         };
         let pitch = match o.get("pitch") {
             None | Some(Value::Null) => None,
-            Some(p) => Some(number(p, &who, "'pitch'")?),
+            Some(p) => Some(number(p, &who, ModelNumber::Pitch)?),
         };
         let back = string(o, "back", &who)?;
         let forward = string(o, "forward", &who)?;
         match kind {
             ContactKind::Planar => {
                 if axis.is_some() || pitch.is_some() {
-                    return Err(ModelError::at(
-                        &who,
-                        "a planar contact has a 'normal', not an 'axis' or 'pitch'",
-                    ));
+                    return Err(ModelError::at(who.clone(), P::PlanarWithAxis));
                 }
                 let n = normal
                     .as_ref()
-                    .ok_or_else(|| ModelError::at(&who, "a planar contact needs a 'normal'"))?;
+                    .ok_or_else(|| ModelError::at(who.clone(), P::PlanarWithoutNormal))?;
                 if n.iter().all(|x| x.is_zero()) {
-                    return Err(ModelError::at(&who, "the normal is the zero vector"));
+                    return Err(ModelError::at(who.clone(), P::ZeroNormal));
                 }
                 if back.is_none() || forward.is_none() {
-                    return Err(ModelError::at(
-                        &who,
-                        "a planar contact needs 'back' and 'forward'",
-                    ));
+                    return Err(ModelError::at(who.clone(), P::PlanarWithoutSides));
                 }
             }
             _ => {
                 if normal.is_some() || back.is_some() || forward.is_some() {
-                    return Err(ModelError::at(
-                        &who,
-                        format!(
-                            "a {} contact has an 'axis', not a 'normal', 'back' or 'forward'",
-                            kind.name()
-                        ),
-                    ));
+                    return Err(ModelError::at(who.clone(), P::AxialWithNormal { kind }));
                 }
-                let (_, d) = axis.as_ref().ok_or_else(|| {
-                    ModelError::at(&who, format!("a {} contact needs an 'axis'", kind.name()))
-                })?;
+                let (_, d) = axis
+                    .as_ref()
+                    .ok_or_else(|| ModelError::at(who.clone(), P::AxialWithoutAxis { kind }))?;
                 if d.iter().all(|x| x.is_zero()) {
-                    return Err(ModelError::at(
-                        &who,
-                        "the axis direction is the zero vector",
-                    ));
+                    return Err(ModelError::at(who.clone(), P::ZeroAxis));
                 }
                 if pitch.is_some() && kind != ContactKind::ThreadedCylindrical {
-                    return Err(ModelError::at(
-                        &who,
-                        "only a threaded contact has a 'pitch'",
-                    ));
+                    return Err(ModelError::at(who.clone(), P::PitchNotThreaded));
                 }
                 if pitch.as_ref().is_some_and(|p| p.is_zero()) {
-                    return Err(ModelError::at(&who, "the pitch is zero"));
+                    return Err(ModelError::at(who.clone(), P::ZeroPitch));
                 }
             }
         }
@@ -459,11 +402,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
         if let Some(ps) = short_parts {
             if ps.len() == 2 && ps[0] == ps[1] {
                 return Err(ModelError::at(
-                    &who,
-                    &format!(
-                        "a contact joins two different parts, not {} with itself",
-                        q(&ps[0])
-                    ),
+                    who.clone(),
+                    P::SelfContact {
+                        part: ps[0].clone(),
+                    },
                 ));
             }
             for p in ps {
@@ -493,9 +435,9 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     // Attachments.
     let mut raw_attachments: Vec<(String, AttachmentKind, [NameList; 3])> = Vec::new();
     for (i, av) in entries(root, "attachments")?.iter().enumerate() {
-        let o = object(av, &format!("attachment #{}", i + 1))?;
-        let aname = string(o, "name", &format!("attachment #{}", i + 1))?
-            .ok_or_else(|| ModelError::at(format!("attachment #{}", i + 1), "missing 'name'"))?;
+        let o = object(av, &numbered(Kind::Attachment, i))?;
+        let aname = string(o, "name", &numbered(Kind::Attachment, i))?
+            .ok_or_else(|| ModelError::at(numbered(Kind::Attachment, i), P::MissingName))?;
         let who = ent(Kind::Attachment, &aname);
         check_keys(
             o,
@@ -512,7 +454,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             &who,
         )?;
         register(&aname, Kind::Attachment, i)?;
-        let t = string(o, "type", &who)?.ok_or_else(|| ModelError::at(&who, "missing 'type'"))?;
+        let t =
+            string(o, "type", &who)?.ok_or_else(|| ModelError::at(who.clone(), P::MissingType))?;
         let kind = match t.as_str() {
             "clip" => AttachmentKind::Clip,
             "pressure" | "pressure-fit" => AttachmentKind::Pressure,
@@ -520,11 +463,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             "glue" => AttachmentKind::Glue,
             other => {
                 return Err(ModelError::at(
-                    &who,
-                    format!(
-                        "unknown attachment type {} (expected clip, pressure, screw, glue)",
-                        q(other)
-                    ),
+                    who.clone(),
+                    P::UnknownAttachmentType {
+                        found: other.to_string(),
+                    },
                 ));
             }
         };
@@ -560,9 +502,9 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     // Explicit relationships.
     let mut explicit = Vec::new();
     for (i, rv) in entries(root, "relationships")?.iter().enumerate() {
-        let o = object(rv, &format!("relationship #{}", i + 1))?;
-        let rname = string(o, "name", &format!("relationship #{}", i + 1))?
-            .ok_or_else(|| ModelError::at(format!("relationship #{}", i + 1), "missing 'name'"))?;
+        let o = object(rv, &numbered(Kind::Relationship, i))?;
+        let rname = string(o, "name", &numbered(Kind::Relationship, i))?
+            .ok_or_else(|| ModelError::at(numbered(Kind::Relationship, i), P::MissingName))?;
         let who = ent(Kind::Relationship, &rname);
         check_keys(
             o,
@@ -578,7 +520,8 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             ],
             &who,
         )?;
-        let t = string(o, "type", &who)?.ok_or_else(|| ModelError::at(&who, "missing 'type'"))?;
+        let t =
+            string(o, "type", &who)?.ok_or_else(|| ModelError::at(who.clone(), P::MissingType))?;
         let mut fields = HashMap::new();
         for f in [
             "part",
@@ -605,34 +548,43 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     }
 
     // Resolve relationships.
-    let lookup =
-        |n: &str, want: &[Kind], who: &str, field: &str| -> Result<(Kind, usize), ModelError> {
-            match names.get(n) {
-                Some(&(k, i)) if want.contains(&k) => Ok((k, i)),
-                Some(&(k, _)) => Err(ModelError::at(
-                    who,
-                    format!(
-                        "'{field}' names {} {}, expected a {}",
-                        k.word(),
-                        q(n),
-                        want.iter()
-                            .map(|k| k.word())
-                            .collect::<Vec<_>>()
-                            .join(" or ")
-                    ),
-                )),
-                None => Err(ModelError::at(
-                    who,
-                    format!("'{field}' names {}, which is not defined", q(n)),
-                )),
-            }
-        };
+    let lookup = |n: &str,
+                  want: &'static [Kind],
+                  who: &Entity,
+                  field: &'static str|
+     -> Result<(Kind, usize), ModelError> {
+        match names.get(n) {
+            Some(&(k, i)) if want.contains(&k) => Ok((k, i)),
+            Some(&(k, _)) => Err(ModelError::at(
+                who.clone(),
+                P::WrongKind {
+                    field,
+                    found: k,
+                    name: n.to_string(),
+                    expected: want,
+                },
+            )),
+            None => Err(ModelError::at(
+                who.clone(),
+                P::Undefined {
+                    field,
+                    name: n.to_string(),
+                },
+            )),
+        }
+    };
     let mut rels = Vec::with_capacity(all_rels.len());
     for r in &all_rels {
         let who = ent(Kind::Relationship, &r.name);
         let need = |f: &'static str| -> Result<&String, ModelError> {
             r.fields.get(f).ok_or_else(|| {
-                ModelError::at(&who, format!("a {} relationship needs '{f}'", r.kind))
+                ModelError::at(
+                    who.clone(),
+                    P::RelationshipNeeds {
+                        kind: r.kind.clone(),
+                        field: f,
+                    },
+                )
             })
         };
         let (kind, used): (RelationshipKind, &[&str]) = match r.kind.as_str() {
@@ -691,26 +643,30 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             ),
             other => {
                 return Err(ModelError::at(
-                    &who,
-                    format!(
-                        "unknown relationship type {} (expected part-contact, target-attachment, agent-attachment, blocking-part-attachment)",
-                        q(other)
-                    ),
+                    who.clone(),
+                    P::UnknownRelationshipType {
+                        found: other.to_string(),
+                    },
                 ));
             }
         };
         for f in r.fields.keys() {
             if !used.contains(f) {
                 return Err(ModelError::at(
-                    &who,
-                    format!("a {} relationship has no '{f}'", r.kind),
+                    who.clone(),
+                    P::RelationshipHasNo {
+                        kind: r.kind.clone(),
+                        field: f,
+                    },
                 ));
             }
         }
         if let Some(j) = rels.iter().position(|x: &Relationship| x.kind == kind) {
             return Err(ModelError::at(
-                &who,
-                format!("duplicates relationship {}", q(&rels[j].name)),
+                who.clone(),
+                P::DuplicateRelationship {
+                    of: rels[j].name.clone(),
+                },
             ));
         }
         rels.push(Relationship {
@@ -727,14 +683,11 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             .filter(|&r| matches!(rels[r].kind, RelationshipKind::PartContact { contact, .. } if contact == ci))
             .collect();
         if pcs.len() != 2 {
-            let list = bare_list(pcs.iter().map(|&r| rels[r].name.as_str()));
             return Err(ModelError::at(
-                &who,
-                format!(
-                    "has {} part-contact relationships ({}), expected exactly two",
-                    pcs.len(),
-                    if list.is_empty() { "none" } else { &list }
-                ),
+                who.clone(),
+                P::PartContactCount {
+                    found: pcs.iter().map(|&r| rels[r].name.clone()).collect(),
+                },
             ));
         }
         let part_of = |r: usize| match rels[r].kind {
@@ -744,58 +697,45 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
         let (p0, p1) = (part_of(pcs[0]), part_of(pcs[1]));
         if p0 == p1 {
             return Err(ModelError::at(
-                &who,
-                format!(
-                    "both part-contact relationships relate it to part {}",
-                    q(&parts[p0].name)
-                ),
+                who.clone(),
+                P::SamePart {
+                    part: parts[p0].name.clone(),
+                },
             ));
         }
         let (relationships, geometry) = match rc.kind {
             ContactKind::Planar => {
-                let resolve = |n: &str, role: &str| -> Result<usize, ModelError> {
-                    if let Some(&(Kind::Relationship, r)) = names.get(n) {
-                        if pcs.contains(&r) {
-                            return Ok(r);
+                let resolve =
+                    |n: &str, role: &'static str| -> Result<usize, ModelError> {
+                        let name = || n.to_string();
+                        if let Some(&(Kind::Relationship, r)) = names.get(n) {
+                            if pcs.contains(&r) {
+                                return Ok(r);
+                            }
+                            return Err(ModelError::at(
+                                who.clone(),
+                                P::SideNotOwnRelationship { role, name: name() },
+                            ));
                         }
-                        return Err(ModelError::at(
-                            &who,
-                            format!(
-                                "'{role}' names relationship {}, which is not one of its part-contact relationships",
-                                q(n)
-                            ),
-                        ));
-                    }
-                    if let Some(&(Kind::Part, p)) = names.get(n) {
-                        return pcs
-                            .iter()
-                            .copied()
-                            .find(|&r| part_of(r) == p)
-                            .ok_or_else(|| {
-                                ModelError::at(
-                                    &who,
-                                    format!(
-                                        "'{role}' names part {}, which is not one of its two parts",
-                                        q(n)
-                                    ),
-                                )
-                            });
-                    }
-                    Err(ModelError::at(
-                        &who,
-                        format!(
-                            "'{role}' names {}, which is neither a part nor a relationship",
-                            q(n)
-                        ),
-                    ))
-                };
+                        if let Some(&(Kind::Part, p)) = names.get(n) {
+                            return pcs.iter().copied().find(|&r| part_of(r) == p).ok_or_else(
+                                || {
+                                    ModelError::at(
+                                        who.clone(),
+                                        P::SideNotOwnPart { role, name: name() },
+                                    )
+                                },
+                            );
+                        }
+                        Err(ModelError::at(
+                            who.clone(),
+                            P::SideUnknown { role, name: name() },
+                        ))
+                    };
                 let back = resolve(rc.back.as_deref().unwrap_or(""), "back")?;
                 let forward = resolve(rc.forward.as_deref().unwrap_or(""), "forward")?;
                 if back == forward {
-                    return Err(ModelError::at(
-                        &who,
-                        "'back' and 'forward' are the same part",
-                    ));
+                    return Err(ModelError::at(who.clone(), P::SameSides));
                 }
                 let normal = rc.normal.clone().expect("checked above");
                 let normal_int = primitive_rational(&normal);
@@ -869,16 +809,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             }
         }
         if targets.is_empty() {
-            return Err(ModelError::at(
-                &who,
-                "has no target-attachment relationship (at least one is required)",
-            ));
+            return Err(ModelError::at(who.clone(), P::NoTarget));
         }
         if agents.is_empty() {
-            return Err(ModelError::at(
-                &who,
-                "has no agent-attachment relationship (at least one is required)",
-            ));
+            return Err(ModelError::at(who.clone(), P::NoAgent));
         }
         attachments.push(Attachment {
             name: aname.clone(),
@@ -900,7 +834,7 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             if pcs.is_empty() {
                 return Err(ModelError::at(
                     ent(Kind::Part, &parts[p].name),
-                    "has no part-contact relationship (every part of an assembly of two or more parts needs one)",
+                    P::NoPartContact,
                 ));
             }
         }
@@ -921,22 +855,21 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
             .map(|r| r.name.clone())
             .collect()
     };
-    let check_list = |who: String,
-                      attr: &str,
+    let check_list = |who: Entity,
+                      attribute: &'static str,
                       given: &Option<Vec<String>>,
                       want: BTreeSet<String>|
      -> Result<(), ModelError> {
         if let Some(g) = given {
             let g: BTreeSet<String> = g.iter().cloned().collect();
             if g != want {
-                let fmt = |s: &BTreeSet<String>| bare_list(s.iter().map(|x| x.as_str()));
                 return Err(ModelError::at(
                     who,
-                    format!(
-                        "'{attr}' lists ({}) but the relationships give ({})",
-                        fmt(&g),
-                        fmt(&want)
-                    ),
+                    P::ListMismatch {
+                        attribute,
+                        given: g,
+                        derived: want,
+                    },
                 ));
             }
         }
@@ -1026,94 +959,86 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     // The whole assembly must be a subassembly: its graph of connections connected.
     let reach = super::connections::reachable_from(&model, 0);
     if reach.len() < model.parts.len() {
-        let missing = quote_list(
-            (0..model.parts.len())
-                .filter(|p| !reach.contains(p))
-                .map(|p| model.parts[p].name.as_str()),
-            '\'',
-        );
-        return Err(ModelError::top(format!(
-            "the graph of connections is not connected: no contact path from part {} to {}",
-            q(&model.parts[0].name),
-            missing
-        )));
+        let missing = (0..model.parts.len())
+            .filter(|p| !reach.contains(p))
+            .map(|p| model.parts[p].name.clone())
+            .collect();
+        return Err(ModelError::top(P::NotConnected {
+            first: model.parts[0].name.clone(),
+            missing,
+        }));
     }
     // The placed polygons are the planar assembly of the global planner: their common grid
     // must stay within the limit, as for every assembly read.
     let placed: Vec<Vec<[BigRational; 2]>> = (0..model.parts.len())
         .filter_map(|p| model.placed_polygon(p))
         .collect();
-    check_grid(placed.iter().flatten().flatten())
-        .map_err(|e| ModelError::top(format!("the parts' polygons: {e}")))?;
+    check_grid(placed.iter().flatten().flatten()).map_err(|e| ModelError::top(P::Grid(e)))?;
     Ok(model)
 }
 
-fn parse_shape(v: &Value, who: &str) -> Result<PartShape, ModelError> {
-    let o = v.as_object().ok_or_else(|| {
-        ModelError::at(
-            who,
-            "'shape' must be {\"polygon\": …} or {\"description\": …}",
-        )
-    })?;
-    check_keys(o, &["polygon", "description"], &format!("{who} shape"))?;
+fn parse_shape(v: &Value, part: &str) -> Result<PartShape, ModelError> {
+    let who = &ent(Kind::Part, part);
+    let o = v
+        .as_object()
+        .ok_or_else(|| ModelError::at(who.clone(), P::ShapeNotObject))?;
+    check_keys(
+        o,
+        &["polygon", "description"],
+        &Entity::Shape {
+            part: part.to_string(),
+        },
+    )?;
     if let Some(p) = o.get("polygon") {
         let pts = p
             .as_array()
-            .ok_or_else(|| ModelError::at(who, "'polygon' must be a list of [x, y] points"))?;
+            .ok_or_else(|| ModelError::at(who.clone(), P::PolygonNotList))?;
         if pts.len() < 3 {
-            return Err(ModelError::at(who, "a polygon needs at least 3 vertices"));
+            return Err(ModelError::at(
+                who.clone(),
+                P::PolygonTooShort { found: pts.len() },
+            ));
         }
         let mut out = Vec::with_capacity(pts.len());
         for q in pts {
             let a = q
                 .as_array()
                 .filter(|a| a.len() == 2)
-                .ok_or_else(|| ModelError::at(who, "a polygon vertex must be [x, y]"))?;
+                .ok_or_else(|| ModelError::at(who.clone(), P::PolygonVertexShape))?;
             out.push([
-                number(&a[0], who, "polygon vertex")?,
-                number(&a[1], who, "polygon vertex")?,
+                number(&a[0], who, ModelNumber::PolygonVertex)?,
+                number(&a[1], who, ModelNumber::PolygonVertex)?,
             ]);
         }
         return Ok(PartShape::Polygon(out));
     }
     match o.get("description") {
         Some(Value::String(s)) => Ok(PartShape::Description(s.clone())),
-        _ => Err(ModelError::at(
-            who,
-            "'shape' must be {\"polygon\": …} or {\"description\": \"…\"}",
-        )),
+        _ => Err(ModelError::at(who.clone(), P::ShapeWithoutContent)),
     }
 }
 
-fn parse_location(v: &Value, who: &str) -> Result<[[BigRational; 4]; 4], ModelError> {
-    let rows = v.as_array().filter(|a| a.len() == 4).ok_or_else(|| {
-        ModelError::at(who, "'location' must be a 4×4 matrix (4 rows of 4 numbers)")
-    })?;
+fn parse_location(v: &Value, part: &str) -> Result<[[BigRational; 4]; 4], ModelError> {
+    let who = &ent(Kind::Part, part);
+    let shape = || ModelError::at(who.clone(), P::LocationShape);
+    let rows = v.as_array().filter(|a| a.len() == 4).ok_or_else(shape)?;
     let mut m: [[BigRational; 4]; 4] = Default::default();
     for (i, r) in rows.iter().enumerate() {
-        let r = r.as_array().filter(|a| a.len() == 4).ok_or_else(|| {
-            ModelError::at(who, "'location' must be a 4×4 matrix (4 rows of 4 numbers)")
-        })?;
+        let r = r.as_array().filter(|a| a.len() == 4).ok_or_else(shape)?;
         for (j, x) in r.iter().enumerate() {
-            m[i][j] = number(x, who, "location")?;
+            m[i][j] = number(x, who, ModelNumber::Location)?;
         }
     }
     let z = BigRational::zero();
     let one = BigRational::one();
     if m[3][0] != z || m[3][1] != z || m[3][2] != z || m[3][3] != one {
-        return Err(ModelError::at(
-            who,
-            "the last row of 'location' must be 0 0 0 1",
-        ));
+        return Err(ModelError::at(who.clone(), P::LocationLastRow));
     }
     for i in 0..3 {
         for j in 0..3 {
             let d: BigRational = (0..3).map(|k| &m[i][k] * &m[j][k]).sum();
             if d != if i == j { one.clone() } else { z.clone() } {
-                return Err(ModelError::at(
-                    who,
-                    "'location' is not a rigid motion (its 3×3 block is not orthonormal)",
-                ));
+                return Err(ModelError::at(who.clone(), P::LocationNotOrthonormal));
             }
         }
     }
@@ -1121,10 +1046,7 @@ fn parse_location(v: &Value, who: &str) -> Result<[[BigRational; 4]; 4], ModelEr
         - &m[0][1] * (&m[1][0] * &m[2][2] - &m[1][2] * &m[2][0])
         + &m[0][2] * (&m[1][0] * &m[2][1] - &m[1][1] * &m[2][0]);
     if det != one {
-        return Err(ModelError::at(
-            who,
-            "'location' is a reflection (determinant −1), not a rigid motion",
-        ));
+        return Err(ModelError::at(who.clone(), P::LocationReflection));
     }
     Ok(m)
 }

@@ -171,10 +171,9 @@ pub fn generate_and_or_graph_with<B: Bits>(
         let _ = try_for_each_decomposition(&g, &s, |x, y| {
             let seen = out.analysed + out.inferred_feasible + out.inferred_infeasible;
             if seen >= opts.max_decompositions {
-                error = Some(FeasibilityError(format!(
-                    "more than {} decompositions: stopped (raise --max-decompositions)",
-                    opts.max_decompositions
-                )));
+                error = Some(FeasibilityError::TooManyDecompositions {
+                    limit: opts.max_decompositions,
+                });
                 return ControlFlow::Break(());
             }
             let mut verdict = None;

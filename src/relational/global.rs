@@ -8,6 +8,7 @@
 //! the decompositions it does not reject.
 
 use super::bits::Bits;
+use super::error::SeparationError;
 use super::feasibility::{Decomposition, DecompositionPredicate, FeasibilityError};
 use num_rational::BigRational;
 use std::sync::Arc;
@@ -19,7 +20,7 @@ pub type Polygon = Vec<[BigRational; 2]>;
 pub trait SeparationPlanner: Send + Sync {
     /// Whether the `moving` polygons can be separated from the `fixed` ones
     /// (brought from far apart into their assembled placement) without collision.
-    fn separable(&self, moving: &[Polygon], fixed: &[Polygon]) -> Result<bool, String>;
+    fn separable(&self, moving: &[Polygon], fixed: &[Polygon]) -> Result<bool, SeparationError>;
     /// A short name for reports.
     fn name(&self) -> String;
 }
@@ -34,9 +35,7 @@ impl<B: Bits> DecompositionPredicate<B> for GlobalTranslation {
     fn holds(&mut self, d: &Decomposition<'_, B>) -> Result<bool, FeasibilityError> {
         let m = d.model;
         if !m.has_planar_geometry() {
-            return Err(FeasibilityError(
-                "the global geometric check needs planar geometry: every part needs a \"shape\": {\"polygon\": …}".into(),
-            ));
+            return Err(FeasibilityError::NoPlanarGeometry);
         }
         let polys = |s: &B| -> Vec<Polygon> {
             s.to_vec()
@@ -46,7 +45,7 @@ impl<B: Bits> DecompositionPredicate<B> for GlobalTranslation {
         };
         self.planner
             .separable(&polys(d.moving), &polys(d.fixed))
-            .map_err(FeasibilityError)
+            .map_err(FeasibilityError::Separation)
     }
     fn describe(&self) -> String {
         format!("global planner: {}", self.planner.name())
@@ -76,16 +75,18 @@ impl<B: Bits> DecompositionPredicate<B> for LocalThenGlobal<'_, B> {
 pub struct SingleTranslation;
 
 impl SingleTranslation {
-    fn free<K: crate::exact::Kernel>(asm: &crate::geom2::Assembly2) -> Result<bool, String> {
+    fn free<K: crate::exact::Kernel>(
+        asm: &crate::geom2::Assembly2,
+    ) -> Result<bool, SeparationError> {
         use crate::blocking::{Ndbg, PartSet};
-        let ndbg = crate::plan::TranslationNdbg2::<K>::new(asm).map_err(|e| e.to_string())?;
+        let ndbg = crate::plan::TranslationNdbg2::<K>::new(asm)?;
         let (moving, fixed) = (PartSet::from_indices(2, [0]), PartSet::from_indices(2, [1]));
         Ok(!ndbg.free_set_is_empty(&ndbg.free_set(&moving, &fixed)))
     }
 }
 
 impl SeparationPlanner for SingleTranslation {
-    fn separable(&self, moving: &[Polygon], fixed: &[Polygon]) -> Result<bool, String> {
+    fn separable(&self, moving: &[Polygon], fixed: &[Polygon]) -> Result<bool, SeparationError> {
         use crate::geom2::{Assembly2, PartInput};
         let parts = vec![
             PartInput {
@@ -97,8 +98,7 @@ impl SeparationPlanner for SingleTranslation {
                 polygons: fixed.to_vec(),
             },
         ];
-        let asm = Assembly2::new(None, parts)
-            .map_err(|e| format!("the planar geometry is not a valid assembly: {e}"))?;
+        let asm = Assembly2::new(None, parts).map_err(SeparationError::Assembly)?;
         if asm.fits_exact_i64() {
             Self::free::<crate::exact::Exact>(&asm)
         } else {

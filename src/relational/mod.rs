@@ -17,6 +17,7 @@ pub mod choose;
 pub mod complexity;
 pub mod connections;
 pub mod cutsets;
+pub mod error;
 pub mod feasibility;
 pub mod format;
 pub mod generate;
@@ -33,6 +34,10 @@ pub use builder::{ModelBuilder, chain_model, complete_model};
 pub use choose::{fewest_reorientations, hyperarc_motions, reorientations, share_direction};
 pub use connections::Connections;
 pub use cutsets::{decompositions, for_each_decomposition, try_for_each_decomposition};
+pub use error::{
+    Entity, EntityKind, ModelNumber, ModelProblem, OracleAt, OracleError, OracleProblem,
+    SeparationError,
+};
 pub use feasibility::{
     Decomposition, DecompositionPredicate, FeasibilityError, FeasibilityTest, FnPredicate, Reason,
     SubassemblyPredicate, TestCounts, Verdict,

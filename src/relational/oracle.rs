@@ -9,11 +9,10 @@
 //! `feasibility` (the whole test); each one given replaces that predicate.
 
 use super::bits::Bits;
+use super::error::{OracleAt, OracleError, OracleProblem as P};
 use super::feasibility::{
     Decomposition, DecompositionPredicate, FeasibilityError, SubassemblyPredicate,
 };
-use super::format::ModelError;
-use super::format::q;
 use super::model::Model;
 use serde_json::Value;
 use std::collections::HashMap;
@@ -49,46 +48,47 @@ pub struct OracleFile {
     pub feasibility: Option<OracleTable>,
 }
 
-fn names_to_parts(model: &Model, v: &Value, who: &str) -> Result<Vec<usize>, ModelError> {
-    let a = v.as_array().ok_or_else(|| ModelError {
-        entity: Some(who.into()),
-        message: "a side must be a list of part names".into(),
-    })?;
+fn names_to_parts(model: &Model, v: &Value, who: &OracleAt) -> Result<Vec<usize>, OracleError> {
+    let a = v.as_array().ok_or_else(|| err(who, P::SideNotList))?;
     let mut out = Vec::new();
     for x in a {
-        let name = x.as_str().ok_or_else(|| ModelError {
-            entity: Some(who.into()),
-            message: format!(
-                "a part name must be a string, found {}",
-                crate::io::json::json_kind(x)
-            ),
+        let name = x.as_str().ok_or_else(|| {
+            err(
+                who,
+                P::PartNameNotString {
+                    found: crate::io::json::json_kind(x),
+                },
+            )
         })?;
-        let p = model.part_index(name).ok_or_else(|| ModelError {
-            entity: Some(who.into()),
-            message: format!("{} is not a part of the model", q(name)),
+        let p = model.part_index(name).ok_or_else(|| {
+            err(
+                who,
+                P::NotAPart {
+                    name: name.to_string(),
+                },
+            )
         })?;
         if out.contains(&p) {
-            return Err(ModelError {
-                entity: Some(who.into()),
-                message: format!("part {} is listed twice", q(name)),
-            });
+            return Err(err(
+                who,
+                P::PartTwice {
+                    name: name.to_string(),
+                },
+            ));
         }
         out.push(p);
     }
     if out.is_empty() {
-        return Err(ModelError {
-            entity: Some(who.into()),
-            message: "a side is empty".into(),
-        });
+        return Err(err(who, P::EmptySide));
     }
     out.sort_unstable();
     Ok(out)
 }
 
-fn err(who: &str, msg: &str) -> ModelError {
-    ModelError {
-        entity: Some(who.into()),
-        message: msg.into(),
+fn err(who: &OracleAt, problem: P) -> OracleError {
+    OracleError::Invalid {
+        at: who.clone(),
+        problem,
     }
 }
 
@@ -96,67 +96,72 @@ fn err(who: &str, msg: &str) -> ModelError {
 /// `list` (an array, empty when absent) and `comment`.
 fn table_fields<'a>(
     v: &'a Value,
-    who: &str,
-    list: &str,
-) -> Result<(bool, &'a [Value]), ModelError> {
-    let o = v.as_object().ok_or_else(|| err(who, "must be an object"))?;
+    who: &OracleAt,
+    list: &'static str,
+) -> Result<(bool, &'a [Value]), OracleError> {
+    let o = v.as_object().ok_or_else(|| err(who, P::NotAnObject))?;
     if let Some(k) = o
         .keys()
         .find(|k| !["default", list, "comment"].contains(&k.as_str()))
     {
         return Err(err(
             who,
-            &format!("unknown field {} (expected default, {list})", q(k)),
+            P::UnknownField {
+                field: k.clone(),
+                expected: vec!["default", list],
+            },
         ));
     }
     let default = match o.get("default") {
         None => true,
         Some(Value::Bool(b)) => *b,
-        Some(_) => return Err(err(who, "\"default\" must be true or false")),
+        Some(_) => return Err(err(who, P::DefaultNotBool)),
     };
     let entries = match o.get(list) {
         None => &[][..],
         Some(Value::Array(a)) => a.as_slice(),
-        Some(_) => return Err(err(who, &format!("\"{list}\" must be an array"))),
+        Some(_) => return Err(err(who, P::ListNotArray { key: list })),
     };
     Ok((default, entries))
 }
 
-fn decomposition_table(model: &Model, v: &Value, key: &str) -> Result<OracleTable, ModelError> {
-    let who = format!("oracle '{key}'");
-    let (default, list) = table_fields(v, &who, "decompositions")?;
+fn decomposition_table(
+    model: &Model,
+    v: &Value,
+    key: &'static str,
+) -> Result<OracleTable, OracleError> {
+    let (default, list) = table_fields(v, &OracleAt::Table(key), "decompositions")?;
     let mut entries = Vec::new();
     for (i, e) in list.iter().enumerate() {
-        let w = format!("{who} entry #{}", i + 1);
+        let w = OracleAt::Entry {
+            table: key,
+            index: i,
+        };
         let sides = e
             .get("sides")
             .and_then(Value::as_array)
             .filter(|s| s.len() == 2)
-            .ok_or_else(|| err(&w, "needs \"sides\": [[…], […]]"))?;
+            .ok_or_else(|| err(&w, P::NeedsSides))?;
         let a = names_to_parts(model, &sides[0], &w)?;
         let b = names_to_parts(model, &sides[1], &w)?;
         if a.iter().any(|p| b.contains(p)) {
-            return Err(err(&w, "the two sides share a part"));
+            return Err(err(&w, P::SidesShare));
         }
         let ans = e
             .get("feasible")
             .and_then(Value::as_bool)
-            .ok_or_else(|| err(&w, "needs \"feasible\": true or false"))?;
+            .ok_or_else(|| err(&w, P::NeedsFeasible))?;
         entries.push((a, b, ans));
     }
     Ok(OracleTable { default, entries })
 }
 
 /// Reads an oracle file for a model.
-pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, ModelError> {
-    let v: Value =
-        serde_json::from_str(crate::exact::text::strip_bom(text)).map_err(|e| ModelError {
-            entity: None,
-            message: format!("not valid JSON: {e}"),
-        })?;
+pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, OracleError> {
+    let v: Value = serde_json::from_str(crate::exact::text::strip_bom(text))?;
     let o = v
         .as_object()
-        .ok_or_else(|| err("the oracle file", "must be an object"))?;
+        .ok_or_else(|| err(&OracleAt::File, P::NotAnObject))?;
     for k in o.keys() {
         if ![
             "geometric",
@@ -168,11 +173,11 @@ pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, ModelE
         .contains(&k.as_str())
         {
             return Err(err(
-                "the oracle file",
-                &format!(
-                    "unknown field {} (expected geometric, mechanical, stability, feasibility)",
-                    q(k)
-                ),
+                &OracleAt::File,
+                P::UnknownField {
+                    field: k.clone(),
+                    expected: vec!["geometric", "mechanical", "stability", "feasibility"],
+                },
             ));
         }
     }
@@ -187,16 +192,18 @@ pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, ModelE
         f.feasibility = Some(decomposition_table(model, t, "feasibility")?);
     }
     if let Some(t) = o.get("stability") {
-        let who = "oracle 'stability'";
-        let (default, list) = table_fields(t, who, "subassemblies")?;
+        let (default, list) = table_fields(t, &OracleAt::Table("stability"), "subassemblies")?;
         let mut entries = Vec::new();
         for (i, e) in list.iter().enumerate() {
-            let w = format!("{who} entry #{}", i + 1);
+            let w = OracleAt::Entry {
+                table: "stability",
+                index: i,
+            };
             let parts = names_to_parts(model, e.get("parts").unwrap_or(&Value::Null), &w)?;
             let ans = e
                 .get("stable")
                 .and_then(Value::as_bool)
-                .ok_or_else(|| err(&w, "needs \"stable\": true or false"))?;
+                .ok_or_else(|| err(&w, P::NeedsStable))?;
             entries.push((parts, ans));
         }
         f.stability = Some(StabilityTable { default, entries });

@@ -1,11 +1,34 @@
 //! Bad relational models: each violation is one error naming the entity.
 
-use apart::relational::parse_model;
+use apart::relational::{
+    ContactKind, Entity, EntityKind, ModelError, ModelNumber, ModelProblem as P, parse_model,
+};
+use std::collections::BTreeSet;
 
-fn err(json: &str) -> String {
-    parse_model(json)
-        .expect_err("should be refused")
-        .to_string()
+fn err(json: &str) -> ModelError {
+    parse_model(json).expect_err("should be refused")
+}
+
+/// The problem and the entity (`None` for the model as a whole) of a refused model.
+fn problem(json: &str) -> (Option<Entity>, P) {
+    let e = err(json);
+    let p = e.problem().unwrap_or_else(|| panic!("{e}")).clone();
+    (e.entity().cloned(), p)
+}
+
+fn named(kind: EntityKind, name: &str) -> Option<Entity> {
+    Some(Entity::Named {
+        kind,
+        name: name.into(),
+    })
+}
+
+fn contact(name: &str) -> Option<Entity> {
+    named(EntityKind::Contact, name)
+}
+
+fn names(xs: &[&str]) -> BTreeSet<String> {
+    xs.iter().map(|x| x.to_string()).collect()
 }
 
 const TWO: &str = r#""parts": [{"name": "a"}, {"name": "b"}]"#;
@@ -14,111 +37,135 @@ const TWO: &str = r#""parts": [{"name": "a"}, {"name": "b"}]"#;
 #[allow(clippy::useless_format)] // one model below has no placeholder, like its neighbours
 fn syntactic_constraints() {
     // A contact with three part-contact relationships.
-    let e = err(&format!(
+    let (who, p) = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "cylindrical", "axis": [[0,0,0],[1,0,0]], "parts": ["a", "b"]}}],
         "relationships": [{{"name": "R9", "type": "part-contact", "part": "a", "contact": "C1"}}]}}"#
     ));
     assert!(
-        e.contains("duplicates relationship") || e.contains("contact 'C1'"),
-        "{e}"
+        matches!(p, P::DuplicateRelationship { .. }) || who == contact("C1"),
+        "{who:?}: {p:?}"
     );
-    let e = err(&format!(
+    let (who, p) = problem(&format!(
         r#"{{"parts": [{{"name": "a"}}, {{"name": "b"}}, {{"name": "c"}}], "contacts": [{{"name": "C1", "type": "cylindrical", "axis": [[0,0,0],[1,0,0]], "parts": ["a", "b"]}}],
         "relationships": [{{"name": "R9", "type": "part-contact", "part": "c", "contact": "C1"}}]}}"#
     ));
+    assert_eq!(who, contact("C1"));
     assert!(
-        e.starts_with("contact 'C1': has 3 part-contact relationships"),
-        "{e}"
+        matches!(&p, P::PartContactCount { found } if found.len() == 3),
+        "{p:?}"
     );
     // A contact with one.
-    let e = err(&format!(
+    let (who, p) = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "slot", "axis": [[0,0,0],[1,0,0]]}}],
         "relationships": [{{"name": "R1", "type": "part-contact", "part": "a", "contact": "C1"}}]}}"#
     ));
-    assert!(
-        e.starts_with("contact 'C1': has 1 part-contact relationships (R1)"),
-        "{e}"
+    assert_eq!(who, contact("C1"));
+    assert_eq!(
+        p,
+        P::PartContactCount {
+            found: vec!["R1".into()]
+        }
     );
     // A part without any contact.
-    let e = err(r#"{"parts": [{"name": "a"}, {"name": "b"}, {"name": "c"}],
-        "contacts": [{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b"}]}"#);
-    assert!(
-        e.starts_with("part 'c': has no part-contact relationship"),
-        "{e}"
+    let (who, p) = problem(
+        r#"{"parts": [{"name": "a"}, {"name": "b"}, {"name": "c"}],
+        "contacts": [{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b"}]}"#,
     );
+    assert_eq!((who, p), (named(EntityKind::Part, "c"), P::NoPartContact));
     // One part alone is an assembly.
     assert!(parse_model(r#"{"parts": [{"name": "a"}]}"#).is_ok());
     // An attachment without an agent, without a target.
     let base = r#""contacts": [{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b"}]"#;
-    let e = err(&format!(
+    let a1 = named(EntityKind::Attachment, "A1");
+    let e = problem(&format!(
         r#"{{{TWO}, {base}, "attachments": [{{"name": "A1", "type": "glue", "targets": ["C1"]}}]}}"#
     ));
-    assert!(
-        e.starts_with("attachment 'A1': has no agent-attachment"),
-        "{e}"
-    );
-    let e = err(&format!(
+    assert_eq!(e, (a1.clone(), P::NoAgent));
+    let e = problem(&format!(
         r#"{{{TWO}, {base}, "attachments": [{{"name": "A1", "type": "glue", "agents": ["a"]}}]}}"#
     ));
-    assert!(
-        e.starts_with("attachment 'A1': has no target-attachment"),
-        "{e}"
-    );
+    assert_eq!(e, (a1, P::NoTarget));
     // A disconnected graph of connections.
-    let e = err(
+    let e = problem(
         r#"{"parts": [{"name": "a"}, {"name": "b"}, {"name": "c"}, {"name": "d"}],
         "contacts": [{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b"},
                      {"name": "C2", "type": "planar", "normal": [0,0,1], "back": "c", "forward": "d"}]}"#,
     );
-    assert!(e.contains("not connected") && e.contains("'c'"), "{e}");
+    assert_eq!(
+        e,
+        (
+            None,
+            P::NotConnected {
+                first: "a".into(),
+                missing: vec!["c".into(), "d".into()]
+            }
+        )
+    );
 }
 
 #[test]
 fn normals_back_forward_and_consistency() {
-    let e = err(&format!(
+    let c1 = |p: P| (contact("C1"), p);
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,0], "back": "a", "forward": "b"}}]}}"#
     ));
-    assert_eq!(e, "contact 'C1': the normal is the zero vector");
-    let e = err(&format!(
+    assert_eq!(e, c1(P::ZeroNormal));
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "a", "parts": ["a", "b"]}}]}}"#
     ));
-    assert!(e.starts_with("contact 'C1': 'back' and 'forward'"), "{e}");
+    assert_eq!(e, c1(P::SameSides));
     // the planar shorthand naming one part twice
-    let e = err(&format!(
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "a"}}]}}"#
+    ));
+    assert_eq!(e, c1(P::SelfContact { part: "a".into() }));
+    let e = problem(&format!(
+        r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a"}}]}}"#
+    ));
+    assert_eq!(e, c1(P::PlanarWithoutSides));
+    let e = problem(&format!(
+        r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "cylindrical", "normal": [0,0,1], "parts": ["a","b"]}}]}}"#
     ));
     assert_eq!(
         e,
-        "contact 'C1': a contact joins two different parts, not 'a' with itself"
+        c1(P::AxialWithNormal {
+            kind: ContactKind::Cylindrical
+        })
     );
-    let e = err(&format!(
-        r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a"}}]}}"#
-    ));
-    assert!(e.contains("needs 'back' and 'forward'"), "{e}");
-    let e = err(&format!(
-        r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "cylindrical", "normal": [0,0,1], "parts": ["a","b"]}}]}}"#
-    ));
-    assert!(
-        e.starts_with("contact 'C1': a cylindrical contact has an 'axis'"),
-        "{e}"
-    );
-    let e = err(&format!(
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "cylindrical", "axis": [[0,0,0],[0,0,0]], "parts": ["a","b"]}}]}}"#
     ));
-    assert!(e.contains("axis direction is the zero vector"), "{e}");
-    let e = err(&format!(
+    assert_eq!(e, c1(P::ZeroAxis));
+    let (who, p) = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,"x",1], "back": "a", "forward": "b"}}]}}"#
     ));
-    assert!(e.starts_with("contact 'C1': 'normal'"), "{e}");
+    assert_eq!(who, contact("C1"));
+    assert!(
+        matches!(
+            p,
+            P::Number {
+                what: ModelNumber::Normal,
+                ..
+            }
+        ),
+        "{p:?}"
+    );
     // The redundant lists of Table 1 must agree with the relationships.
-    let e = err(&format!(
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "R1", "forward": "R2", "part_contact_relationships": ["R1"]}}],
         "relationships": [{{"name": "R1", "type": "part-contact", "part": "a", "contact": "C1"}},
                           {{"name": "R2", "type": "part-contact", "part": "b", "contact": "C1"}}]}}"#
     ));
-    assert!(e.starts_with("contact 'C1': 'part_contact_relationships' lists (R1) but the relationships give (R1, R2)"), "{e}");
+    assert_eq!(
+        e,
+        c1(P::ListMismatch {
+            attribute: "part_contact_relationships",
+            given: names(&["R1"]),
+            derived: names(&["R1", "R2"])
+        })
+    );
     // back names a relationship of another contact.
-    let e = err(&format!(
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "R3", "forward": "R2"}},
                                  {{"name": "C2", "type": "cylindrical", "axis": [[0,0,0],[0,0,1]], "parts": ["a", "b"]}}],
         "relationships": [{{"name": "R1", "type": "part-contact", "part": "a", "contact": "C1"}},
@@ -126,52 +173,75 @@ fn normals_back_forward_and_consistency() {
                           {{"name": "R3", "type": "target-attachment", "attachment": "A1", "target": "C1"}}],
         "attachments": [{{"name": "A1", "type": "clip", "agents": ["a"]}}]}}"#
     ));
-    assert!(
-        e.starts_with("contact 'C1': 'back' names relationship 'R3'"),
-        "{e}"
+    assert_eq!(
+        e,
+        c1(P::SideNotOwnRelationship {
+            role: "back",
+            name: "R3".into()
+        })
     );
 }
 
 #[test]
 fn names_types_and_references() {
-    let e = err(r#"{"parts": [{"name": "a"}, {"name": "a"}]}"#);
-    assert_eq!(e, "part 'a': name already used by a part");
-    let e = err(&format!(
+    let used_by_part = P::NameUsed {
+        by: EntityKind::Part,
+    };
+    let e = problem(r#"{"parts": [{"name": "a"}, {"name": "a"}]}"#);
+    assert_eq!(e, (named(EntityKind::Part, "a"), used_by_part.clone()));
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "a", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b"}}]}}"#
     ));
-    assert_eq!(e, "contact 'a': name already used by a part");
-    let e = err(&format!(
+    assert_eq!(e, (contact("a"), used_by_part));
+    let e = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "glued", "parts": ["a","b"]}}]}}"#
     ));
-    assert!(
-        e.starts_with("contact 'C1': unknown contact type 'glued'"),
-        "{e}"
+    assert_eq!(
+        e,
+        (
+            contact("C1"),
+            P::UnknownContactType {
+                found: "glued".into()
+            }
+        )
     );
-    let e = err(&format!(
+    let (who, p) = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b", "colour": 1}}]}}"#
     ));
-    assert!(e.starts_with("contact 'C1': unknown field 'colour'"), "{e}");
-    let e = err(&format!(
+    assert_eq!(who, contact("C1"));
+    assert!(
+        matches!(&p, P::UnknownField { field, .. } if field == "colour"),
+        "{p:?}"
+    );
+    let (_, p) = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b"}}],
         "attachments": [{{"name": "A1", "type": "screw", "targets": ["C9"], "agents": ["a"]}}]}}"#
     ));
-    assert!(
-        e.contains("'target' names 'C9', which is not defined"),
-        "{e}"
+    assert_eq!(
+        p,
+        P::Undefined {
+            field: "target",
+            name: "C9".into()
+        }
     );
-    let e = err(&format!(
+    let (_, p) = problem(&format!(
         r#"{{{TWO}, "contacts": [{{"name": "C1", "type": "planar", "normal": [0,0,1], "back": "a", "forward": "b"}}],
         "attachments": [{{"name": "A1", "type": "screw", "targets": ["a"], "agents": ["a"]}}]}}"#
     ));
     assert!(
-        e.contains("'target' names part 'a', expected a contact"),
-        "{e}"
+        matches!(
+            &p,
+            P::WrongKind { field: "target", found: EntityKind::Part, name, expected: [EntityKind::Contact] }
+                if name == "a"
+        ),
+        "{p:?}"
     );
-    assert!(err("[1, 2").starts_with("not valid JSON"));
-    assert_eq!(err(r#"{"parts": []}"#), "the model has no parts");
-    let e =
-        err(r#"{"parts": [{"name": "a", "location": [[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]}]}"#);
-    assert!(e.contains("not a rigid motion"), "{e}");
+    assert!(matches!(err("[1, 2"), ModelError::Json(_)));
+    assert_eq!(problem(r#"{"parts": []}"#), (None, P::NoParts));
+    let e = problem(
+        r#"{"parts": [{"name": "a", "location": [[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]}]}"#,
+    );
+    assert_eq!(e, (named(EntityKind::Part, "a"), P::LocationNotOrthonormal));
     // Exact rational rotations are rigid motions.
     assert!(
         parse_model(
