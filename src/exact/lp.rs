@@ -154,8 +154,42 @@ pub enum LpError {
         /// The kernel's number type.
         number_type: &'static str,
         /// What happened.
-        message: String,
+        problem: NumericalProblem,
     },
+}
+
+/// What went wrong in a float kernel's simplex ([`LpError::Numerical`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NumericalProblem {
+    /// Phase 1 reported an unbounded objective.
+    Unbounded,
+    /// No optimum within the pivot limit.
+    PivotLimit {
+        /// The limit (`50·columns·rows + 1000`).
+        limit: usize,
+        /// Columns of the dual system.
+        columns: usize,
+        /// Rows of the dual system.
+        rows: usize,
+    },
+}
+
+impl fmt::Display for NumericalProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NumericalProblem::Unbounded => f.write_str("phase 1 reported unbounded"),
+            NumericalProblem::PivotLimit {
+                limit,
+                columns,
+                rows,
+            } => write!(
+                f,
+                "no optimum within the pivot limit of {limit} (50·columns·rows + 1000 for \
+                 {columns} columns and {rows} rows; Bland's rule cannot cycle in exact arithmetic, \
+                 but can on rounded ties)"
+            ),
+        }
+    }
 }
 
 impl fmt::Display for LpError {
@@ -168,8 +202,8 @@ impl fmt::Display for LpError {
             LpError::Kernel(e) => write!(f, "{e}"),
             LpError::Numerical {
                 number_type,
-                message,
-            } => write!(f, "LP on {number_type}: {message}"),
+                problem,
+            } => write!(f, "LP on {number_type}: {problem}"),
         }
     }
 }
@@ -473,7 +507,7 @@ pub fn simplex<N: RowNum>(
         let Some(r) = leave else {
             return Err(LpError::Numerical {
                 number_type: N::NAME,
-                message: "phase 1 reported unbounded".into(),
+                problem: NumericalProblem::Unbounded,
             });
         };
         let ar = alpha[r].clone();
@@ -507,11 +541,11 @@ pub fn simplex<N: RowNum>(
         if pivots > limit {
             return Err(LpError::Numerical {
                 number_type: N::NAME,
-                message: format!(
-                    "no optimum within the pivot limit of {limit} (50·columns·rows + 1000 for \
-                     {nv} columns and {nr} rows; Bland's rule cannot cycle in exact arithmetic, \
-                     but can on rounded ties)"
-                ),
+                problem: NumericalProblem::PivotLimit {
+                    limit,
+                    columns: nv,
+                    rows: nr,
+                },
             });
         }
     }
