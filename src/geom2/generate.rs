@@ -114,7 +114,7 @@ pub enum GenerateError {
     /// `(a, b, c)` is not a Pythagorean triple with `c > 0`.
     NotPythagorean(i64, i64, i64),
     /// A similarity needs a positive scale.
-    NonPositiveScale(String),
+    NonPositiveScale(BigRational),
 }
 
 impl fmt::Display for GenerateError {
@@ -124,7 +124,11 @@ impl fmt::Display for GenerateError {
                 f,
                 "({a}, {b}, {c}) is not a Pythagorean triple (a² + b² = c², c > 0)"
             ),
-            GenerateError::NonPositiveScale(s) => write!(f, "the scale {s} is not positive"),
+            GenerateError::NonPositiveScale(s) => write!(
+                f,
+                "the scale {} is not positive",
+                crate::exact::format_rational(s)
+            ),
         }
     }
 }
@@ -209,9 +213,7 @@ impl Placement {
         translation: RatPoint,
     ) -> Result<Placement, GenerateError> {
         if !scale.is_positive() {
-            return Err(GenerateError::NonPositiveScale(
-                crate::exact::format_rational(&scale),
-            ));
+            return Err(GenerateError::NonPositiveScale(scale));
         }
         Ok(Placement {
             rotation,

@@ -40,6 +40,22 @@ pub struct PartInput3 {
     pub pieces: Vec<PieceInput>,
 }
 
+/// What is wrong with a declared face of a piece ([`Assembly3Error::NotConvex`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaceProblem {
+    /// Fewer than 3 vertices, or a vertex index beyond the piece's vertices.
+    TooFewVertices,
+    /// All its vertices are collinear.
+    Collinear,
+    /// A vertex off the plane of the face's first non-collinear vertices.
+    NotPlanar {
+        /// The vertex (index in the piece's vertices).
+        vertex: usize,
+    },
+    /// Its plane has vertices of the piece on both sides: it is not a supporting plane.
+    BothSides,
+}
+
 /// Why a polyhedral assembly is invalid; every variant names the part (and piece).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Assembly3Error {
@@ -64,8 +80,10 @@ pub enum Assembly3Error {
         part: String,
         /// The piece.
         piece: String,
-        /// What is wrong.
-        detail: String,
+        /// The face (its index in the piece's declared faces).
+        face: usize,
+        /// What is wrong with it.
+        problem: FaceProblem,
     },
     /// The interiors of two parts meet; `witness` is inside both.
     Overlap {
@@ -99,14 +117,31 @@ impl fmt::Display for Assembly3Error {
             Assembly3Error::NotConvex {
                 part,
                 piece,
-                detail,
+                face,
+                problem,
             } => {
                 write!(
                     f,
-                    "part {}: piece {} is not convex as declared: {detail}",
+                    "part {}: piece {} is not convex as declared: ",
                     q(part),
                     q(piece)
-                )
+                )?;
+                match problem {
+                    FaceProblem::TooFewVertices => {
+                        write!(f, "face {face} has fewer than 3 valid vertices")
+                    }
+                    FaceProblem::Collinear => {
+                        write!(f, "face {face} is degenerate (its vertices are collinear)")
+                    }
+                    FaceProblem::NotPlanar { vertex } => write!(
+                        f,
+                        "face {face} is not planar (its vertex {vertex} is off its plane)"
+                    ),
+                    FaceProblem::BothSides => write!(
+                        f,
+                        "the plane of face {face} has vertices of the piece on both sides"
+                    ),
+                }
             }
             Assembly3Error::Overlap { a, b, witness } => write!(
                 f,
@@ -374,13 +409,14 @@ where
                 Err(HullError::Flat) | Err(HullError::Inconsistent) => return Err(flat()),
             };
             for (fi, face) in piece.faces.iter().enumerate() {
-                let bad = |detail: String| Assembly3Error::NotConvex {
+                let bad = |problem: FaceProblem| Assembly3Error::NotConvex {
                     part: part.name.clone(),
                     piece: piece.name.clone(),
-                    detail,
+                    face: fi,
+                    problem,
                 };
                 if face.len() < 3 || face.iter().any(|&i| i >= pts.len()) {
-                    return Err(bad(format!("face {fi} has fewer than 3 valid vertices")));
+                    return Err(bad(FaceProblem::TooFewVertices));
                 }
                 // a plane through the face: the first three non-collinear vertices
                 let a = &pts[face[0]];
@@ -396,24 +432,18 @@ where
                     }
                 }
                 let Some((b, c)) = plane else {
-                    return Err(bad(format!(
-                        "face {fi} is degenerate (its vertices are collinear)"
-                    )));
+                    return Err(bad(FaceProblem::Collinear));
                 };
                 let (b, c) = (&pts[b], &pts[c]);
                 if let Some(&v) = face
                     .iter()
                     .find(|&&v| !K::orient3d(a, b, c, &pts[v]).is_zero())
                 {
-                    return Err(bad(format!(
-                        "face {fi} is not planar (its vertex {v} is off its plane)"
-                    )));
+                    return Err(bad(FaceProblem::NotPlanar { vertex: v }));
                 }
                 let signs: Vec<Sign> = pts.iter().map(|p| K::orient3d(a, b, c, p)).collect();
                 if signs.contains(&Sign::Positive) && signs.contains(&Sign::Negative) {
-                    return Err(bad(format!(
-                        "the plane of face {fi} has vertices of the piece on both sides"
-                    )));
+                    return Err(bad(FaceProblem::BothSides));
                 }
             }
             pp.push(

@@ -10,7 +10,8 @@ mod generate;
 mod hull;
 
 pub use assembly::{
-    Assembly3, Assembly3Error, Part3, PartInput3, PieceInput, RatPoint3, interior_witness3,
+    Assembly3, Assembly3Error, FaceProblem, Part3, PartInput3, PieceInput, RatPoint3,
+    interior_witness3,
 };
 pub use blocked::{
     Blocked3, OriginPosition3, blocked_region, minkowski_points, origin, region_contains,
