@@ -4,7 +4,7 @@
 //! and [`SeparationError`] (a [`super::SeparationPlanner`] that could not answer).
 //!
 //! Names read from the file are kept as read and quoted, escaped and truncated when shown
-//! ([`super::format::q`]).
+//! (single quotes, [`crate::exact::text::quote_with`]).
 
 use super::format::q;
 use super::model::ContactKind;
