@@ -45,6 +45,7 @@ fn by_rays<K: RowKernel>(rows: &ContactRows) -> Option<usize> {
     let ndbg = InfinitesimalNdbg::<K>::new(rows.clone()).ok()?;
     Some(
         partition_all(&ndbg, &PartSet::full(rows.part_count()), usize::MAX)
+            .unwrap()
             .splits
             .len(),
     )

@@ -21,7 +21,9 @@ fn walls() -> Vec<Assembly2> {
 
 fn ndbg_partition<K: Kernel>(asm: &Assembly2) -> bool {
     let ndbg = TranslationNdbg2::<K>::new(asm).expect("coordinates");
-    partition_one(&ndbg, &PartSet::full(asm.parts.len())).is_some()
+    partition_one(&ndbg, &PartSet::full(asm.parts.len()))
+        .unwrap()
+        .is_some()
 }
 
 fn bench_ndbg2(c: &mut Criterion) {
@@ -52,6 +54,7 @@ fn bench_sequence2(c: &mut Criterion) {
             let ndbg = TranslationNdbg2::<Exact>::new(a).expect("coordinates");
             black_box(
                 disassemble(&ndbg, &PartSet::full(a.parts.len()))
+                    .unwrap()
                     .expect("a wall comes apart")
                     .len(),
             )

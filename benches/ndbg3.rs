@@ -26,6 +26,7 @@ fn load(rel: &str) -> Assembly3 {
 fn splits<K: Kernel3>(asm: &Assembly3) -> usize {
     let ndbg = TranslationNdbg3::<K>::new(asm).expect("coordinates");
     partition_all(&ndbg, &PartSet::full(asm.parts.len()), 10_000)
+        .unwrap()
         .splits
         .len()
 }

@@ -4,6 +4,12 @@
 //! the set of cells of a motion space (directions of S¹, S², twists of S⁵ …)
 //! with one DBG per cell. Partitioning and sequencing ([`crate::plan`]) are
 //! written once against this trait; each motion space implements it.
+//!
+//! A visit may fail ([`Ndbg::Error`]): a motion space whose cells are found by a bounded
+//! search (the witness twists of [`crate::plan::Infinitesimal`]) reports a budget stop or an
+//! arithmetic limit as an error, so that a planner never mistakes "stopped" for "no split".
+//! Motion spaces whose cells are all known in advance (the translation NDBGs on S¹ and S²,
+//! the rays of [`crate::plan::InfinitesimalNdbg`]) use [`std::convert::Infallible`].
 
 use super::{Dbg, PartSet};
 use std::fmt::Debug;
@@ -24,6 +30,9 @@ pub trait Ndbg {
     type FreeSet: Clone + Debug;
     /// One motion, e.g. a direction.
     type Motion: Clone + Debug;
+    /// Why a visit could not show every cell it must (a budget ran out, an arithmetic
+    /// limit was met); [`std::convert::Infallible`] when visits cannot fail.
+    type Error: std::error::Error;
 
     /// Number of parts of the assembly.
     fn part_count(&self) -> usize;
@@ -34,7 +43,16 @@ pub trait Ndbg {
     /// Visits sufficient cells of the NDBG restricted to `sub` (see the trait docs). The DBG
     /// passed has one local node per part of `sub`, in increasing global order
     /// ([`Dbg::parts`] maps back). The visitor returns `Break` to stop.
-    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(Self::Cell, &Dbg) -> ControlFlow<()>);
+    ///
+    /// Errors: the visit could not reach every cell it must ([`Ndbg::Error`]). The cells
+    /// visited before the error are real cells, with their true DBGs, so whatever the visitor
+    /// found in them holds; only the absence of a finding means nothing. A visit stopped by
+    /// the visitor (`Break`) returns `Ok`.
+    fn visit(
+        &self,
+        sub: &PartSet,
+        visitor: &mut dyn FnMut(Self::Cell, &Dbg) -> ControlFlow<()>,
+    ) -> Result<(), Self::Error>;
 
     /// The exact set of motions along which `moving` translates away from `rest`
     /// (the other parts of the assembly are ignored).

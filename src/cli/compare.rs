@@ -112,7 +112,7 @@ struct Answer {
 
 fn answer<K: Kernel>(asm: &Assembly2, cap: usize) -> Result<Answer, KernelError> {
     let ndbg = TranslationNdbg2::<K>::new(asm)?;
-    let all = partition_all(&ndbg, &PartSet::full(asm.parts.len()), cap);
+    let Ok(all) = partition_all(&ndbg, &PartSet::full(asm.parts.len()), cap);
     let splits = all
         .splits
         .iter()

@@ -73,14 +73,18 @@ fn answer<N: Describe>(
     args: &PartitionArgs,
     label: &str,
     kernel: (&str, bool),
-) -> Answer {
+) -> Result<Answer, Error> {
     let all = PartSet::full(names.len());
+    let failed = |e| Error::file(&args.file, e);
     let (splits, truncated, visited, at_cap) = if args.all {
-        let r = partition_all(ndbg, &all, args.cap);
+        let r = partition_all(ndbg, &all, args.cap).map_err(failed)?;
         (r.splits, r.truncated, Some(r.cells_visited), r.count_at_cap)
     } else {
         (
-            partition_one(ndbg, &all).into_iter().collect(),
+            partition_one(ndbg, &all)
+                .map_err(failed)?
+                .into_iter()
+                .collect(),
             false,
             None,
             None,
@@ -146,11 +150,11 @@ fn answer<N: Describe>(
             ));
         }
     }
-    Answer {
+    Ok(Answer {
         json: out,
         text,
         yes: !splits.is_empty(),
-    }
+    })
 }
 
 fn solve2<K: Kernel>(asm: &crate::geom2::Assembly2, args: &PartitionArgs) -> Result<Answer, Error> {
@@ -159,13 +163,7 @@ fn solve2<K: Kernel>(asm: &crate::geom2::Assembly2, args: &PartitionArgs) -> Res
         .map_err(|e| Error::file(&args.file, e))?;
     progress.finish();
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    Ok(answer(
-        &ndbg,
-        &asm.names(),
-        args,
-        label,
-        (K::NAME, K::EXACT),
-    ))
+    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
 }
 
 fn solve3<K: Kernel3>(
@@ -182,13 +180,7 @@ fn solve3<K: Kernel3>(
     .map_err(|e| Error::file(&args.file, e))?;
     progress.finish();
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    Ok(answer(
-        &ndbg,
-        &asm.names(),
-        args,
-        label,
-        (K::NAME, K::EXACT),
-    ))
+    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
 }
 
 /// Runs `apart partition`.

@@ -18,8 +18,8 @@ use crate::contact::{
 use crate::exact::{Exact, Kernel, NaiveF64, RobustF64, RowKernel};
 use crate::io::json::ints_json;
 use crate::plan::{
-    FreeSplit, Infinitesimal, InfinitesimalNdbg, MotionKind, SearchOptions, partition_all,
-    partition_one,
+    FirstFree, FreeSplit, Infinitesimal, InfinitesimalError, InfinitesimalNdbg, MotionKind,
+    SearchOptions, partition_all, partition_one,
 };
 use num_bigint::BigInt;
 use serde_json::{Value, json};
@@ -194,14 +194,19 @@ fn search<K: RowKernel>(
             ),
         )
     };
+    // a kernel's failure is reported at once; a budget stop after the progress bar is done
+    let failed = |e: InfinitesimalError, progress: &Progress| match e {
+        InfinitesimalError::Budget { .. } => {
+            progress.finish();
+            budget_error()
+        }
+        e => Error::file(&args.file, e),
+    };
     if args.all {
         let r = planner
             .locally_free(&all, &opts, &mut tick)
-            .map_err(|e| Error::file(&args.file, e))?;
+            .map_err(|e| failed(e, &progress))?;
         progress.finish();
-        if r.splits.is_empty() && r.count.is_none() {
-            return Err(budget_error());
-        }
         // listing stopped at the cap without counting: the split found past the cap is known
         let counted = if r.truncated && !args.count {
             r.splits.len() + 1
@@ -247,13 +252,10 @@ fn search<K: RowKernel>(
         });
         Ok(finish(&rows, loaded, args, &r.splits, out, summary))
     } else {
-        let (split, finished, nodes) = planner
+        let FirstFree { split, nodes } = planner
             .first_free(&all, &opts, &mut tick)
-            .map_err(|e| Error::file(&args.file, e))?;
+            .map_err(|e| failed(e, &progress))?;
         progress.finish();
-        if !finished {
-            return Err(budget_error());
-        }
         let summary = if split.is_some() {
             "partitionable: a locally free split\n".to_string()
         } else {
@@ -273,17 +275,16 @@ fn rays<K: RowKernel>(
     let ndbg = InfinitesimalNdbg::<K>::with_limit(rows.clone(), args.max_rays)
         .map_err(|e| Error::file(&args.file, e))?;
     let all = PartSet::full(rows.part_count());
-    let found = if args.all {
+    let Ok(found) = if args.all {
         partition_all(&ndbg, &all, args.cap)
     } else {
-        let one = partition_one(&ndbg, &all);
-        crate::plan::AllSplits {
+        partition_one(&ndbg, &all).map(|one| crate::plan::AllSplits {
             truncated: false,
             cells_visited: 0,
             free_cells: usize::from(one.is_some()),
             splits: one.into_iter().collect(),
             count_at_cap: None,
-        }
+        })
     };
     let mut splits = Vec::new();
     for s in &found.splits {

@@ -65,7 +65,7 @@ fn draw<K: Kernel>(asm: &Assembly2, args: &RenderArgs) -> Result<String, Error> 
     let scale = (panel - 2.0 * margin) / (x1 - x0).max(y1 - y0).max(1e-300);
     let tx = |p: &(f64, f64)| (margin + (p.0 - x0) * scale, margin + (y1 - p.1) * scale);
     let all = PartSet::full(asm.parts.len());
-    let splits = partition_all(&ndbg, &all, args.max_splits);
+    let Ok(splits) = partition_all(&ndbg, &all, args.max_splits);
     let legend_lines = splits.splits.len().min(args.max_splits) * 2 + 6;
     let height = panel.max(panel * 0.0 + 80.0 + 16.0 * legend_lines as f64 + panel * 0.75);
     let mut svg = Svg::new(2.0 * panel, height);

@@ -103,7 +103,7 @@ pub fn draw3<K: Kernel3>(
         (120.0 + 3.0 * disc, 80.0 + disc),
     ];
     let all = PartSet::full(n);
-    let splits = partition_all(&ndbg, &all, max_splits);
+    let Ok(splits) = partition_all(&ndbg, &all, max_splits);
     let height = 2.0 * disc + 140.0 + 30.0 * splits.splits.len().min(max_splits) as f64 + 40.0;
     let mut svg = Svg::new(160.0 + 4.0 * disc, height);
     let title = asm

@@ -109,7 +109,7 @@ fn planar(args: &ScalingArgs) -> Result<Vec<Value>, Error> {
             let t = Instant::now();
             let ndbg =
                 TranslationNdbg2::<Exact>::new(&asm).map_err(|e| Error::new(e.to_string()))?;
-            let split = partition_one(&ndbg, &PartSet::full(n));
+            let Ok(split) = partition_one(&ndbg, &PartSet::full(n));
             times.push(t.elapsed().as_secs_f64() * 1e3);
             stats = Some((
                 ndbg.arrangement.arcs.len(),

@@ -124,11 +124,12 @@ pub fn polyhedral(name: &str, repeat: usize) -> Result<Vec<Value>, Error> {
             let t = Instant::now();
             let ndbg =
                 TranslationNdbg3::<Exact>::new(&asm).map_err(|e| Error::new(e.to_string()))?;
-            let one = partition_one(&ndbg, &PartSet::full(n)).is_some();
+            let Ok(one) = partition_one(&ndbg, &PartSet::full(n)).map(|s| s.is_some());
             times.push(t.elapsed().as_secs_f64() * 1e3);
             let (v, e, f) = ndbg.arrangement.cell_counts();
             let splits = if one {
-                partition_all(&ndbg, &PartSet::full(n), 1000).splits.len()
+                let Ok(all) = partition_all(&ndbg, &PartSet::full(n), 1000);
+                all.splits.len()
             } else {
                 0
             };

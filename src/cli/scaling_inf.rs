@@ -120,7 +120,7 @@ pub fn infinitesimal(
             let t = Instant::now();
             let ndbg = InfinitesimalNdbg::<Exact>::new(rows.clone())
                 .map_err(|e| Error::new(format!("scaling: {e}")))?;
-            let by_rays = partition_all(&ndbg, &full, usize::MAX);
+            let Ok(by_rays) = partition_all(&ndbg, &full, usize::MAX);
             t_rays.push(t.elapsed().as_secs_f64() * 1e3);
 
             let t = Instant::now();

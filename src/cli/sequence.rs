@@ -72,7 +72,7 @@ fn answer<N: Describe>(
     kernel: (&str, bool),
 ) -> Result<(String, bool), Error> {
     let root = PartSet::full(names.len());
-    let result = disassemble(ndbg, &root);
+    let result = disassemble(ndbg, &root).map_err(|e| Error::file(&args.file, e))?;
     let (steps, stuck) = match &result {
         Ok(s) => (s.as_slice(), None),
         Err(e) => (e.steps.as_slice(), Some(e)),

@@ -35,15 +35,58 @@ pub struct Stuck<C> {
     pub steps: Vec<Step<C>>,
 }
 
+/// What [`disassemble`] found: the steps of a full disassembly, or where it got stuck.
+pub type Disassembly<C> = Result<Vec<Step<C>>, Stuck<C>>;
+
 /// A full disassembly of `root`: steps in disassembly order (each splits a subassembly that
 /// an earlier step produced, or `root`), or the subassembly that cannot be split.
 ///
+/// # Arguments
+///
+/// * `ndbg`: the NDBG of the whole assembly, on any motion space.
+/// * `root`: the (sub)assembly to take apart.
+///
+/// # Returns
+///
+/// `Ok(Ok(steps))`: a full disassembly, in order (the multi-part subassemblies a step
+/// produces are taken apart in the order they left); `Ok(Err(stuck))`: a subassembly with no
+/// split, [`Stuck::subassembly`], with the valid steps found before. For translations
+/// `Ok(Err(_))` means that `root` has no disassembly tree at all (see the module docs).
+///
+/// # Errors
+///
+/// The NDBG's visit of some subassembly failed before a split of it was found
+/// ([`Ndbg::Error`]: a budget stop or an arithmetic limit of
+/// [`crate::plan::Infinitesimal`]): neither a disassembly nor a stuck subassembly is known.
+/// The translation NDBGs never fail.
+///
+/// # Example
+///
+/// ```
+/// use apart::blocking::PartSet;
+/// use apart::exact::Exact;
+/// use apart::io::read_assembly2;
+/// use apart::plan::{TranslationNdbg2, disassemble};
+/// let stack = read_assembly2(r#"{"parts": [
+///   {"name": "base", "polygon": [[0,0],[4,0],[4,1],[0,1]]},
+///   {"name": "middle", "polygon": [[0,1],[4,1],[4,2],[0,2]]},
+///   {"name": "top", "polygon": [[0,2],[4,2],[4,3],[0,3]]}]}"#).unwrap();
+/// let ndbg = TranslationNdbg2::<Exact>::new(&stack).unwrap();
+/// let Ok(found) = disassemble(&ndbg, &PartSet::full(3));
+/// let steps = found.expect("a stack comes apart");
+/// assert_eq!(steps.len(), 2);
+/// // a tee caught in a cage: no split at all
+/// let cage = read_assembly2(r#"{"parts": [
+///   {"name": "cage", "polygon": [[0,0],[6,0],[6,6],[4,6],[4,5],[5,5],[5,1],[1,1],[1,5],[2,5],[2,6],[0,6]]},
+///   {"name": "tee", "polygon": [[1,1],[5,1],[5,2],[4,2],[4,7],[2,7],[2,2],[1,2]]}]}"#).unwrap();
+/// let ndbg = TranslationNdbg2::<Exact>::new(&cage).unwrap();
+/// let Ok(found) = disassemble(&ndbg, &PartSet::full(2));
+/// assert_eq!(found.unwrap_err().subassembly, PartSet::full(2));
+/// ```
+///
 /// Complexity: one NDBG visit per strong component of several parts met along the way,
 /// plus O(parts) steps.
-pub fn disassemble<N: Ndbg>(
-    ndbg: &N,
-    root: &PartSet,
-) -> Result<Vec<Step<N::Cell>>, Stuck<N::Cell>> {
+pub fn disassemble<N: Ndbg>(ndbg: &N, root: &PartSet) -> Result<Disassembly<N::Cell>, N::Error> {
     let universe = ndbg.part_count();
     let mut steps = Vec::new();
     let mut stack = vec![root.clone()];
@@ -65,12 +108,12 @@ pub fn disassemble<N: Ndbg>(
                 .collect();
             chain = Some((cell, sets));
             ControlFlow::Break(())
-        });
+        })?;
         let Some((cell, comps)) = chain else {
-            return Err(Stuck {
+            return Ok(Err(Stuck {
                 subassembly: sub,
                 steps,
-            });
+            }));
         };
         let mut remaining = sub;
         let last = comps.len() - 1;
@@ -88,5 +131,5 @@ pub fn disassemble<N: Ndbg>(
         // disassemble the multi-part components in the order they left
         stack.extend(later.into_iter().rev());
     }
-    Ok(steps)
+    Ok(Ok(steps))
 }

@@ -14,12 +14,14 @@ mod partition;
 mod translation;
 
 pub use andor::{
-    AndOrGraph, AndOrLimits, AssemblyTree, Hyperarc, LimitExceeded, and_or_graph, dot_escape,
+    AndOrError, AndOrGraph, AndOrLimits, AssemblyTree, Hyperarc, LimitExceeded, and_or_graph,
+    dot_escape,
 };
-pub use disassemble::{Step, Stuck, disassemble};
+pub use disassemble::{Disassembly, Step, Stuck, disassemble};
 pub use infinitesimal::{
-    CutCone, DEFAULT_MAX_LINES, EngineStats, FreeSplit, Infinitesimal, InfinitesimalError,
-    InfinitesimalNdbg, LocallyFree, MotionKind, RayCell, RaysError, SearchOptions, TwistCell,
+    CutCone, DEFAULT_MAX_LINES, EngineStats, FirstFree, FreeSplit, Infinitesimal,
+    InfinitesimalError, InfinitesimalNdbg, LocallyFree, MotionKind, RayCell, RaysError,
+    SearchOptions, TwistCell,
 };
 pub use partition::{AllSplits, CellSplit, partition_all, partition_one};
 pub use translation::{

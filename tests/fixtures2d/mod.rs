@@ -29,7 +29,7 @@ fn answer<K: Kernel>(asm: &Assembly2) -> Value {
     );
     let names = asm.names();
     let all = PartSet::full(asm.parts.len());
-    let found = partition_all(&ndbg, &all, 10_000);
+    let found = partition_all(&ndbg, &all, 10_000).unwrap();
     assert!(!found.truncated);
     let mut splits: Vec<Value> = found
         .splits
@@ -48,7 +48,7 @@ fn answer<K: Kernel>(asm: &Assembly2) -> Value {
         })
         .collect();
     splits.sort_by_key(|s| s["moving"].to_string());
-    let sequence = disassemble(&ndbg, &all).is_ok();
+    let sequence = disassemble(&ndbg, &all).unwrap().is_ok();
     let trees = and_or_graph(&ndbg, &all, AndOrLimits::default(), &mut |_, _| {})
         .expect("small graph")
         .count_trees();

@@ -36,7 +36,7 @@ fn answer<K: Kernel3>(asm: &Assembly3, with_sequence: bool, probes: &Value) -> (
     }
     let names = asm.names();
     let all = PartSet::full(asm.parts.len());
-    let found = partition_all(&ndbg, &all, 10_000);
+    let found = partition_all(&ndbg, &all, 10_000).unwrap();
     let mut probes_ok = true;
     let mut splits: Vec<Value> = found
         .splits
@@ -85,7 +85,7 @@ fn answer<K: Kernel3>(asm: &Assembly3, with_sequence: bool, probes: &Value) -> (
     splits.sort_by_key(|s| s["moving"].to_string());
     let mut out = json!({"partitionable": !splits.is_empty(), "splits": splits});
     if with_sequence {
-        out["sequence"] = json!(disassemble(&ndbg, &all).is_ok());
+        out["sequence"] = json!(disassemble(&ndbg, &all).unwrap().is_ok());
         let g =
             and_or_graph(&ndbg, &all, AndOrLimits::default(), &mut |_, _| {}).expect("small graph");
         out["assembly_trees"] = json!(g.count_trees().to_string());

@@ -104,7 +104,9 @@ fn unsatisfiable_and_satisfiable_formulas_verify() {
 fn no_single_translation_split<K: Kernel>(asm: &Assembly2) {
     let ndbg = TranslationNdbg2::<K>::new(asm).unwrap();
     assert!(
-        partition_one(&ndbg, &PartSet::full(asm.parts.len())).is_none(),
+        partition_one(&ndbg, &PartSet::full(asm.parts.len()))
+            .unwrap()
+            .is_none(),
         "{}: a gadget has no split by a single translation",
         K::NAME
     );

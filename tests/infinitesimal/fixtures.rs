@@ -122,7 +122,7 @@ fn exact_checks(file: &Path, rows: &ContactRows, expected: &Value) {
     }
     // the paper's method: rays of the arrangement, the same splits and kinds
     let ndbg = InfinitesimalNdbg::<Exact>::new(rows.clone()).unwrap();
-    let all = partition_all(&ndbg, &PartSet::full(n), 10_000);
+    let all = partition_all(&ndbg, &PartSet::full(n), 10_000).unwrap();
     let mut from_rays: Vec<(Vec<usize>, MotionKind)> = all
         .splits
         .iter()

@@ -217,7 +217,7 @@ fn random_split(rng: &mut SplitMix64, n: usize) -> Vec<bool> {
 fn translations_are_local_motions2(asm: &Assembly2, rows: &ContactRows) {
     let t = TranslationNdbg2::<Exact>::new(asm).unwrap();
     let n = asm.parts.len();
-    let found = partition_all(&t, &PartSet::full(n), 100_000);
+    let found = partition_all(&t, &PartSet::full(n), 100_000).unwrap();
     let local = splits_of(&search::<Exact>(rows).unwrap());
     for s in &found.splits {
         assert!(local.contains_key(&s.moving.to_vec()), "{:?}", s.moving);
@@ -309,7 +309,10 @@ fn polyhedral_contacts_are_exact_first_order() {
         // translations
         let t = TranslationNdbg3::<Exact>::new(&asm).unwrap();
         let n = asm.parts.len();
-        for s in &partition_all(&t, &PartSet::full(n), 100_000).splits {
+        for s in &partition_all(&t, &PartSet::full(n), 100_000)
+            .unwrap()
+            .splits
+        {
             assert!(
                 local.contains_key(&s.moving.to_vec()),
                 "{f}: {:?}",

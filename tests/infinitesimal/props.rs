@@ -18,6 +18,7 @@ use std::collections::BTreeSet;
 
 fn moving_sets<N: Ndbg>(ndbg: &N, n: usize) -> BTreeSet<Vec<usize>> {
     partition_all(ndbg, &PartSet::full(n), 100_000)
+        .unwrap()
         .splits
         .iter()
         .map(|s| s.moving.to_vec())
@@ -56,8 +57,7 @@ fn check_model(rows: &ContactRows) -> Result<(), TestCaseError> {
     let planner = Infinitesimal::<Exact>::new(rows.clone())
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert_eq!(&moving_sets(&planner, n), &keys);
-    prop_assert!(planner.incomplete().is_none());
-    if let Ok(steps) = disassemble(&planner, &PartSet::full(n)) {
+    if let Ok(steps) = disassemble(&planner, &PartSet::full(n)).unwrap() {
         for st in steps {
             let s = &st.split;
             let moving: Vec<bool> = (0..n).map(|i| s.moving.contains(i)).collect();

@@ -90,7 +90,7 @@ pub fn translation2(asm: &Assembly2, anchor: &str) -> Translation2 {
 fn translation2_k<K: Kernel>(asm: &Assembly2, anchor: &str) -> Translation2 {
     let ndbg = TranslationNdbg2::<K>::new(asm).expect("exact coordinates");
     let names = asm.names();
-    let found = partition_all(&ndbg, &PartSet::full(names.len()), 100_000);
+    let found = partition_all(&ndbg, &PartSet::full(names.len()), 100_000).unwrap();
     assert!(!found.truncated, "more than 100000 splits");
     let mut out = Translation2::new();
     for s in &found.splits {
@@ -378,7 +378,7 @@ pub fn translation3(asm: &Assembly3, anchor: &str) -> Translation3 {
 fn translation3_k<K: Kernel3<Dir = IntVec3>>(asm: &Assembly3, anchor: &str) -> Translation3 {
     let ndbg = TranslationNdbg3::<K>::new(asm).expect("exact coordinates");
     let names = asm.names();
-    let found = partition_all(&ndbg, &PartSet::full(names.len()), 100_000);
+    let found = partition_all(&ndbg, &PartSet::full(names.len()), 100_000).unwrap();
     assert!(!found.truncated, "more than 100000 splits");
     let mut out = Translation3::new();
     for s in &found.splits {
@@ -605,7 +605,7 @@ pub fn trees<N: Ndbg>(ndbg: &N, names: &[String]) -> Trees {
                 )
             })
             .collect(),
-        sequence: disassemble(ndbg, &all).is_ok(),
+        sequence: disassemble(ndbg, &all).unwrap().is_ok(),
     }
 }
 

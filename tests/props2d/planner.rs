@@ -53,7 +53,7 @@ fn planner<K: Kernel>(asm: &Assembly2) -> BTreeMap<u64, Vec<FreeDirections>> {
         "an exact kernel saw an overlap"
     );
     let n = asm.parts.len();
-    let all = partition_all(&ndbg, &PartSet::full(n), usize::MAX);
+    let all = partition_all(&ndbg, &PartSet::full(n), usize::MAX).unwrap();
     assert!(!all.truncated);
     let mut out = BTreeMap::new();
     for s in &all.splits {
@@ -70,7 +70,9 @@ fn planner<K: Kernel>(asm: &Assembly2) -> BTreeMap<u64, Vec<FreeDirections>> {
 /// The split `partition_one` finds, by its side without part 0.
 fn first_split<K: Kernel>(asm: &Assembly2) -> Option<u64> {
     let ndbg = TranslationNdbg2::<K>::new(asm).expect("the kernel represents the model");
-    partition_one(&ndbg, &PartSet::full(asm.parts.len())).map(|s| mask(&s.moving))
+    partition_one(&ndbg, &PartSet::full(asm.parts.len()))
+        .unwrap()
+        .map(|s| mask(&s.moving))
 }
 
 /// The whole comparison for one generated assembly.
@@ -236,13 +238,13 @@ fn tight_slots_occur() {
 /// Runs the whole planner on a float kernel: NDBG, every split, free sets, motions.
 fn run_float<K: Kernel>(asm: &Assembly2) {
     let ndbg = TranslationNdbg2::<K>::new(asm).expect("coordinates within the f64 range");
-    let all = partition_all(&ndbg, &PartSet::full(asm.parts.len()), 1000);
+    let all = partition_all(&ndbg, &PartSet::full(asm.parts.len()), 1000).unwrap();
     for s in &all.splits {
         let free = ndbg.free_set(&s.moving, &s.rest);
         let _ = ndbg.describe(&free);
         let _ = ndbg.pick_motion(&free);
     }
-    let _ = apart::plan::disassemble(&ndbg, &PartSet::full(asm.parts.len()));
+    let _ = apart::plan::disassemble(&ndbg, &PartSet::full(asm.parts.len())).unwrap();
 }
 
 /// Regression (found by `apart compare --offset 9007199254740993`, input #22 of seed 1):

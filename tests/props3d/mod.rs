@@ -231,7 +231,7 @@ fn check_against_oracle(
     );
     let arr = &ndbg.arrangement;
     check_arrangement(label, arr);
-    let all = partition_all(&ndbg, &PartSet::full(n), usize::MAX);
+    let all = partition_all(&ndbg, &PartSet::full(n), usize::MAX).unwrap();
     ensure!(label, !all.truncated, "no cap");
     let full = (1u64 << n) - 1;
     let listed: BTreeSet<u64> = all.splits.iter().map(|s| mask(&s.moving)).collect();
@@ -607,8 +607,8 @@ proptest! {
         check_arrangement("ExactBig", &b.arrangement);
         prop_assert_eq!(a.arrangement.cell_counts(), b.arrangement.cell_counts());
         let n = small.parts.len();
-        let sa = partition_all(&a, &PartSet::full(n), usize::MAX);
-        let sb = partition_all(&b, &PartSet::full(n), usize::MAX);
+        let sa = partition_all(&a, &PartSet::full(n), usize::MAX).unwrap();
+        let sb = partition_all(&b, &PartSet::full(n), usize::MAX).unwrap();
         let key = |s: &apart::plan::CellSplit<apart::plan::S2Cell>| mask(&s.moving);
         let ma: BTreeSet<u64> = sa.splits.iter().map(key).collect();
         let mb: BTreeSet<u64> = sb.splits.iter().map(key).collect();

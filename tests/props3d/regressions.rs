@@ -17,6 +17,7 @@ fn ndbg(parts: Vec<apart::geom3::PartInput3>) -> TranslationNdbg3<Exact> {
 fn splits(ndbg: &TranslationNdbg3<Exact>) -> BTreeSet<Vec<usize>> {
     let n = ndbg.part_count();
     partition_all(ndbg, &PartSet::full(n), usize::MAX)
+        .unwrap()
         .splits
         .iter()
         .map(|s| s.moving.to_vec())
@@ -48,7 +49,7 @@ fn sandwiched_box_slides_out_along_its_equator() {
     let ndbg = ndbg(box_stack(3));
     let expected: BTreeSet<Vec<usize>> = [vec![1], vec![2], vec![1, 2]].into_iter().collect();
     assert_eq!(splits(&ndbg), expected);
-    let all = partition_all(&ndbg, &PartSet::full(3), usize::MAX);
+    let all = partition_all(&ndbg, &PartSet::full(3), usize::MAX).unwrap();
     let s1 = all
         .splits
         .iter()
@@ -81,7 +82,7 @@ fn enclosed_cube_is_interlocked() {
     ];
     let ndbg = ndbg(parts_from_boxes(&layout, "E"));
     assert!(splits(&ndbg).is_empty());
-    assert!(partition_one(&ndbg, &PartSet::full(2)).is_none());
+    assert!(partition_one(&ndbg, &PartSet::full(2)).unwrap().is_none());
     assert!(free_cells(&ndbg, &[1]).is_empty());
 }
 

@@ -435,8 +435,8 @@ pub fn verify(
     if opts.single_translation {
         progress("single translation", 0, 1);
         let ndbg = TranslationNdbg2::<Exact>::new(&asm).expect("integer gadget coordinates fit");
-        v.single_translation_split =
-            Some(partition_one(&ndbg, &PartSet::full(asm.parts.len())).is_some());
+        let Ok(split) = partition_one(&ndbg, &PartSet::full(asm.parts.len()));
+        v.single_translation_split = Some(split.is_some());
         progress("single translation", 1, 1);
     }
     if let (true, Some(a)) = (opts.certificate, &model) {

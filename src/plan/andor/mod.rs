@@ -5,5 +5,5 @@
 mod build;
 mod graph;
 
-pub use build::{AndOrLimits, LimitExceeded, and_or_graph};
+pub use build::{AndOrError, AndOrLimits, LimitExceeded, and_or_graph};
 pub use graph::{AndOrGraph, AssemblyTree, Hyperarc, dot_escape};

@@ -13,10 +13,22 @@
 //! over the parts described in `src/plan/infinitesimal/search.rs`, and
 //! [`Infinitesimal::first_free`] stops at the first. It also implements
 //! [`Ndbg`]: its cells are witness twists whose blocking graphs show every locally free
-//! subassembly, so [`crate::plan::partition_all`], [`crate::plan::disassemble`] and
-//! [`crate::plan::and_or_graph`] run on infinitesimal motions unchanged. The arrangement
-//! method of the paper, one blocking graph per ray of the arrangement on S⁵, is
-//! [`crate::plan::InfinitesimalNdbg`]; the two are cross-checked in the tests.
+//! subassembly, so [`crate::plan::partition_one`], [`crate::plan::partition_all`],
+//! [`crate::plan::disassemble`] and [`crate::plan::and_or_graph`] run on infinitesimal motions
+//! unchanged. The arrangement method of the paper, one blocking graph per ray of the
+//! arrangement on S⁵, is [`crate::plan::InfinitesimalNdbg`]; the two are cross-checked in the
+//! tests.
+//!
+//! **Why the search has an entry point of its own.** `locally_free` and `first_free` are not a
+//! second way of enumerating cells: the search walks the subassemblies themselves, part by
+//! part, and answers questions a cell enumeration cannot answer as cheaply. It *counts* the
+//! splits beyond the cap (a node all of whose completions are free counts `2^k` at once;
+//! [`crate::plan::partition_all`] can only list), gives each split its own best witness
+//! (separating whenever possible) from the leaf that found it, and in `first_free` mode stops
+//! at the first free leaf, where the [`Ndbg`] interface must first collect a covering set of
+//! twists for the whole subassembly. Both report failure as the [`Ndbg`] visit does: a node
+//! budget that ran out before an answer is [`InfinitesimalError::Budget`], an arithmetic limit
+//! is [`InfinitesimalError::Kernel`] or [`InfinitesimalError::Numerical`].
 //!
 //! Every computation runs on a [`RowKernel`]: the exact kernels are the oracle, the float
 //! kernels see rounded rows ([`RowKernel::seen_rows`]), in twist coordinates fitted to the
@@ -41,11 +53,11 @@ use cone::{Engine, EngineError, Group};
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
 use search::{Mode, RawOutput, SearchTask, Spec, engine_bits};
+use std::cell::RefCell;
 use std::collections::HashSet;
 use std::fmt;
 use std::marker::PhantomData;
 use std::ops::ControlFlow;
-use std::sync::Mutex;
 
 use frame::Frame;
 
@@ -109,6 +121,15 @@ pub struct LocallyFree {
     pub number_type: &'static str,
 }
 
+/// The first locally free split of a subassembly ([`Infinitesimal::first_free`]).
+#[derive(Clone, Debug)]
+pub struct FirstFree {
+    /// The split found, `None` when the subassembly has no locally free split.
+    pub split: Option<FreeSplit>,
+    /// Search nodes visited.
+    pub nodes: u64,
+}
+
 /// Options of the search.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SearchOptions {
@@ -147,6 +168,12 @@ pub enum InfinitesimalError {
     },
     /// An LP answer did not verify (checked runs only).
     Certificate(String),
+    /// The search ran out of its node budget before it could answer (no split found yet, or,
+    /// for an [`Ndbg`] visit, the covering twists incomplete).
+    Budget {
+        /// The node budget ([`SearchOptions::node_budget`]).
+        budget: u64,
+    },
 }
 
 impl fmt::Display for InfinitesimalError {
@@ -157,6 +184,9 @@ impl fmt::Display for InfinitesimalError {
                 write!(f, "kernel {kernel}: {message}")
             }
             InfinitesimalError::Certificate(m) => write!(f, "an LP certificate failed: {m}"),
+            InfinitesimalError::Budget { budget } => {
+                write!(f, "the search ran out of its node budget ({budget} nodes)")
+            }
         }
     }
 }
@@ -194,7 +224,7 @@ pub struct CutCone {
     /// Number of constraints across the split.
     pub across: usize,
     /// A float kernel's failure, if any (the witness is then `None`).
-    pub error: Option<String>,
+    pub error: Option<InfinitesimalError>,
 }
 
 /// The infinitesimal planner of a contact model on kernel `K`.
@@ -206,8 +236,15 @@ pub struct Infinitesimal<K: RowKernel> {
     task_rows: RowSet,
     /// Options of the searches run by the [`Ndbg`] interface.
     pub ndbg_options: SearchOptions,
-    covers: Mutex<Vec<Vec<BigInt>>>,
-    incomplete: Mutex<Option<String>>,
+    /// The twists of the [`TwistCell`]s handed out by the visits so far, indexed by the cell.
+    ///
+    /// A cell is a small `Copy` handle (as on every motion space), while the twist it names
+    /// is found by the visit; [`Ndbg::cell_motion`] later turns the handle back into the
+    /// twist. The list grows during a visit, which takes `&self` because the visitor holds
+    /// the NDBG too (partitioning and sequencing ask it for part counts and motions while a
+    /// visit runs), hence a `RefCell`: borrowed mutably only to push a twist, never across a
+    /// call of the visitor. It makes the planner `!Sync`; nothing shares one across threads.
+    covers: RefCell<Vec<Vec<BigInt>>>,
     _kernel: PhantomData<K>,
 }
 
@@ -279,8 +316,7 @@ impl<K: RowKernel> Infinitesimal<K> {
             frame,
             task_rows,
             ndbg_options: SearchOptions::default(),
-            covers: Mutex::new(Vec::new()),
-            incomplete: Mutex::new(None),
+            covers: RefCell::new(Vec::new()),
             _kernel: PhantomData,
         })
     }
@@ -355,7 +391,55 @@ impl<K: RowKernel> Infinitesimal<K> {
     /// Every locally free split of `sub` (listed up to `opts.cap`, then counted up to the
     /// node budget), each with a witness twist, separating whenever possible.
     ///
-    /// `progress` is called now and then with (nodes visited, splits found).
+    /// # Arguments
+    ///
+    /// * `sub`: the subassembly to split (the first part stays fixed: each split is listed
+    ///   once, `moving` being the side without it).
+    /// * `opts`: the cap on the listing, whether to count beyond it, the node budget, and
+    ///   whether to check every LP certificate ([`SearchOptions`]).
+    /// * `progress`: called now and then with (nodes visited, splits found).
+    ///
+    /// # Returns
+    ///
+    /// [`LocallyFree`]: the splits listed, in the order found (empty when `sub` has no locally
+    /// free split), whether the cap stopped the listing, the exact count when the search
+    /// finished within its budget ([`LocallyFree::count`]; otherwise [`LocallyFree::counted`]
+    /// is a lower bound), and what the search cost.
+    ///
+    /// # Errors
+    ///
+    /// [`InfinitesimalError::Budget`] when the node budget ran out before any split was found
+    /// (whether one exists is then unknown; a budget stop after a split was found is part of
+    /// the answer: [`LocallyFree::count`] is `None`, the listing may be short of the cap);
+    /// [`InfinitesimalError::Kernel`], [`InfinitesimalError::Numerical`] or
+    /// [`InfinitesimalError::Certificate`] when the kernel's arithmetic failed.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use apart::blocking::PartSet;
+    /// use apart::contact::planar_contacts;
+    /// use apart::exact::Exact;
+    /// use apart::io::read_assembly2;
+    /// use apart::plan::{Infinitesimal, InfinitesimalError, MotionKind, SearchOptions};
+    /// // a box on a base: it lifts off (separating)
+    /// let asm = read_assembly2(r#"{"parts": [
+    ///   {"name": "base", "polygon": [[0,0],[4,0],[4,1],[0,1]]},
+    ///   {"name": "box", "polygon": [[1,1],[3,1],[3,2],[1,2]]}]}"#).unwrap();
+    /// let planner = Infinitesimal::<Exact>::from_model(&planar_contacts(&asm)).unwrap();
+    /// let all = planner
+    ///     .locally_free(&PartSet::full(2), &SearchOptions::default(), &mut |_, _| {})
+    ///     .unwrap();
+    /// assert_eq!(all.splits.len(), 1);
+    /// assert_eq!(all.splits[0].moving.to_vec(), vec![1]);
+    /// assert_eq!(all.splits[0].kind, MotionKind::Separating);
+    /// assert_eq!(all.count, Some(1u32.into()));
+    /// // with a budget of one node the search cannot decide
+    /// let tight = SearchOptions { node_budget: 1, ..SearchOptions::default() };
+    /// let e = planner.locally_free(&PartSet::full(2), &tight, &mut |_, _| {}).unwrap_err();
+    /// assert!(matches!(e, InfinitesimalError::Budget { budget: 1 }));
+    /// ```
+    ///
     /// Complexity: see the search's module documentation.
     pub fn locally_free(
         &self,
@@ -364,6 +448,12 @@ impl<K: RowKernel> Infinitesimal<K> {
         progress: &mut dyn FnMut(u64, usize),
     ) -> Result<LocallyFree, InfinitesimalError> {
         let raw = self.search(sub, Mode::All, opts, progress)?;
+        // unfinished with nothing listed (and not for a cap of 0): only the budget stops that
+        if raw.splits.is_empty() && !raw.finished && !raw.truncated {
+            return Err(InfinitesimalError::Budget {
+                budget: opts.node_budget,
+            });
+        }
         let splits = raw
             .splits
             .iter()
@@ -381,28 +471,82 @@ impl<K: RowKernel> Infinitesimal<K> {
         })
     }
 
-    /// The first locally free split the search meets, if any (`None` also when the node
-    /// budget ran out: check [`LocallyFree::count`] through [`Infinitesimal::locally_free`]
-    /// when that matters).
+    /// The first locally free split of `sub` the search meets, if any.
+    ///
+    /// # Arguments
+    ///
+    /// * `sub`: the subassembly to split.
+    /// * `opts`: the node budget and whether to check LP certificates ([`SearchOptions`]; the
+    ///   cap and counting do not apply).
+    /// * `progress`: called now and then with (nodes visited, splits found).
+    ///
+    /// # Returns
+    ///
+    /// [`FirstFree`]: the split (with its best witness, separating whenever possible; `None`
+    /// when `sub` has no locally free split) and the nodes visited.
+    ///
+    /// # Errors
+    ///
+    /// [`InfinitesimalError::Budget`] when the node budget ran out before a split was found;
+    /// [`InfinitesimalError::Kernel`], [`InfinitesimalError::Numerical`] or
+    /// [`InfinitesimalError::Certificate`] when the kernel's arithmetic failed.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use apart::blocking::PartSet;
+    /// use apart::contact::planar_contacts;
+    /// use apart::exact::Exact;
+    /// use apart::io::read_assembly2;
+    /// use apart::plan::{Infinitesimal, SearchOptions};
+    /// // two squares filling the window of a frame: neither moves, even a little
+    /// let asm = read_assembly2(r#"{"parts": [
+    ///   {"name": "frame", "polygons": [[[0,0],[6,0],[6,1],[0,1]], [[0,3],[6,3],[6,4],[0,4]],
+    ///                                  [[0,1],[1,1],[1,3],[0,3]], [[5,1],[6,1],[6,3],[5,3]]]},
+    ///   {"name": "left", "polygon": [[1,1],[3,1],[3,3],[1,3]]},
+    ///   {"name": "right", "polygon": [[3,1],[5,1],[5,3],[3,3]]}]}"#).unwrap();
+    /// let planner = Infinitesimal::<Exact>::from_model(&planar_contacts(&asm)).unwrap();
+    /// let first = planner
+    ///     .first_free(&PartSet::full(3), &SearchOptions::default(), &mut |_, _| {})
+    ///     .unwrap();
+    /// assert!(first.split.is_none());
+    /// // without the right square, the left one slides out to the right
+    /// let sub = PartSet::from_indices(3, [0, 1]);
+    /// let first = planner.first_free(&sub, &SearchOptions::default(), &mut |_, _| {}).unwrap();
+    /// assert_eq!(first.split.unwrap().moving.to_vec(), vec![1]);
+    /// ```
     pub fn first_free(
         &self,
         sub: &PartSet,
         opts: &SearchOptions,
         progress: &mut dyn FnMut(u64, usize),
-    ) -> Result<(Option<FreeSplit>, bool, u64), InfinitesimalError> {
+    ) -> Result<FirstFree, InfinitesimalError> {
+        // a cap of 0 would stop the search at the first split without keeping it
+        let opts = &SearchOptions {
+            cap: opts.cap.max(1),
+            ..opts.clone()
+        };
         let raw = self.search(sub, Mode::First, opts, progress)?;
-        let finished = raw.finished || !raw.splits.is_empty();
+        if raw.splits.is_empty() && !raw.finished {
+            return Err(InfinitesimalError::Budget {
+                budget: opts.node_budget,
+            });
+        }
         let split = raw
             .splits
             .first()
             .map(|s| self.split_of(sub, &s.moving, &s.twist, s.separating));
-        Ok((split, finished, raw.nodes))
+        Ok(FirstFree {
+            split,
+            nodes: raw.nodes,
+        })
     }
 
     /// Twists whose blocking graphs (restricted to `sub`) show every locally free
     /// subassembly of `sub`, with those graphs' arcs `(i, j)` (`i` blocked by `j`); `false`
-    /// when the node budget ran out (the list is then incomplete).
-    pub fn covering_twists(&self, sub: &PartSet) -> Result<(Vec<Cover>, bool), InfinitesimalError> {
+    /// when the node budget ran out (the list is then incomplete). The cells of
+    /// [`Ndbg::visit`].
+    fn covering_twists(&self, sub: &PartSet) -> Result<(Vec<Cover>, bool), InfinitesimalError> {
         let raw = self.search(sub, Mode::Cover, &self.ndbg_options, &mut |_, _| {})?;
         let mut seen = HashSet::new();
         let mut out = Vec::new();
@@ -455,11 +599,6 @@ impl<K: RowKernel> Infinitesimal<K> {
             })
             .collect()
     }
-
-    /// Why the last [`Ndbg`] visit was incomplete (node budget, float failure), if it was.
-    pub fn incomplete(&self) -> Option<String> {
-        self.incomplete.lock().map(|g| g.clone()).unwrap_or(None)
-    }
 }
 
 struct WitnessTask<'a> {
@@ -486,6 +625,9 @@ impl<K: RowKernel> Ndbg for Infinitesimal<K> {
     type Cell = TwistCell;
     type FreeSet = CutCone;
     type Motion = Vec<BigInt>;
+    /// A budget stop ([`InfinitesimalError::Budget`], within [`Infinitesimal::ndbg_options`])
+    /// or an arithmetic limit of the kernel.
+    type Error = InfinitesimalError;
 
     fn part_count(&self) -> usize {
         self.rows.part_count()
@@ -493,31 +635,22 @@ impl<K: RowKernel> Ndbg for Infinitesimal<K> {
 
     /// The twists collected by the visits so far.
     fn cell_count(&self) -> usize {
-        self.covers.lock().map(|c| c.len()).unwrap_or(0)
+        self.covers.borrow().len()
     }
 
-    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(TwistCell, &Dbg) -> ControlFlow<()>) {
-        if let Ok(mut g) = self.incomplete.lock() {
-            *g = None;
-        }
+    /// Visits one twist per distinct blocking graph of a covering set found by the search
+    /// (`Mode::Cover`). When the search ran out of its node budget the twists it found are
+    /// visited, then the visit fails with [`InfinitesimalError::Budget`] unless the visitor
+    /// stopped it: a split found in them is real, the absence of one means nothing.
+    fn visit(
+        &self,
+        sub: &PartSet,
+        visitor: &mut dyn FnMut(TwistCell, &Dbg) -> ControlFlow<()>,
+    ) -> Result<(), InfinitesimalError> {
         if sub.len() < 2 {
-            return;
+            return Ok(());
         }
-        let (twists, complete) = match self.covering_twists(sub) {
-            Ok(t) => t,
-            Err(e) => {
-                if let Ok(mut g) = self.incomplete.lock() {
-                    *g = Some(e.to_string());
-                }
-                return;
-            }
-        };
-        if !complete && let Ok(mut g) = self.incomplete.lock() {
-            *g = Some(format!(
-                "the search ran out of its node budget ({} nodes)",
-                self.ndbg_options.node_budget
-            ));
-        }
+        let (twists, complete) = self.covering_twists(sub)?;
         let parts = sub.to_vec();
         let mut local = vec![usize::MAX; self.rows.part_count()];
         for (k, &p) in parts.iter().enumerate() {
@@ -525,9 +658,7 @@ impl<K: RowKernel> Ndbg for Infinitesimal<K> {
         }
         for (twist, arcs) in twists {
             let id = {
-                let Ok(mut c) = self.covers.lock() else {
-                    return;
-                };
+                let mut c = self.covers.borrow_mut();
                 c.push(twist);
                 c.len() - 1
             };
@@ -536,8 +667,15 @@ impl<K: RowKernel> Ndbg for Infinitesimal<K> {
                 dbg.add_arc(local[i], local[j]);
             }
             if visitor(TwistCell(id as u32), &dbg).is_break() {
-                return;
+                return Ok(());
             }
+        }
+        if complete {
+            Ok(())
+        } else {
+            Err(InfinitesimalError::Budget {
+                budget: self.ndbg_options.node_budget,
+            })
         }
     }
 
@@ -552,7 +690,7 @@ impl<K: RowKernel> Ndbg for Infinitesimal<K> {
             Err(e) => CutCone {
                 witness: None,
                 across,
-                error: Some(e.to_string()),
+                error: Some(e),
             },
         }
     }
@@ -568,9 +706,9 @@ impl<K: RowKernel> Ndbg for Infinitesimal<K> {
     fn cell_motion(&self, cell: TwistCell, reversed: bool) -> Vec<BigInt> {
         let t = self
             .covers
-            .lock()
-            .ok()
-            .and_then(|c| c.get(cell.0 as usize).cloned())
+            .borrow()
+            .get(cell.0 as usize)
+            .cloned()
             .unwrap_or_default();
         let t = primitive_bigints(&t);
         if reversed {

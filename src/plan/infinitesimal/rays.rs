@@ -38,6 +38,7 @@ use crate::exact::lp::{Constraint, feasible};
 use crate::exact::{RowKernel, Sign};
 use num_bigint::BigInt;
 use std::collections::{HashMap, HashSet};
+use std::convert::Infallible;
 use std::ops::ControlFlow;
 
 /// Default bound on the lines (pairs of opposite rays) of [`InfinitesimalNdbg::new`].
@@ -92,7 +93,7 @@ impl<K: RowKernel> InfinitesimalNdbg<K> {
     /// let ndbg = InfinitesimalNdbg::<Exact>::new(m.rows()).unwrap();
     /// // two planes of R^3 through the line of vx: four rays above that lineality space
     /// assert_eq!((ndbg.rays, ndbg.lineality), (4, 1));
-    /// let all = partition_all(&ndbg, &PartSet::full(2), 10);
+    /// let Ok(all) = partition_all(&ndbg, &PartSet::full(2), 10);
     /// assert_eq!(all.splits.len(), 1);
     /// ```
     pub fn new(rows: ContactRows) -> Result<InfinitesimalNdbg<K>, RaysError> {
@@ -188,6 +189,8 @@ impl<K: RowKernel> Ndbg for InfinitesimalNdbg<K> {
     type Cell = RayCell;
     type FreeSet = CutCone;
     type Motion = Vec<BigInt>;
+    /// The rays are enumerated when the NDBG is built: a visit cannot fail.
+    type Error = Infallible;
 
     fn part_count(&self) -> usize {
         self.planner.contact_rows().part_count()
@@ -198,9 +201,13 @@ impl<K: RowKernel> Ndbg for InfinitesimalNdbg<K> {
         self.rays + usize::from(self.lineality > 0)
     }
 
-    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(RayCell, &Dbg) -> ControlFlow<()>) {
+    fn visit(
+        &self,
+        sub: &PartSet,
+        visitor: &mut dyn FnMut(RayCell, &Dbg) -> ControlFlow<()>,
+    ) -> Result<(), Infallible> {
         if sub.len() < 2 {
-            return;
+            return Ok(());
         }
         let parts = sub.to_vec();
         let mut local = vec![usize::MAX; self.part_count()];
@@ -222,12 +229,13 @@ impl<K: RowKernel> Ndbg for InfinitesimalNdbg<K> {
                 dbg.add_arc(local[i as usize], local[j as usize]);
             }
             if visitor(RayCell::Ray(g as u32), &dbg).is_break() {
-                return;
+                return Ok(());
             }
         }
         if self.lineality > 0 && seen.insert(Vec::new()) {
             let _ = visitor(RayCell::Lineality, &Dbg::new(parts));
         }
+        Ok(())
     }
 
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> CutCone {

@@ -27,6 +27,7 @@ use crate::exact::{Kernel, KernelError};
 use crate::geom2::{Assembly2, Blocked, OpenArc, blocked_arc, minkowski_difference};
 use num_bigint::BigInt;
 use num_rational::BigRational;
+use std::convert::Infallible;
 use std::ops::ControlFlow;
 
 /// A cell visited on S¹.
@@ -278,6 +279,7 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
     type Cell = S1Cell;
     type FreeSet = S1FreeSet;
     type Motion = [BigInt; 2];
+    type Error = Infallible;
 
     fn part_count(&self) -> usize {
         self.n
@@ -287,15 +289,19 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
         self.arrangement.cell_count()
     }
 
-    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(S1Cell, &Dbg) -> ControlFlow<()>) {
+    fn visit(
+        &self,
+        sub: &PartSet,
+        visitor: &mut dyn FnMut(S1Cell, &Dbg) -> ControlFlow<()>,
+    ) -> Result<(), Infallible> {
         if sub.len() < 2 {
-            return;
+            return Ok(());
         }
         let (mut counts, mut dbg, events) = self.sweep_state(sub);
         let m = dbg.len();
         if events.is_empty() {
             let _ = visitor(S1Cell::Circle, &dbg);
-            return;
+            return Ok(());
         }
         let mut pending = false;
         let mut visited_any = false;
@@ -327,7 +333,7 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
                     pending = false;
                     visited_any = true;
                     if visitor(S1Cell::Direction(t), &dbg).is_break() {
-                        return;
+                        return Ok(());
                     }
                 }
                 for &(_, _, i, j) in &events[starts..e] {
@@ -338,15 +344,16 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
                     }
                 }
                 if pass == 1 && grows {
-                    return;
+                    return Ok(());
                 }
             }
             if pass == 0 && !visited_any && !pending {
                 // no pair of `sub` ever changes: one DBG everywhere
                 let _ = visitor(S1Cell::Direction(events[0].0), &dbg);
-                return;
+                return Ok(());
             }
         }
+        Ok(())
     }
 
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> S1FreeSet {

@@ -16,6 +16,7 @@ use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::exact::{Kernel3, KernelError};
 use crate::geom3::{Assembly3, Blocked3, blocked_region};
 use num_bigint::BigInt;
+use std::convert::Infallible;
 use std::ops::ControlFlow;
 
 /// A cell visited on S².
@@ -224,6 +225,7 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
     type Cell = S2Cell;
     type FreeSet = S2FreeSet<K::Dir>;
     type Motion = [BigInt; 3];
+    type Error = Infallible;
 
     fn part_count(&self) -> usize {
         self.n
@@ -234,9 +236,13 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
         v + e + f
     }
 
-    fn visit(&self, sub: &PartSet, visitor: &mut dyn FnMut(S2Cell, &Dbg) -> ControlFlow<()>) {
+    fn visit(
+        &self,
+        sub: &PartSet,
+        visitor: &mut dyn FnMut(S2Cell, &Dbg) -> ControlFlow<()>,
+    ) -> Result<(), Infallible> {
         if sub.len() < 2 {
-            return;
+            return Ok(());
         }
         let parts = sub.to_vec();
         let mut local = vec![u32::MAX; self.n];
@@ -274,7 +280,7 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             visited = true;
             let dbg = self.dbg_of(&parts, &local, &vert.inside);
             if visitor(S2Cell::Vertex(v as u32), &dbg).is_break() {
-                return;
+                return Ok(());
             }
         }
         // a whole circle of sub's boundaries without any of sub's vertices is a cell whose
@@ -300,11 +306,11 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             visited = true;
             let dbg = self.dbg_of(&parts, &local, &edge.inside);
             if visitor(S2Cell::Edge(e as u32), &dbg).is_break() {
-                return;
+                return Ok(());
             }
         }
         if visited {
-            return;
+            return Ok(());
         }
         // no boundary of sub's sets at all: each is empty or the whole sphere
         let up = K::from_ints3([0, 0, 1]);
@@ -316,6 +322,7 @@ impl<K: Kernel3> Ndbg for TranslationNdbg3<K> {
             .collect();
         let dbg = self.dbg_of(&parts, &local, &inside);
         let _ = visitor(S2Cell::Sphere, &dbg);
+        Ok(())
     }
 
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> S2FreeSet<K::Dir> {
