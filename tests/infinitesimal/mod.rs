@@ -12,3 +12,4 @@ mod geometry;
 mod models;
 mod props;
 mod slots;
+mod stops;
