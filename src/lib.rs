@@ -52,7 +52,7 @@
 //!                                     [[0, 1], [1, 1], [1, 3], [0, 3]]]},
 //!     {"name": "block",  "polygon":  [[1, 1], [3, 1], [3, 2], [1, 2]]}]}"#).unwrap();
 //! let ndbg = TranslationNdbg2::<Exact>::new(&asm).unwrap();
-//! let all = partition_all(&ndbg, &PartSet::full(asm.parts.len()), 10);
+//! let Ok(all) = partition_all(&ndbg, &PartSet::full(asm.parts.len()), 10); // cannot fail on S¹
 //! assert_eq!(all.splits.len(), 1);
 //! let split = &all.splits[0];
 //! let moving: Vec<&str> = split.moving.iter().map(|i| asm.parts[i].name.as_str()).collect();

@@ -14,8 +14,8 @@ mod partition;
 mod translation;
 
 pub use andor::{
-    AndOrError, AndOrGraph, AndOrLimits, AssemblyTree, Hyperarc, LimitExceeded, and_or_graph,
-    dot_escape,
+    AndOrError, AndOrGraph, AndOrLimits, AndOrSanityError, AssemblyTree, Hyperarc, LimitExceeded,
+    and_or_graph, dot_escape,
 };
 pub use disassemble::{Disassembly, Step, Stuck, disassemble};
 pub use infinitesimal::{

@@ -12,6 +12,7 @@ use crate::blocking::PartSet;
 use num_bigint::BigUint;
 use num_traits::{One, Zero};
 use std::collections::HashMap;
+use std::fmt;
 use std::fmt::Write;
 
 /// A hyperarc: `parent` splits into `children`, with the planner's label.
@@ -24,6 +25,66 @@ pub struct Hyperarc<M> {
     /// What the planner attached (a direction, a decomposition …).
     pub label: M,
 }
+
+/// The first invariant an AND/OR graph violates ([`AndOrGraph::sanity_check`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum AndOrSanityError {
+    /// The node and out-list counts differ (or there is no node).
+    Counts,
+    /// A node is not indexed under its set.
+    NotIndexed {
+        /// The node.
+        node: usize,
+    },
+    /// A node is not a subassembly of the root.
+    OutsideRoot {
+        /// The node.
+        node: usize,
+    },
+    /// A hyperarc refers to a missing node.
+    MissingNode {
+        /// The hyperarc.
+        hyperarc: usize,
+    },
+    /// A hyperarc does not split its parent into two nonempty disjoint parts.
+    NotASplit {
+        /// The hyperarc.
+        hyperarc: usize,
+    },
+    /// A hyperarc is missing from its parent's list.
+    NotListed {
+        /// The hyperarc.
+        hyperarc: usize,
+    },
+}
+
+impl fmt::Display for AndOrSanityError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AndOrSanityError::Counts => write!(f, "node and out-list counts differ"),
+            AndOrSanityError::NotIndexed { node } => {
+                write!(f, "node {node} is not indexed under its set")
+            }
+            AndOrSanityError::OutsideRoot { node } => {
+                write!(f, "node {node} is not a subassembly of the root")
+            }
+            AndOrSanityError::MissingNode { hyperarc } => {
+                write!(f, "hyperarc {hyperarc} refers to a missing node")
+            }
+            AndOrSanityError::NotASplit { hyperarc } => {
+                write!(
+                    f,
+                    "hyperarc {hyperarc} does not split its parent into two parts"
+                )
+            }
+            AndOrSanityError::NotListed { hyperarc } => {
+                write!(f, "hyperarc {hyperarc} is missing from its parent's list")
+            }
+        }
+    }
+}
+
+impl std::error::Error for AndOrSanityError {}
 
 /// An AND/OR graph over the subassemblies of an assembly of `parts` parts.
 #[derive(Clone, Debug)]
@@ -97,31 +158,30 @@ impl<M> AndOrGraph<M> {
     /// Checks the graph's invariants: node 0 is the root; every hyperarc splits its parent
     /// into two nonempty disjoint children whose union is the parent; the node index is a
     /// bijection. Returns a description of the first violation.
-    pub fn sanity_check(&self) -> Result<(), String> {
+    pub fn sanity_check(&self) -> Result<(), AndOrSanityError> {
+        use AndOrSanityError as E;
         if self.nodes.is_empty() || self.out.len() != self.nodes.len() {
-            return Err("node and out-list counts differ".into());
+            return Err(E::Counts);
         }
         for (i, set) in self.nodes.iter().enumerate() {
             if self.index.get(set) != Some(&i) {
-                return Err(format!("node {i} is not indexed under its set"));
+                return Err(E::NotIndexed { node: i });
             }
             if i > 0 && !set.is_subset(&self.nodes[0]) {
-                return Err(format!("node {i} is not a subassembly of the root"));
+                return Err(E::OutsideRoot { node: i });
             }
         }
         for (h, arc) in self.hyperarcs.iter().enumerate() {
             let [a, b] = arc.children;
             if arc.parent >= self.nodes.len() || a >= self.nodes.len() || b >= self.nodes.len() {
-                return Err(format!("hyperarc {h} refers to a missing node"));
+                return Err(E::MissingNode { hyperarc: h });
             }
             let (p, x, y) = (&self.nodes[arc.parent], &self.nodes[a], &self.nodes[b]);
             if x.is_empty() || y.is_empty() || !x.is_disjoint(y) || x.union(y) != *p {
-                return Err(format!(
-                    "hyperarc {h} does not split its parent into two parts"
-                ));
+                return Err(E::NotASplit { hyperarc: h });
             }
             if !self.out[arc.parent].contains(&h) {
-                return Err(format!("hyperarc {h} is missing from its parent's list"));
+                return Err(E::NotListed { hyperarc: h });
             }
         }
         Ok(())
