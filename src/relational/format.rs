@@ -86,6 +86,23 @@ fn object<'a>(v: &'a Value, who: &Entity) -> Result<&'a Map<String, Value>, Mode
     })
 }
 
+/// An entry of one of the model's named lists: its object and its name, with the entity it
+/// is (for messages) and its keys checked — in this order, so that the first problem of an
+/// entry is the one reported.
+fn named<'a>(
+    v: &'a Value,
+    kind: Kind,
+    index: usize,
+    keys: &'static [&'static str],
+) -> Result<(&'a Map<String, Value>, String, Entity), ModelError> {
+    let o = object(v, &numbered(kind, index))?;
+    let name = string(o, "name", &numbered(kind, index))?
+        .ok_or_else(|| ModelError::at(numbered(kind, index), P::MissingName))?;
+    let who = ent(kind, &name);
+    check_keys(o, keys, &who)?;
+    Ok((o, name, who))
+}
+
 fn check_keys(
     o: &Map<String, Value>,
     allowed: &'static [&'static str],
@@ -225,12 +242,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     let mut parts = Vec::new();
     let mut part_lists: Vec<[NameList; 2]> = Vec::new();
     for (i, pv) in entries(root, "parts")?.iter().enumerate() {
-        let o = object(pv, &numbered(Kind::Part, i))?;
-        let pname = string(o, "name", &numbered(Kind::Part, i))?
-            .ok_or_else(|| ModelError::at(numbered(Kind::Part, i), P::MissingName))?;
-        let who = ent(Kind::Part, &pname);
-        check_keys(
-            o,
+        let (o, pname, who) = named(
+            pv,
+            Kind::Part,
+            i,
             &[
                 "name",
                 "shape",
@@ -238,7 +253,6 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 "part_contact_relationships",
                 "agent_attachment_relationships",
             ],
-            &who,
         )?;
         register(&pname, Kind::Part, i)?;
         let shape = match o.get("shape") {
@@ -277,12 +291,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     let mut raw_contacts = Vec::new();
     let mut relationships: Vec<RawRel> = Vec::new();
     for (i, cv) in entries(root, "contacts")?.iter().enumerate() {
-        let o = object(cv, &numbered(Kind::Contact, i))?;
-        let cname = string(o, "name", &numbered(Kind::Contact, i))?
-            .ok_or_else(|| ModelError::at(numbered(Kind::Contact, i), P::MissingName))?;
-        let who = ent(Kind::Contact, &cname);
-        check_keys(
-            o,
+        let (o, cname, who) = named(
+            cv,
+            Kind::Contact,
+            i,
             &[
                 "name",
                 "type",
@@ -296,7 +308,6 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 "target_attachment_relationships",
                 "agent_attachment_relationships",
             ],
-            &who,
         )?;
         register(&cname, Kind::Contact, i)?;
         let t =
@@ -435,12 +446,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     // Attachments.
     let mut raw_attachments: Vec<(String, AttachmentKind, [NameList; 3])> = Vec::new();
     for (i, av) in entries(root, "attachments")?.iter().enumerate() {
-        let o = object(av, &numbered(Kind::Attachment, i))?;
-        let aname = string(o, "name", &numbered(Kind::Attachment, i))?
-            .ok_or_else(|| ModelError::at(numbered(Kind::Attachment, i), P::MissingName))?;
-        let who = ent(Kind::Attachment, &aname);
-        check_keys(
-            o,
+        let (o, aname, who) = named(
+            av,
+            Kind::Attachment,
+            i,
             &[
                 "name",
                 "type",
@@ -451,7 +460,6 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 "agent_attachment_relationships",
                 "blocking_part_attachment_relationships",
             ],
-            &who,
         )?;
         register(&aname, Kind::Attachment, i)?;
         let t =
@@ -502,12 +510,10 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
     // Explicit relationships.
     let mut explicit = Vec::new();
     for (i, rv) in entries(root, "relationships")?.iter().enumerate() {
-        let o = object(rv, &numbered(Kind::Relationship, i))?;
-        let rname = string(o, "name", &numbered(Kind::Relationship, i))?
-            .ok_or_else(|| ModelError::at(numbered(Kind::Relationship, i), P::MissingName))?;
-        let who = ent(Kind::Relationship, &rname);
-        check_keys(
-            o,
+        let (o, rname, who) = named(
+            rv,
+            Kind::Relationship,
+            i,
             &[
                 "name",
                 "type",
@@ -518,7 +524,6 @@ pub fn model_from_json(v: &Value) -> Result<Model, ModelError> {
                 "agent",
                 "blocking_part",
             ],
-            &who,
         )?;
         let t =
             string(o, "type", &who)?.ok_or_else(|| ModelError::at(who.clone(), P::MissingType))?;
