@@ -64,6 +64,7 @@ pub mod cli;
 pub mod cone;
 pub mod contact;
 pub mod exact;
+pub mod experiments;
 pub mod geom2;
 pub mod geom3;
 pub mod hardness;

@@ -158,6 +158,50 @@ impl Progress {
     }
 }
 
+/// The progress of an experiment ([`crate::experiments::Progress`]) as progress bars on
+/// stderr: one [`Progress`] bar per stage, none when quiet or not on a terminal.
+pub struct Bars {
+    quiet: bool,
+    bar: Option<(&'static str, Progress)>,
+}
+
+impl Bars {
+    /// No bar yet (the first stage draws one).
+    pub fn new(quiet: bool) -> Bars {
+        Bars { quiet, bar: None }
+    }
+    /// A bar for the stage `name` from the start.
+    pub fn with_stage(quiet: bool, name: &'static str) -> Bars {
+        Bars {
+            quiet,
+            bar: Some((name, Progress::new(quiet, name))),
+        }
+    }
+    /// The name of the current stage.
+    pub fn current(&self) -> Option<&'static str> {
+        self.bar.as_ref().map(|b| b.0)
+    }
+}
+
+impl crate::experiments::Progress for Bars {
+    fn stage(&mut self, name: &'static str) {
+        if let Some((_, b)) = &self.bar {
+            b.finish();
+        }
+        self.bar = Some((name, Progress::new(self.quiet, name)));
+    }
+    fn update(&mut self, done: usize, total: usize) {
+        if let Some((_, b)) = &self.bar {
+            b.update(done, total);
+        }
+    }
+    fn finish(&mut self) {
+        if let Some((_, b)) = &self.bar {
+            b.finish();
+        }
+    }
+}
+
 /// An assembly of either dimension.
 pub enum Model {
     /// A planar assembly (JSON with `"polygon"`/`"polygons"` parts).

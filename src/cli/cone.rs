@@ -4,9 +4,9 @@
 //! holds a nonzero translation, 1 when it is POINT.
 
 use super::{Error, Outcome};
-use crate::cone::{Cone, V3, primitive_rational, solve};
+use crate::cone::{V3, primitive_rational, solve};
 use crate::exact::parse_rational;
-use crate::io::json::int_json;
+pub use crate::io::cone::{cone_json, vector_json};
 use num_bigint::BigInt;
 use serde_json::{Value, json};
 
@@ -49,25 +49,6 @@ pub fn parse_vector(text: &str, what: &str) -> Result<V3<BigInt>, Error> {
         )));
     }
     Ok(v)
-}
-
-/// A vector as a JSON array of exact integers.
-pub fn vector_json(v: &V3<BigInt>) -> Value {
-    Value::Array(v.iter().map(int_json).collect())
-}
-
-/// A cone as JSON: shape, minimal tangent and point representations, the paper's form.
-pub fn cone_json(c: &Cone<BigInt>) -> Value {
-    let r = c.representations();
-    let (dim, lin) = r.shape.dimensions();
-    json!({
-        "shape": r.shape.name(),
-        "tangent": r.tangent.iter().map(vector_json).collect::<Vec<_>>(),
-        "point": r.point.iter().map(vector_json).collect::<Vec<_>>(),
-        "paper": c.paper_form(),
-        "dimension": dim,
-        "lineality_dimension": lin,
-    })
 }
 
 fn vecs(vs: &[V3<BigInt>]) -> String {

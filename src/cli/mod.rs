@@ -32,8 +32,6 @@ mod render;
 mod render3;
 pub mod reproduce;
 mod scaling;
-mod scaling3;
-mod scaling_inf;
 mod sequence;
 
 use clap::{Parser, Subcommand, ValueEnum};

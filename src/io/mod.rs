@@ -1,11 +1,15 @@
-//! Input and output formats: JSON and OBJ models, exact numbers in JSON, SVG (DOT is
-//! written by `plan::AndOrGraph::to_dot` and the `sequence` command).
+//! Input and output formats: JSON and OBJ models, exact numbers in JSON, cones, the 3-SAT
+//! gadget, the experiments' reports, SVG (DOT is written by `plan::AndOrGraph::to_dot` and
+//! the `sequence` command).
 //!
 //! May depend on every module below it; nothing here prints.
 
 mod assembly2;
 mod assembly3;
+pub mod cone;
 mod error;
+pub mod experiments;
+pub mod gadget;
 pub mod json;
 pub mod svg;
 

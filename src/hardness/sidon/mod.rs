@@ -33,6 +33,17 @@ pub enum SidonKind {
     PowersOfTwo,
 }
 
+impl SidonKind {
+    /// The construction's name, as the command line and the gadget's JSON write it
+    /// (`erdos-turan`, `powers-of-two`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SidonKind::ErdosTuran => "erdos-turan",
+            SidonKind::PowersOfTwo => "powers-of-two",
+        }
+    }
+}
+
 /// Whether `p` is prime (trial division).
 pub fn is_prime(p: u64) -> bool {
     if p < 2 {

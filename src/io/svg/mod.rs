@@ -1,7 +1,11 @@
 //! A small SVG writer for pictures of assemblies, arrangements and gadgets.
 //!
 //! Coordinates are `f64` here and only here in the output path: a picture is
-//! not a predicate.
+//! not a predicate. [`gadget`]: the picture of a 3-SAT gadget; [`plot`]: the plot of the
+//! gadget experiment.
+
+pub mod gadget;
+pub mod plot;
 
 use std::fmt::Write;
 

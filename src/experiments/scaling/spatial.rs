@@ -1,19 +1,22 @@
-//! The polyhedral half of `apart scaling` (see `scaling.rs`): the arrangement on S² and the
-//! planner's time against the number of vertices v (the paper's O(v⁴) cells, O(n²v⁴) time).
+//! Polyhedral scaling (Wilson et al., `000`, Section 5): the arrangement on S² and the
+//! planner's time against the number v of vertices (O(v⁴) cells, O(n²v⁴) time).
 
-use super::Error;
+use super::{Row, ScalingError, Space};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Exact;
+use crate::experiments::fit::median;
 use crate::geom3::{
-    Assembly3, BoxGridParams, PartInput3, box_stack, brick_wall, cube_slab, random_box_assembly,
-    random_quaternion, transform_parts,
+    Assembly3, Assembly3Error, BoxGridParams, PartInput3, box_stack, brick_wall, cube_slab,
+    random_box_assembly, random_quaternion, transform_parts,
 };
 use crate::plan::{TranslationNdbg3, partition_all, partition_one};
 use num_rational::BigRational;
-use serde_json::{Value, json};
 use std::time::Instant;
 
-fn family(name: &str) -> Result<Vec<Vec<PartInput3>>, Error> {
+/// The polyhedral families (`brick-wall` is another name of `wall`).
+pub const FAMILIES: &[&str] = &["stack", "slab", "wall", "boxes", "boxes-rotated", "convex"];
+
+fn family(name: &str) -> Result<Vec<Vec<PartInput3>>, ScalingError> {
     Ok(match name {
         "stack" => [2, 4, 8, 16, 32, 64]
             .iter()
@@ -59,10 +62,10 @@ fn family(name: &str) -> Result<Vec<Vec<PartInput3>>, Error> {
             .map(|&n| random_convex_parts(n, 7))
             .collect(),
         other => {
-            return Err(Error::new(format!(
-                "scaling --dim 3: unknown family {} (stack, slab, wall, boxes, boxes-rotated, convex)",
-                crate::exact::text::quote_with(other, '\'')
-            )));
+            return Err(ScalingError::UnknownFamily {
+                space: Space::Spatial,
+                family: other.to_string(),
+            });
         }
     })
 }
@@ -103,9 +106,51 @@ fn random_convex_parts(n: usize, seed: u64) -> Vec<PartInput3> {
         .collect()
 }
 
-/// Rows of the polyhedral scaling experiment: the family's assemblies in growing order.
-pub fn polyhedral(name: &str, repeat: usize) -> Result<Vec<Value>, Error> {
-    let name = if name == "wall" { "wall" } else { name };
+/// One size of the polyhedral experiment.
+#[derive(Clone, Debug)]
+pub struct SpatialRow {
+    /// Parts.
+    pub parts: usize,
+    /// Convex pieces.
+    pub pieces: usize,
+    /// Vertices of the pieces.
+    pub vertices: usize,
+    /// Pairs of convex pieces of different parts.
+    pub piece_pairs: usize,
+    /// Vertices of the arrangement on S².
+    pub vertices_s2: usize,
+    /// Edges of the arrangement on S².
+    pub edges_s2: usize,
+    /// Faces of the arrangement on S².
+    pub faces_s2: usize,
+    /// Cells of the NDBG.
+    pub cells: usize,
+    /// Splits by one translation (at most 1000 listed; 0 when not partitionable).
+    pub splits: usize,
+    /// Median milliseconds to build the NDBG and find one split.
+    pub ms: f64,
+}
+
+impl Row for SpatialRow {
+    fn value(&self, key: &str) -> Option<f64> {
+        Some(match key {
+            "parts" => self.parts as f64,
+            "pieces" => self.pieces as f64,
+            "vertices" => self.vertices as f64,
+            "piece_pairs" => self.piece_pairs as f64,
+            "vertices_s2" => self.vertices_s2 as f64,
+            "edges_s2" => self.edges_s2 as f64,
+            "faces_s2" => self.faces_s2 as f64,
+            "cells" => self.cells as f64,
+            "splits" => self.splits as f64,
+            "ms" => self.ms,
+            _ => return None,
+        })
+    }
+}
+
+/// Rows of the polyhedral experiment: the family's assemblies in growing order.
+pub fn rows(name: &str, repeat: usize) -> Result<Vec<SpatialRow>, ScalingError> {
     let mut rows = Vec::new();
     for parts in family(name)? {
         if parts.len() < 2 {
@@ -114,16 +159,15 @@ pub fn polyhedral(name: &str, repeat: usize) -> Result<Vec<Value>, Error> {
         let asm = match Assembly3::new(None, parts) {
             Ok(a) => a,
             // a random point set may be flat: skip that size
-            Err(crate::geom3::Assembly3Error::Flat { .. }) if name == "convex" => continue,
-            Err(e) => return Err(Error::new(format!("scaling: {e}"))),
+            Err(Assembly3Error::Flat { .. }) if name == "convex" => continue,
+            Err(e) => return Err(ScalingError::Spatial(e)),
         };
         let n = asm.parts.len();
         let mut times = Vec::new();
         let mut stats = None;
         for _ in 0..repeat.max(1) {
             let t = Instant::now();
-            let ndbg =
-                TranslationNdbg3::<Exact>::new(&asm).map_err(|e| Error::new(e.to_string()))?;
+            let ndbg = TranslationNdbg3::<Exact>::new(&asm).map_err(ScalingError::Kernel)?;
             let Ok(one) = partition_one(&ndbg, &PartSet::full(n)).map(|s| s.is_some());
             times.push(t.elapsed().as_secs_f64() * 1e3);
             let (v, e, f) = ndbg.arrangement.cell_counts();
@@ -135,12 +179,19 @@ pub fn polyhedral(name: &str, repeat: usize) -> Result<Vec<Value>, Error> {
             };
             stats = Some((v, e, f, ndbg.cell_count(), ndbg.piece_pairs, splits));
         }
-        times.sort_by(|a, b| a.total_cmp(b));
-        let (v, e, f, cells, pairs, splits) = stats.expect("one run");
-        rows.push(json!({
-            "parts": n, "pieces": asm.piece_count(), "vertices": asm.vertex_count(), "piece_pairs": pairs,
-            "vertices_s2": v, "edges_s2": e, "faces_s2": f, "cells": cells, "splits": splits, "ms": times[times.len() / 2],
-        }));
+        let (v, e, f, cells, piece_pairs, splits) = stats.expect("one run");
+        rows.push(SpatialRow {
+            parts: n,
+            pieces: asm.piece_count(),
+            vertices: asm.vertex_count(),
+            piece_pairs,
+            vertices_s2: v,
+            edges_s2: e,
+            faces_s2: f,
+            cells,
+            splits,
+            ms: median(times).expect("one run"),
+        });
     }
     Ok(rows)
 }

@@ -1,0 +1,161 @@
+//! The answer of `apart scaling` ([`crate::experiments::scaling`]) as JSON and as a text
+//! table.
+
+use crate::experiments::scaling::{
+    InfinitesimalRow, PlanarRow, Rows, ScalingReport, Space, SpatialRow,
+};
+use serde_json::{Map, Value, json};
+
+fn planar_json(r: &PlanarRow) -> Value {
+    json!({"parts": r.parts, "vertices": r.vertices, "piece_pairs": r.piece_pairs, "arcs": r.arcs, "cells": r.cells, "partitionable": r.partitionable, "ms": r.ms})
+}
+
+fn spatial_json(r: &SpatialRow) -> Value {
+    json!({
+        "parts": r.parts, "pieces": r.pieces, "vertices": r.vertices, "piece_pairs": r.piece_pairs,
+        "vertices_s2": r.vertices_s2, "edges_s2": r.edges_s2, "faces_s2": r.faces_s2, "cells": r.cells, "splits": r.splits, "ms": r.ms,
+    })
+}
+
+fn infinitesimal_json(r: &InfinitesimalRow) -> Value {
+    json!({
+        "rows": r.rows,
+        "contacts": r.contacts,
+        "parts": r.parts,
+        "pairs": r.pairs,
+        "hyperplanes": r.hyperplanes,
+        "lineality": r.lineality,
+        "f_vector": r.f_vector,
+        "rays": r.rays,
+        "cells": r.cells,
+        "faces": r.faces,
+        "general_position_cells": r.general_position_cells,
+        "general_position_rays": r.general_position_rays,
+        "rays_visited": r.rays_visited,
+        "splits": r.splits,
+        "arrangement_ms": r.arrangement_ms,
+        "rays_ms": r.rays_ms,
+        "search_ms": r.search_ms,
+    })
+}
+
+/// The rows as JSON objects.
+pub fn rows_json(rows: &Rows) -> Vec<Value> {
+    match rows {
+        Rows::Planar(r) => r.iter().map(planar_json).collect(),
+        Rows::Spatial(r) => r.iter().map(spatial_json).collect(),
+        Rows::Infinitesimal(r) => r.iter().map(infinitesimal_json).collect(),
+    }
+}
+
+/// The fitted exponents over every size and between the two largest, by measure.
+fn fits_json(r: &ScalingReport) -> (Map<String, Value>, Map<String, Value>) {
+    let whole = r
+        .fits
+        .iter()
+        .map(|f| (f.measure.to_string(), json!(f.whole)))
+        .collect();
+    let local = r
+        .fits
+        .iter()
+        .map(|f| (f.measure.to_string(), json!(f.local)))
+        .collect();
+    (whole, local)
+}
+
+/// The report as JSON: the rows, the fitted exponents, what they are fitted against and
+/// the papers' bound.
+pub fn report_json(r: &ScalingReport) -> Value {
+    let (fits, locals) = fits_json(r);
+    let (dim, motion) = match r.space {
+        Space::Planar => (2, "translation"),
+        Space::Spatial => (3, "translation"),
+        Space::Infinitesimal => (6, "infinitesimal"),
+    };
+    json!({"dim": dim, "motion": motion, "family": r.family, "rows": rows_json(&r.rows), "fitted_exponents": fits, "local_exponents": locals, "against": r.space.against(), "bound": r.space.bound()})
+}
+
+/// The columns of the text table.
+fn columns(space: Space) -> &'static [&'static str] {
+    match space {
+        Space::Infinitesimal => &[
+            "rows",
+            "pairs",
+            "hyperplanes",
+            "lineality",
+            "rays",
+            "general_position_rays",
+            "cells",
+            "general_position_cells",
+            "faces",
+            "splits",
+            "arrangement_ms",
+            "rays_ms",
+            "search_ms",
+        ],
+        Space::Planar => &[
+            "parts",
+            "vertices",
+            "piece_pairs",
+            "arcs",
+            "cells",
+            "partitionable",
+            "ms",
+        ],
+        Space::Spatial => &[
+            "parts",
+            "pieces",
+            "vertices",
+            "piece_pairs",
+            "vertices_s2",
+            "edges_s2",
+            "faces_s2",
+            "cells",
+            "splits",
+            "ms",
+        ],
+    }
+}
+
+/// The report as text: a table of the rows (times with one decimal, `null` where not
+/// measured), then the fitted exponents and the bound.
+pub fn report_text(r: &ScalingReport) -> String {
+    let rows = rows_json(&r.rows);
+    let (fits, locals) = fits_json(r);
+    let keys = columns(r.space);
+    let mut s = String::new();
+    let width = |k: &str| (k.len() + 2).max(14);
+    s.push_str(
+        &keys
+            .iter()
+            .map(|k| format!("{k:>w$}", w = width(k)))
+            .collect::<String>(),
+    );
+    s.push('\n');
+    for row in &rows {
+        for k in keys {
+            let v = &row[*k];
+            let cell = match v.as_f64() {
+                Some(f) if v.is_f64() => format!("{f:.1}"),
+                _ => v.to_string(),
+            };
+            s.push_str(&format!("{cell:>w$}", w = width(k)));
+        }
+        s.push('\n');
+    }
+    let x_key = r.space.against();
+    let two = |v: &Value| {
+        v.as_f64()
+            .map(|f| format!("{f:.2}"))
+            .unwrap_or_else(|| "n/a".into())
+    };
+    for (k, v) in &fits {
+        s.push_str(&format!(
+            "fitted exponent of {k} against {x_key}: {} (between the two largest sizes: {})\n",
+            two(v),
+            two(&locals[k])
+        ));
+    }
+    s.push_str(&format!("bound: {}\n", r.space.bound()));
+    s
+}
