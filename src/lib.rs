@@ -21,11 +21,12 @@
 //! | [`motion`] | the planar free space of a rigid subassembly, exact swept checks | `000` §4.1 |
 //! | [`relational`] | the relational model and GENERATE-AND-OR-GRAPH | `001` §3–6 |
 //! | [`hardness`] | 3-SAT → planar partitioning: CNF, Sidon sequences, the gadget | `000` §3, Appendix |
-//! | [`io`] | file formats | — |
+//! | [`experiments`] | compare, scaling, reproduce, gadget sizes and experiment: settings in, typed reports out | — |
+//! | [`io`] | file formats, and the reports as JSON, text and SVG | — |
 //! | [`cli`] | the command line | — |
 //!
 //! Dependencies point one way: `exact` ← `geom*` ← `arrangement`/`contact`/`cone` ←
-//! `blocking` ← `plan`/`motion` ← `relational`/`hardness` ← `io` ← `cli`.
+//! `blocking` ← `plan`/`motion` ← `relational`/`hardness` ← `experiments` ← `io` ← `cli`.
 //!
 //! ## Kernels
 //!
