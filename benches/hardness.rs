@@ -4,7 +4,8 @@
 //! `cargo bench --bench hardness`; the scaling figures of `proofs/np_hardness.md` come
 //! from `apart gadget sizes` and `apart gadget experiment`.
 
-use apart::hardness::cnf::{count_models, random_ksat, solve};
+use apart::families::random_ksat;
+use apart::hardness::cnf::{count_models, solve};
 use apart::hardness::gadget::verify::split_pieces;
 use apart::hardness::gadget::{Gadget, VerifyOptions, verify};
 use apart::hardness::sidon::{erdos_turan, sidon_violation};

@@ -17,9 +17,9 @@
 //! `proofs/infinitesimal_engine40.md`.
 
 use apart::blocking::PartSet;
-use apart::contact::generate::{cube_grid, engine_model, random_point_contacts};
 use apart::contact::{ContactRows, polyhedral_contacts, simplify};
 use apart::exact::{Exact, NaiveF64, RobustF64, RowKernel};
+use apart::families::{cube_grid, engine_model, random_point_contacts};
 use apart::geom3::Assembly3;
 use apart::plan::{Infinitesimal, InfinitesimalNdbg, SearchOptions, partition_all};
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};

@@ -2,11 +2,12 @@
 //!
 //! `ndbg2/{exact,robust,naive}/{parts}`: build the NDBG (all blocked arcs, the sorted
 //! critical directions) and find one split. `sequence2/exact/{parts}`: a full disassembly
-//! sequence. Walls: `apart::geom2::wall` (every brick touching its neighbours).
+//! sequence. Walls: `apart::families::wall` (every brick touching its neighbours).
 
 use apart::blocking::PartSet;
 use apart::exact::{Exact, Kernel, NaiveF64, RobustF64};
-use apart::geom2::{Assembly2, wall};
+use apart::families::wall;
+use apart::geom2::Assembly2;
 use apart::plan::{TranslationNdbg2, disassemble, partition_one};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -21,12 +21,13 @@
 //! | [`motion`] | the planar free space of a rigid subassembly, exact swept checks | `000` §4.1 |
 //! | [`relational`] | the relational model and GENERATE-AND-OR-GRAPH | `001` §3–6 |
 //! | [`hardness`] | 3-SAT → planar partitioning: CNF, Sidon sequences, the gadget | `000` §3, Appendix |
+//! | [`families`] | generated inputs (planar, spatial, contact models, the engine, CNF), one RNG | — |
 //! | [`experiments`] | compare, scaling, reproduce, gadget sizes and experiment: settings in, typed reports out | — |
 //! | [`io`] | file formats, and the reports as JSON, text and SVG | — |
 //! | [`cli`] | the command line | — |
 //!
 //! Dependencies point one way: `exact` ← `geom*` ← `arrangement`/`contact`/`cone` ←
-//! `blocking` ← `plan`/`motion` ← `relational`/`hardness` ← `experiments` ← `io` ← `cli`.
+//! `blocking` ← `plan`/`motion` ← `relational`/`hardness` ← `families` ← `experiments` ← `io` ← `cli`.
 //!
 //! ## Kernels
 //!
@@ -66,6 +67,7 @@ pub mod cone;
 pub mod contact;
 pub mod exact;
 pub mod experiments;
+pub mod families;
 pub mod geom2;
 pub mod geom3;
 pub mod hardness;

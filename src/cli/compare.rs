@@ -7,7 +7,8 @@ use super::{Error, Outcome};
 use crate::experiments::compare::{
     CompareError, CompareSettings, Comparison, Generation, Hooks, Inputs,
 };
-use crate::geom2::{Assembly2, Family};
+use crate::families::Family;
+use crate::geom2::Assembly2;
 use crate::io::experiments::compare::{report_json, report_text};
 use std::path::{Path, PathBuf};
 

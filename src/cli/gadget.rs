@@ -25,7 +25,8 @@ use crate::experiments::Progress as _;
 use crate::experiments::gadget::RatioError;
 use crate::experiments::gadget::experiment::{ExperimentError, ExperimentSettings, experiment};
 use crate::experiments::gadget::sizes::{SizesError, SizesSettings, Sweep, sizes};
-use crate::hardness::cnf::{Cnf, DimacsErrorKind, DimacsLimit, parse_dimacs_bounded, random_ksat};
+use crate::families::random_ksat;
+use crate::hardness::cnf::{Cnf, DimacsErrorKind, DimacsLimit, parse_dimacs_bounded};
 use crate::hardness::gadget::{
     FormulaLimits, FormulaTooLarge, Gadget, Limit, SweepTooLarge, VerifyOptions, random_rectangles,
     verify,

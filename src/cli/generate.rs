@@ -2,7 +2,7 @@
 //! written in the planar JSON format (exact coordinates).
 
 use super::{Error, Outcome, write_output};
-use crate::geom2::{Family, Generated, Placement, SplitMix64, random_assembly, wall};
+use crate::families::{Family, Generated, Placement, SplitMix64, random_assembly, wall};
 use crate::io::assembly2_to_json;
 use std::path::PathBuf;
 

@@ -19,15 +19,13 @@
 //! - [`mod@simplify`]: exact merging of coplanar contacts and removal of implied alternatives;
 //! - [`cone`]: the blocked cone of two touching convex pieces and its facet normals, the
 //!   geometric core of both;
-//! - [`generate`]: random contact models (degenerate on purpose) and an engine-like
-//!   polyhedral assembly, for tests, benches and the proofs.
+//! - generated contact models and the engine are in [`crate::families`].
 //!
 //! May depend on `exact`, `geom2`, `geom3` and `arrangement::hyperplane` (the face labels of
 //! [`local`]); nothing here prints.
 
 pub mod cone;
 pub mod error;
-pub mod generate;
 pub mod json;
 pub mod local;
 pub mod model;

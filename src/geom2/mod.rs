@@ -8,7 +8,6 @@ mod assembly;
 mod blocked;
 mod clip;
 mod convex;
-mod generate;
 mod minkowski;
 mod polygon;
 mod triangulate;
@@ -17,10 +16,6 @@ pub use assembly::{Assembly2, AssemblyError, Part2, PartInput};
 pub use blocked::{Blocked, OpenArc, OriginPosition, blocked_arc};
 pub use clip::{RatPoint, convex_intersection, interior_witness};
 pub use convex::convex_pieces;
-pub use generate::{
-    Family, GenerateError, Generated, PYTHAGOREAN_TRIPLES, Placement, Rotation, SplitMix64,
-    random_assembly, series_seed, wall,
-};
 pub use minkowski::{MinkowskiVertex, minkowski_difference};
 pub use polygon::{
     P2, PolygonError, drop_straight, is_convex_ccw, lowest_leftmost, normalize_ring, segments_meet,

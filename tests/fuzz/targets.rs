@@ -415,7 +415,7 @@ fn generated(target: Target, models: &[RelModel]) -> Vec<String> {
         Target::Dimacs => {
             let mut v = vec!["p cnf 0 0\n".to_string(), "p cnf 1 1\n1 0\n".to_string(), "p cnf 2 2\n1 -2 0 2\n 0\n".to_string()];
             for (n, m, s) in [(3, 5, 1u64), (6, 20, 2), (12, 40, 3)] {
-                v.push(apart::hardness::cnf::random_ksat(n, m, 3, s).to_dimacs(&["generated"]));
+                v.push(apart::families::random_ksat(n, m, 3, s).to_dimacs(&["generated"]));
             }
             v
         }

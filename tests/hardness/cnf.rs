@@ -1,9 +1,9 @@
 //! CNF tools: DIMACS round trips and errors, the solver and the counter against brute force.
 
 use super::strategies::arb_cnf;
+use apart::families::random_ksat;
 use apart::hardness::cnf::{
-    Cnf, DimacsErrorKind, brute_force_count, count_models, evaluate, parse_dimacs, random_ksat,
-    solve,
+    Cnf, DimacsErrorKind, brute_force_count, count_models, evaluate, parse_dimacs, solve,
 };
 use num_bigint::BigUint;
 use proptest::prelude::*;

@@ -11,8 +11,9 @@
 use super::strategies::arb_gadget_formula;
 use apart::blocking::PartSet;
 use apart::exact::{Exact, ExactBig, Kernel, NaiveF64, RobustF64};
+use apart::families::random_ksat;
 use apart::geom2::Assembly2;
-use apart::hardness::cnf::{Cnf, count_models, evaluate, random_ksat};
+use apart::hardness::cnf::{Cnf, count_models, evaluate};
 use apart::hardness::gadget::{
     Gadget, GadgetError, Removal, VerifyOptions, brute_force_partition, lemma_violation, verify,
 };

@@ -7,7 +7,8 @@
 //! - [`arb_rect_scene`]: a few axis-parallel moving and fixed rectangles on a small grid,
 //!   full of shared edges, touching corners and zero-width corridors.
 
-use apart::hardness::cnf::{Cnf, random_ksat};
+use apart::families::random_ksat;
+use apart::hardness::cnf::Cnf;
 use num_bigint::BigInt;
 use proptest::prelude::*;
 

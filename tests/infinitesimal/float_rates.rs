@@ -1,15 +1,15 @@
 //! How often the float kernels answer wrongly on contact models with face-face contacts
 //! (four coplanar points), once moved by exact rigid motions into decimal coordinates
-//! (`contact::generate::moved`). The exact kernel is the oracle; an answer is wrong when its
+//! (`families::moved`). The exact kernel is the oracle; an answer is wrong when its
 //! set of locally free splits or their kinds differ, or when its witness twist does not
 //! re-check exactly on the model's rows, or when it fails. Recorded in
 //! `proofs/infinitesimal_float_kernels.md`; `cargo test --release --test lib float_rates --
 //! --nocapture` prints the table.
 
 use super::common::search;
-use apart::contact::generate::{engine_model, moved, random_contact_model};
 use apart::contact::{Contact, ContactModel};
 use apart::exact::{Exact, NaiveF64, RobustF64, RowKernel};
+use apart::families::{engine_model, moved, random_contact_model};
 use apart::plan::MotionKind;
 use std::collections::BTreeMap;
 

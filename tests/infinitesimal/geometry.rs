@@ -11,7 +11,7 @@
 //! - **simplification**: the merged contacts give the same locally free splits, with the same
 //!   kinds, as the raw ones.
 //!
-//! Generators: the degenerate random planar families (`geom2::random_assembly`: shared
+//! Generators: the degenerate random planar families (`families::random_assembly`: shared
 //! edges, T-junctions, slots, diagonal cuts), walls, and the polyhedral fixtures.
 
 use super::common::{search, splits_of};
@@ -21,7 +21,8 @@ use apart::contact::{ContactRows, planar_contacts, polyhedral_contacts, simplify
 use apart::exact::lp::{Constraint, solve_checked};
 use apart::exact::{Exact, Sign};
 use apart::exact::{RowSet, linalg};
-use apart::geom2::{Assembly2, Family, SplitMix64, interior_witness, random_assembly, wall};
+use apart::families::{Family, SplitMix64, random_assembly, wall};
+use apart::geom2::{Assembly2, interior_witness};
 use apart::geom3::Assembly3;
 use apart::plan::{TranslationNdbg2, TranslationNdbg3, partition_all};
 use num_bigint::BigInt;

@@ -8,9 +8,9 @@
 
 use super::common::{brute, search, splits_of};
 use apart::blocking::{Ndbg, PartSet};
-use apart::contact::generate::random_contact_model;
 use apart::contact::{ContactRows, contact_model_from_json, contact_model_to_json, simplify};
 use apart::exact::{Exact, ExactBig, NaiveF64, RobustF64};
+use apart::families::random_contact_model;
 use apart::plan::{Infinitesimal, InfinitesimalNdbg, MotionKind, disassemble, partition_all};
 use num_bigint::BigUint;
 use proptest::prelude::*;
@@ -105,7 +105,7 @@ proptest! {
     #[test]
     fn rigid_motions_keep_the_answer(dim in 2usize..=3, parts in 2usize..=4, extra in 0usize..=6, seed in any::<u64>()) {
         let m = random_contact_model(dim, parts, parts - 1 + extra, seed);
-        let mm = apart::contact::generate::moved(&m, seed ^ 0x9e37);
+        let mm = apart::families::moved(&m, seed ^ 0x9e37);
         let a = splits_of(&search::<Exact>(&m.rows()).map_err(TestCaseError::fail)?);
         let b = splits_of(&search::<Exact>(&mm.rows()).map_err(TestCaseError::fail)?);
         prop_assert_eq!(a, b);

@@ -17,7 +17,7 @@
 use super::common::{search, splits_of};
 use apart::contact::{planar_contacts, simplify};
 use apart::exact::Exact;
-use apart::geom2::SplitMix64;
+use apart::families::SplitMix64;
 use apart::io::read_assembly2;
 use apart::plan::MotionKind;
 use proptest::prelude::*;

@@ -15,9 +15,9 @@ use super::transforms::{Q, q};
 use super::{Check, Mode, Tally, fixture_files, run_prop, short};
 use apart::arrangement::hyperplane::{Arrangement, Options};
 use apart::contact::Contact;
-use apart::contact::generate::random_contact_model;
 use apart::exact::{Exact, RowSet, Sign};
-use apart::geom2::SplitMix64;
+use apart::families::SplitMix64;
+use apart::families::random_contact_model;
 use proptest::prelude::*;
 use std::collections::BTreeSet;
 

@@ -16,7 +16,7 @@ use super::planar::planar_parts;
 use super::spatial::polyhedral_parts;
 use super::transforms::{Sim2, Sim3, json2, json3, obj3, q, qf, sim_parts3};
 use super::{Check, Tally, fail, root};
-use apart::geom2::SplitMix64;
+use apart::families::SplitMix64;
 use apart::plan::FreeCell3;
 use num_bigint::BigInt;
 use serde_json::Value;

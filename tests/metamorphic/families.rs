@@ -10,7 +10,8 @@
 use super::contact_transforms::*;
 use super::transforms::*;
 use apart::contact::{Contact, ContactModel, contact_model_from_json, contact_model_to_json};
-use apart::geom2::{Assembly2, PYTHAGOREAN_TRIPLES, PartInput, SplitMix64};
+use apart::families::{PYTHAGOREAN_TRIPLES, SplitMix64};
+use apart::geom2::{Assembly2, PartInput};
 use apart::geom3::{Assembly3, PartInput3, PieceInput};
 use std::collections::BTreeMap;
 

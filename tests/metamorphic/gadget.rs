@@ -12,8 +12,9 @@
 
 use super::families::shuffled;
 use super::{Check, Mode, Tally, fixture_files, run_prop, short};
-use apart::geom2::SplitMix64;
-use apart::hardness::cnf::{Cnf, parse_dimacs, random_ksat};
+use apart::families::SplitMix64;
+use apart::families::random_ksat;
+use apart::hardness::cnf::{Cnf, parse_dimacs};
 use apart::hardness::gadget::{Gadget, Verification, VerifyOptions, verify};
 use proptest::prelude::*;
 

@@ -26,13 +26,14 @@ use super::pegs::{PegSlot2, PegSlot3, arb_peg2, arb_peg3, peg_slot2, peg_slot3};
 use super::spatial::{keep3, polyhedral_fixtures, polyhedral_parts};
 use super::transforms::{Q, Sim2, Sim3, json2, json3, json3_of};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
-use apart::contact::generate::random_contact_model;
 use apart::contact::{
     ContactModel, ContactRows, contact_model_from_json, contact_model_to_json, planar_contacts,
     polyhedral_contacts, simplify,
 };
 use apart::exact::Exact;
-use apart::geom2::{Assembly2, Family, PartInput, SplitMix64, random_assembly};
+use apart::families::random_contact_model;
+use apart::families::{Family, SplitMix64, random_assembly};
+use apart::geom2::{Assembly2, PartInput};
 use apart::geom3::{Assembly3, PartInput3};
 use apart::plan::{Infinitesimal, MotionKind};
 use num_bigint::BigInt;
@@ -334,13 +335,13 @@ fn random_boxes_infinitesimal() {
         file!(),
         (2u32..=3, 2usize..=4, 0usize..=4, any::<u64>()),
         |(k, parts, extra, seed), tally| {
-            let p = apart::geom3::BoxGridParams {
+            let p = apart::families::BoxGridParams {
                 k,
                 parts,
                 boxes: (parts + extra).min((k * k * k) as usize),
                 empty_percent: 20,
             };
-            let input = apart::geom3::random_box_assembly(&p, seed);
+            let input = apart::families::random_box_assembly(&p, seed);
             spatial_local_case(
                 tally,
                 Mode::Stop,

@@ -4,7 +4,7 @@
 //! linear part, arcs reversed by a reflection).
 //!
 //! Inputs: every fixture of `fixtures/2d`; the random degenerate families of
-//! `geom2::random_assembly` (shared edges, T-junctions, slots, diagonal cuts) with their own
+//! `families::random_assembly` (shared edges, T-junctions, slots, diagonal cuts) with their own
 //! convex cells; pegs in slots of random dimensions, whose answer is also known from first
 //! principles.
 
@@ -15,7 +15,8 @@ use super::families::{assemble2, cells_of, variants2};
 use super::pegs::{PegSlot2, arb_peg2, peg_slot2};
 use super::transforms::{Q, json2};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
-use apart::geom2::{Family, PartInput, SplitMix64, random_assembly};
+use apart::families::{Family, SplitMix64, random_assembly};
+use apart::geom2::PartInput;
 use apart::io::{parse_json, parts_from_json};
 use num_bigint::BigInt;
 use proptest::prelude::*;

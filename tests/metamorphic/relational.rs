@@ -15,7 +15,7 @@ use super::answers::Side;
 use super::families::{random_fraction, random_rotation3, random_scale, shuffled};
 use super::transforms::{Q, Sim2, Sim3, q, rat_text};
 use super::{Check, Mode, Tally, fixture_files, run_prop, short};
-use apart::geom2::{PYTHAGOREAN_TRIPLES, SplitMix64};
+use apart::families::{PYTHAGOREAN_TRIPLES, SplitMix64};
 use apart::relational::{
     FeasibilitySpec, GenerateOptions, GeometricSpec, ModelBuilder, SingleTranslation,
     generate_and_or_graph, model_from_json,

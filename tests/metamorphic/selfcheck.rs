@@ -9,7 +9,7 @@ use super::infinitesimal::rows2;
 use super::planar::planar_parts;
 use super::transforms::*;
 use super::{Tally, root};
-use apart::geom2::SplitMix64;
+use apart::families::SplitMix64;
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 

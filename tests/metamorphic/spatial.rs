@@ -6,7 +6,7 @@
 //! pieces and vertices, cutting a piece by a plane, JSON ↔ OBJ round trips.
 //!
 //! Inputs: the polyhedral fixtures of `fixtures/3d` and the small SGAL files (the split
-//! star, three decompositions); random box assemblies (`geom3::random_box_assembly`: shared
+//! star, three decompositions); random box assemblies (`families::random_box_assembly`: shared
 //! faces and edges, T-junctions, tight slots); pegs in slots of random dimensions, whose
 //! answer is known from first principles.
 
@@ -15,8 +15,9 @@ use super::families::{assemble3, thin, variants3};
 use super::pegs::{PegSlot3, arb_peg3, peg_slot3};
 use super::transforms::{json3, json3_of};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
-use apart::geom2::SplitMix64;
-use apart::geom3::{BoxGridParams, PartInput3, random_box_assembly};
+use apart::families::SplitMix64;
+use apart::families::{BoxGridParams, random_box_assembly};
+use apart::geom3::PartInput3;
 use apart::plan::FreeCell3;
 use num_bigint::BigInt;
 use proptest::prelude::*;

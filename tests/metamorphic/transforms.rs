@@ -1,8 +1,8 @@
 //! Exact transforms of the inputs, and how they act on answers.
 //!
 //! Everything here is exact rational arithmetic (`num_rational::BigRational`), written
-//! without the library's own transforms (`geom2::Placement`, `geom3::transform_parts`,
-//! `contact::generate::moved`), so that a mistake on either side shows:
+//! without the library's own transforms (`families::Placement`, `families::transform_parts`,
+//! `families::moved`), so that a mistake on either side shows:
 //!
 //! - [`Sim2`], [`Sim3`]: similarities `x ↦ M·x + t` with `M = s·R`, `s > 0`, `R` orthogonal
 //!   with rational entries — rotations from Pythagorean triples `(a, b, c)` in the plane,

@@ -3,7 +3,7 @@
 //! the degeneracies they exist to produce.
 
 use super::planner::cases;
-use apart::geom2::{
+use apart::families::{
     Family, Generated, Placement, Rotation, SplitMix64, random_assembly, series_seed, wall,
 };
 use num_bigint::BigInt;

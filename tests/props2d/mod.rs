@@ -1,5 +1,5 @@
 //! Property tests of the planar single-translation planner against a brute-force oracle,
-//! on random degenerate assemblies (`apart::geom2::random_assembly`).
+//! on random degenerate assemblies (`apart::families::random_assembly`).
 
 mod compare;
 mod generators;

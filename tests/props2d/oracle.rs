@@ -7,7 +7,7 @@
 //!
 //! **Input.** For every part, convex polygons with disjoint interiors whose union is the
 //! part: the generator's own cells (unit squares, grid triangles, rectangles —
-//! [`apart::geom2::Generated::pieces`]), *not* the decomposition `Assembly2` stores. The
+//! [`apart::families::Generated::pieces`]), *not* the decomposition `Assembly2` stores. The
 //! planner triangulates and merges the outline polygons itself (ear clipping, Hertel–
 //! Mehlhorn); the oracle never sees that decomposition, so a bug there (or in outline
 //! normalisation) shows up as a disagreement instead of being shared. The union of the
@@ -470,7 +470,7 @@ mod tests {
 
     #[test]
     fn fast_blocking_is_the_direct_test() {
-        use apart::geom2::{Family, Placement, SplitMix64, random_assembly};
+        use apart::families::{Family, Placement, SplitMix64, random_assembly};
         for (k, family) in Family::ALL.into_iter().enumerate() {
             let mut rng = SplitMix64::new(k as u64);
             let g = random_assembly(family, 4, 100 + k as u64).placed(&Placement::random(

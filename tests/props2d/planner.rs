@@ -11,9 +11,8 @@
 use super::oracle::{Oracle, V, on_closed_arc, same_direction};
 use apart::blocking::{Ndbg, PartSet};
 use apart::exact::{Exact, ExactBig, Kernel, NaiveF64, RobustF64};
-use apart::geom2::{
-    Assembly2, Family, Generated, Placement, Rotation, SplitMix64, random_assembly,
-};
+use apart::families::{Family, Generated, Placement, Rotation, SplitMix64, random_assembly};
+use apart::geom2::Assembly2;
 use apart::plan::{FreeDirections, TranslationNdbg2, partition_all, partition_one};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -197,7 +196,7 @@ fn fixed_seeds_of_every_family() {
 #[test]
 fn small_walls() {
     for (rows, cols) in [(2, 2), (3, 2), (2, 3)] {
-        check(&apart::geom2::wall(rows, cols)).unwrap();
+        check(&apart::families::wall(rows, cols)).unwrap();
     }
 }
 
@@ -208,7 +207,7 @@ fn tight_slots_occur() {
     let (mut slots, mut assemblies_with_slots) = (0, 0);
     for family in Family::ALL {
         for seed in 0..25 {
-            let asm = random_assembly(family, 7, apart::geom2::series_seed(9, seed))
+            let asm = random_assembly(family, 7, apart::families::series_seed(9, seed))
                 .assembly()
                 .unwrap();
             let found = planner::<Exact>(&asm)
@@ -246,7 +245,7 @@ fn run_float<K: Kernel>(asm: &Assembly2) {
 /// not correctly implement a total order") in `apart partition --kernel robust`.
 #[test]
 fn float_kernels_survive_inputs_collapsed_by_rounding() {
-    let seed = apart::geom2::series_seed(1, 22);
+    let seed = apart::families::series_seed(1, 22);
     let mut m = Placement::random(&mut SplitMix64::new(seed.rotate_left(17)), false, false);
     let off = BigRational::from_integer((BigInt::one() << 53u32) + 1);
     m.translation = [&m.translation[0] + &off, &m.translation[1] + &off];

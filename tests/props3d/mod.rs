@@ -27,10 +27,11 @@ mod regressions;
 use apart::arrangement::S2Arrangement;
 use apart::blocking::{Ndbg, PartSet};
 use apart::exact::{Exact, ExactBig, IntVec3, Kernel3, Sign};
-use apart::geom3::{
-    Assembly3, BoxGridParams, GridBox, PartInput3, box_stack, brick_wall, cube_slab,
-    parts_from_boxes, random_box_assembly, random_quaternion, scale_parts, transform_parts,
+use apart::families::{
+    BoxGridParams, GridBox, box_stack, brick_wall, cube_slab, parts_from_boxes,
+    random_box_assembly, random_quaternion, scale_parts, transform_parts,
 };
+use apart::geom3::{Assembly3, PartInput3};
 use apart::plan::{FreeCell3, S2FreeSet, TranslationNdbg3, partition_all};
 use num_bigint::BigInt;
 use num_rational::BigRational;

@@ -4,7 +4,8 @@
 use apart::arrangement::{S2Arrangement, SphericalRegion};
 use apart::blocking::{Ndbg, PartSet};
 use apart::exact::{Exact, IntVec3, Kernel3};
-use apart::geom3::{Assembly3, GridBox, box_stack, cube_slab, parts_from_boxes};
+use apart::families::{GridBox, box_stack, cube_slab, parts_from_boxes};
+use apart::geom3::Assembly3;
 use apart::plan::{FreeCell3, TranslationNdbg3, partition_all, partition_one};
 use num_bigint::BigInt;
 use num_traits::Zero;
@@ -183,7 +184,8 @@ fn antipodal_tight_directions_are_consistent() {
 #[test]
 fn face_interior_does_not_stop_on_a_crack_it_walks_along() {
     use apart::exact::Exact;
-    use apart::geom3::{Assembly3, BoxGridParams, random_box_assembly, transform_parts};
+    use apart::families::{BoxGridParams, random_box_assembly, transform_parts};
+    use apart::geom3::Assembly3;
     use num_rational::BigRational;
     let p = BoxGridParams {
         k: 3,

@@ -1,7 +1,7 @@
 //! How often floating-point planners give wrong answers on degenerate contacts (the
 //! library side of `apart compare`).
 //!
-//! On random degenerate assemblies ([`crate::geom2::random_assembly`], reproducible from
+//! On random degenerate assemblies ([`crate::families::random_assembly`], reproducible from
 //! the seed) or on given files, runs `partition --all` on the exact kernel (the oracle)
 //! and on the `robust` and `naive` float kernels, and tallies per float kernel:
 //! - the inputs whose **set of splits** differs from the exact one, with the splits it
@@ -25,9 +25,8 @@ use crate::blocking::{Ndbg, PartSet};
 use crate::exact::{
     Exact, ExactBig, Kernel, KernelError, NaiveF64, NumberError, RobustF64, parse_rational,
 };
-use crate::geom2::{
-    Assembly2, AssemblyError, Family, Placement, SplitMix64, random_assembly, series_seed,
-};
+use crate::families::{Family, Placement, SplitMix64, random_assembly, series_seed};
+use crate::geom2::{Assembly2, AssemblyError};
 use crate::plan::{FreeDirections, TranslationNdbg2, partition_all};
 use num_rational::BigRational;
 use std::collections::BTreeMap;

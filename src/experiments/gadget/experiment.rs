@@ -7,7 +7,8 @@
 use super::{RatioError, clauses_for};
 use crate::experiments::Progress;
 use crate::experiments::fit::slope;
-use crate::hardness::cnf::{count_models, random_ksat, solve_with_stats};
+use crate::families::random_ksat;
+use crate::hardness::cnf::{count_models, solve_with_stats};
 use crate::hardness::gadget::{
     Gadget, GadgetError, SweepTooLarge, brute_force_partition, check_sweep,
 };

@@ -6,7 +6,7 @@
 
 use super::{RatioError, clauses_for};
 use crate::experiments::fit::{fitted_exponent, slope};
-use crate::hardness::cnf::random_ksat;
+use crate::families::random_ksat;
 use crate::hardness::gadget::{Gadget, GadgetError, SweepTooLarge, check_sweep};
 use crate::hardness::sidon::SidonKind;
 use std::fmt;

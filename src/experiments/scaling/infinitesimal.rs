@@ -16,9 +16,9 @@ use crate::arrangement::hyperplane::counts::{general_position_cells, general_pos
 use crate::arrangement::hyperplane::{Arrangement, ArrangementError, Options};
 use crate::blocking::PartSet;
 use crate::contact::ContactModel;
-use crate::contact::generate::{random_contact_model, random_point_contacts};
 use crate::exact::Exact;
 use crate::experiments::fit::median;
+use crate::families::{random_contact_model, random_point_contacts};
 use crate::plan::{Infinitesimal, InfinitesimalNdbg, SearchOptions, partition_all};
 use std::collections::BTreeSet;
 use std::time::Instant;

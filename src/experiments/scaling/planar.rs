@@ -5,7 +5,7 @@ use super::{Row, ScalingError, Space};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Exact;
 use crate::experiments::fit::median;
-use crate::geom2::{Family, random_assembly, wall};
+use crate::families::{Family, random_assembly, wall};
 use crate::plan::{TranslationNdbg2, partition_one};
 use std::time::Instant;
 

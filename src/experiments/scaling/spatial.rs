@@ -5,10 +5,11 @@ use super::{Row, ScalingError, Space};
 use crate::blocking::{Ndbg, PartSet};
 use crate::exact::Exact;
 use crate::experiments::fit::median;
-use crate::geom3::{
-    Assembly3, Assembly3Error, BoxGridParams, PartInput3, box_stack, brick_wall, cube_slab,
-    random_box_assembly, random_quaternion, transform_parts,
+use crate::families::{
+    BoxGridParams, box_stack, brick_wall, cube_slab, random_box_assembly, random_quaternion,
+    transform_parts,
 };
+use crate::geom3::{Assembly3, Assembly3Error, PartInput3};
 use crate::plan::{TranslationNdbg3, partition_all, partition_one};
 use num_rational::BigRational;
 use std::time::Instant;
@@ -75,7 +76,7 @@ fn family(name: &str) -> Result<Vec<Vec<PartInput3>>, ScalingError> {
 /// polygons in general position — the arrangement's worst case.
 fn random_convex_parts(n: usize, seed: u64) -> Vec<PartInput3> {
     use crate::geom3::PieceInput;
-    let mut rng = crate::geom2::SplitMix64::new(seed);
+    let mut rng = crate::families::SplitMix64::new(seed);
     let k = (n as f64).cbrt().ceil() as usize;
     (0..n)
         .map(|i| {

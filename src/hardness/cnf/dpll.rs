@@ -314,7 +314,8 @@ pub fn count_models(cnf: &Cnf) -> BigUint {
 /// count is exponential in the worst case, the budget keeps callers bounded.
 ///
 /// ```
-/// use apart::hardness::cnf::{count_models_bounded, random_ksat};
+/// use apart::hardness::cnf::count_models_bounded;
+/// use apart::families::random_ksat;
 /// let f = random_ksat(40, 60, 3, 1);
 /// assert!(count_models_bounded(&f, 10).is_none());
 /// assert_eq!(count_models_bounded(&random_ksat(4, 2, 3, 1), 100).map(|c| c > 0u32.into()), Some(true));
@@ -328,7 +329,7 @@ pub fn count_models_bounded(cnf: &Cnf, max_decisions: u64) -> Option<BigUint> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hardness::cnf::random_ksat;
+    use crate::families::random_ksat;
     use num_traits::ToPrimitive;
 
     #[test]

@@ -1,12 +1,11 @@
 //! CNF formulas: the [`Cnf`] type, DIMACS input and output ([`parse_dimacs`],
-//! [`Cnf::to_dimacs`]), a seeded random k-SAT generator ([`random_ksat`]) and a complete
+//! [`Cnf::to_dimacs`]), a seeded random k-SAT generator (in [`crate::families`]) and a complete
 //! SAT solver with an exact model counter ([`solve`], [`count_models`]).
 //!
 //! Depends on nothing else in the crate but `exact::text` (quoting in messages).
 
 mod dimacs;
 mod dpll;
-mod random;
 
 pub use dimacs::{
     DimacsError, DimacsErrorKind, DimacsLimit, DimacsLimits, parse_dimacs, parse_dimacs_bounded,
@@ -15,7 +14,6 @@ pub use dpll::{
     SolveStats, brute_force_count, count_models, count_models_bounded, evaluate, solve,
     solve_bounded, solve_with_stats,
 };
-pub use random::{SplitMix64, random_ksat};
 
 /// A formula in conjunctive normal form over variables `1..=num_vars`.
 ///

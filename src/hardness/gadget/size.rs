@@ -22,7 +22,7 @@ pub fn estimated_rectangles(n: usize, clause_lengths: impl IntoIterator<Item = u
 }
 
 /// [`estimated_rectangles`] of the gadget of a random 3-SAT formula of `n` variables and
-/// `m` clauses ([`crate::hardness::cnf::random_ksat`]: clauses of `min(n, 3)` literals).
+/// `m` clauses ([`crate::families::random_ksat`]: clauses of `min(n, 3)` literals).
 pub fn random_rectangles(n: usize, m: usize) -> u128 {
     estimated_rectangles(n, std::iter::repeat_n(n.min(3), m))
 }

@@ -432,7 +432,7 @@ fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contact::generate::engine_model;
+    use crate::families::engine_model;
     use num_traits::Signed;
 
     fn q(n: i64, d: i64) -> BigRational {

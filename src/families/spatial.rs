@@ -13,50 +13,17 @@
 //! - [`box_stack`], [`cube_slab`], [`brick_wall`]: structured families whose number of
 //!   vertices grows with their parameters.
 //!
-//! Every generator is a pure function of its arguments: randomness comes from a SplitMix64
+//! Every generator is a pure function of its arguments: randomness comes from a [`SplitMix64`](super::SplitMix64)
 //! stream seeded by the caller (integer arithmetic only), so a size of a benchmark or a
 //! failing property-test case is reproduced from its numbers on any platform. The output is
-//! a `Vec<PartInput3>` for [`Assembly3::new`](super::Assembly3::new); the generated
+//! a `Vec<PartInput3>` for [`Assembly3::new`](crate::geom3::Assembly3::new); the generated
 //! assemblies are valid (interiors of different parts disjoint).
 
-use super::assembly::{PartInput3, PieceInput, RatPoint3};
+use super::rng::SplitMix64;
+use crate::geom3::{PartInput3, PieceInput, RatPoint3};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::Zero;
-
-/// SplitMix64 (Steele, Lea & Flood 2014): a tiny, well-mixed, portable generator.
-struct Rng(u64);
-
-impl Rng {
-    fn new(seed: u64) -> Rng {
-        Rng(seed)
-    }
-
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `0..n` (`n > 0`), by rejection (no modulo bias).
-    fn below(&mut self, n: u64) -> u64 {
-        debug_assert!(n > 0);
-        let zone = u64::MAX - u64::MAX % n;
-        loop {
-            let x = self.next();
-            if x < zone {
-                return x % n;
-            }
-        }
-    }
-
-    /// Uniform in `lo..=hi`.
-    fn range(&mut self, lo: i64, hi: i64) -> i64 {
-        lo + self.below((hi - lo + 1) as u64) as i64
-    }
-}
 
 /// An axis-aligned box `[lo, hi]` with integer corners (`lo < hi` componentwise).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -152,7 +119,7 @@ pub struct BoxGridParams {
 /// If `parts < 2`, `boxes < parts`, `boxes > k³` or `empty_percent > 100`.
 ///
 /// ```
-/// use apart::geom3::{BoxGridParams, random_box_layout};
+/// use apart::families::{BoxGridParams, random_box_layout};
 /// let p = BoxGridParams { k: 3, parts: 4, boxes: 9, empty_percent: 20 };
 /// let layout = random_box_layout(&p, 7);
 /// assert_eq!(layout.len(), 4);
@@ -170,17 +137,17 @@ pub fn random_box_layout(params: &BoxGridParams, seed: u64) -> Vec<Vec<GridBox>>
         params.boxes
     );
     assert!(params.empty_percent <= 100, "empty_percent is a percentage");
-    let mut rng = Rng::new(seed);
+    let mut rng = SplitMix64::new(seed);
     let mut boxes = vec![GridBox::new([0; 3], [k; 3])];
     while boxes.len() < params.boxes {
         let splittable: Vec<usize> = (0..boxes.len())
             .filter(|&i| (0..3).any(|t| boxes[i].hi[t] - boxes[i].lo[t] >= 2))
             .collect();
-        let i = splittable[rng.below(splittable.len() as u64) as usize];
+        let i = splittable[rng.below_by_zone(splittable.len() as u64) as usize];
         let b = boxes[i];
         let axes: Vec<usize> = (0..3).filter(|&t| b.hi[t] - b.lo[t] >= 2).collect();
-        let t = axes[rng.below(axes.len() as u64) as usize];
-        let cut = rng.range(b.lo[t] + 1, b.hi[t] - 1);
+        let t = axes[rng.below_by_zone(axes.len() as u64) as usize];
+        let cut = rng.range_by_zone(b.lo[t] + 1, b.hi[t] - 1);
         let (mut low, mut high) = (b, b);
         low.hi[t] = cut;
         high.lo[t] = cut;
@@ -189,21 +156,21 @@ pub fn random_box_layout(params: &BoxGridParams, seed: u64) -> Vec<Vec<GridBox>>
     }
     // Fisher–Yates
     for i in (1..boxes.len()).rev() {
-        let j = rng.below(i as u64 + 1) as usize;
+        let j = rng.below_by_zone(i as u64 + 1) as usize;
         boxes.swap(i, j);
     }
     let mut parts: Vec<Vec<GridBox>> = boxes[..params.parts].iter().map(|b| vec![*b]).collect();
     for b in &boxes[params.parts..] {
-        if rng.below(100) < params.empty_percent as u64 {
+        if rng.below_by_zone(100) < params.empty_percent as u64 {
             continue;
         }
         let near: Vec<usize> = (0..parts.len())
             .filter(|&p| parts[p].iter().any(|c| c.shares_face(b)))
             .collect();
         let p = if near.is_empty() {
-            rng.below(parts.len() as u64) as usize
+            rng.below_by_zone(parts.len() as u64) as usize
         } else {
-            near[rng.below(near.len() as u64) as usize]
+            near[rng.below_by_zone(near.len() as u64) as usize]
         };
         parts[p].push(*b);
     }
@@ -233,7 +200,8 @@ pub fn parts_from_boxes(layout: &[Vec<GridBox>], prefix: &str) -> Vec<PartInput3
 /// Complexity: O(b²) for b boxes.
 ///
 /// ```
-/// use apart::geom3::{Assembly3, BoxGridParams, random_box_assembly};
+/// use apart::geom3::Assembly3;
+/// use apart::families::{BoxGridParams, random_box_assembly};
 /// let p = BoxGridParams { k: 4, parts: 5, boxes: 12, empty_percent: 25 };
 /// let asm = Assembly3::new(None, random_box_assembly(&p, 42)).unwrap();
 /// assert_eq!(asm.parts.len(), 5);
@@ -258,7 +226,7 @@ pub fn random_box_assembly(params: &BoxGridParams, seed: u64) -> Vec<PartInput3>
 /// If `q` is zero.
 ///
 /// ```
-/// use apart::geom3::quaternion_matrix;
+/// use apart::families::quaternion_matrix;
 /// use num_rational::BigRational;
 /// // (1, 0, 0, 1): a quarter turn around z
 /// let r = quaternion_matrix([1, 0, 0, 1]);
@@ -312,9 +280,9 @@ pub fn is_axis_permutation(r: &[[BigRational; 3]; 3]) -> bool {
 /// for `max = 1`, e.g. `(1, 1, 1, 0)`).
 pub fn random_quaternion(seed: u64, max: i64) -> [i64; 4] {
     assert!(max >= 1, "max must be at least 1");
-    let mut rng = Rng::new(seed);
+    let mut rng = SplitMix64::new(seed);
     loop {
-        let q: [i64; 4] = std::array::from_fn(|_| rng.range(-max, max));
+        let q: [i64; 4] = std::array::from_fn(|_| rng.range_by_zone(-max, max));
         if q.iter().all(|&x| x == 0) {
             continue;
         }
@@ -331,7 +299,8 @@ pub fn random_quaternion(seed: u64, max: i64) -> [i64; 4] {
 /// Complexity: O(total vertices).
 ///
 /// ```
-/// use apart::geom3::{Assembly3, box_stack, transform_parts};
+/// use apart::geom3::Assembly3;
+/// use apart::families::{box_stack, transform_parts};
 /// use num_rational::BigRational;
 /// let t = [BigRational::new(1.into(), 3.into()), BigRational::from_integer(0.into()),
 ///          BigRational::new((-5).into(), 7.into())];
@@ -404,7 +373,8 @@ pub fn scale_parts(parts: &[PartInput3], s: &BigInt, shift: &[BigInt; 3]) -> Vec
 /// If `n < 2`.
 ///
 /// ```
-/// use apart::geom3::{Assembly3, box_stack};
+/// use apart::geom3::Assembly3;
+/// use apart::families::box_stack;
 /// let asm = Assembly3::new(None, box_stack(4)).unwrap();
 /// assert_eq!(asm.vertex_count(), 32);
 /// ```
@@ -426,7 +396,8 @@ pub fn box_stack(n: usize) -> Vec<PartInput3> {
 /// If `n < 2`.
 ///
 /// ```
-/// use apart::geom3::{Assembly3, cube_slab};
+/// use apart::geom3::Assembly3;
+/// use apart::families::cube_slab;
 /// let asm = Assembly3::new(None, cube_slab(3)).unwrap();
 /// assert_eq!((asm.parts.len(), asm.vertex_count()), (9, 72));
 /// ```
@@ -458,7 +429,8 @@ pub fn cube_slab(n: usize) -> Vec<PartInput3> {
 /// If a count is zero or the wall has fewer than two bricks.
 ///
 /// ```
-/// use apart::geom3::{Assembly3, brick_wall};
+/// use apart::geom3::Assembly3;
+/// use apart::families::brick_wall;
 /// let asm = Assembly3::new(None, brick_wall(3, 2, 1)).unwrap();
 /// // courses of 2, 3 (half, full, half) and 2 bricks
 /// assert_eq!(asm.parts.len(), 7);

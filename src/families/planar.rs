@@ -14,7 +14,7 @@
 //!
 //! Every generator is deterministic: the same arguments give the same assembly on every
 //! platform and every version of the dependencies (the random numbers come from the
-//! in-crate [`SplitMix64`], never from an external crate whose streams may change).
+//! in-crate [`SplitMix64`](super::SplitMix64), never from an external crate whose streams may change).
 //!
 //! Besides its parts (simple polygons, as a file would give them), a [`Generated`]
 //! assembly keeps the convex cells it was built from — unit squares, grid triangles,
@@ -23,90 +23,13 @@
 //! decomposition [`Assembly2`] computes (`002`, Section 3: `P_j ⊖ P_i = ⋃ P_j^l ⊖ P_i^k`
 //! holds for any convex decomposition).
 
-use super::assembly::{Assembly2, AssemblyError, PartInput};
-use super::clip::RatPoint;
+use super::placement::Placement;
+use super::rng::SplitMix64;
+use crate::geom2::{Assembly2, AssemblyError, PartInput, RatPoint};
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Signed, Zero};
 use std::collections::HashMap;
 use std::fmt;
-
-/// The splitmix64 generator (Steele, Lea & Flood 2014): 64 bits of state, fixed output
-/// stream, so every generated assembly is reproducible from its seed forever.
-///
-/// ```
-/// use apart::geom2::SplitMix64;
-/// let mut r = SplitMix64::new(7);
-/// let a = r.next_u64();
-/// assert_eq!(SplitMix64::new(7).next_u64(), a);
-/// assert!(r.below(10) < 10);
-/// ```
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SplitMix64 {
-    state: u64,
-}
-
-impl SplitMix64 {
-    /// A generator started at `seed`.
-    pub fn new(seed: u64) -> SplitMix64 {
-        SplitMix64 { state: seed }
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// A uniform integer in `0..n` (`n > 0`; returns 0 for `n == 0`), without modulo bias
-    /// (Lemire's multiply-and-reject).
-    pub fn below(&mut self, n: u64) -> u64 {
-        if n == 0 {
-            return 0;
-        }
-        let threshold = n.wrapping_neg() % n;
-        loop {
-            let m = self.next_u64() as u128 * n as u128;
-            if (m as u64) >= threshold {
-                return (m >> 64) as u64;
-            }
-        }
-    }
-
-    /// A uniform index in `0..n` (`n > 0`).
-    pub fn index(&mut self, n: usize) -> usize {
-        self.below(n as u64) as usize
-    }
-
-    /// `true` with probability `num / den`.
-    pub fn chance(&mut self, num: u64, den: u64) -> bool {
-        self.below(den) < num
-    }
-
-    /// Shuffles a slice (Fisher–Yates).
-    pub fn shuffle<T>(&mut self, v: &mut [T]) {
-        for i in (1..v.len()).rev() {
-            let j = self.index(i + 1);
-            v.swap(i, j);
-        }
-    }
-}
-
-/// The seed of the `index`-th input of a seeded series: a splitmix64 hash of both, so
-/// neighbouring indices and neighbouring seeds give unrelated inputs.
-///
-/// ```
-/// use apart::geom2::series_seed;
-/// assert_ne!(series_seed(1, 0), series_seed(1, 1));
-/// assert_eq!(series_seed(3, 9), series_seed(3, 9));
-/// ```
-pub fn series_seed(seed: u64, index: u64) -> u64 {
-    let mut r = SplitMix64::new(seed ^ index.wrapping_mul(0xd1b5_4a32_d192_ed03));
-    r.next_u64()
-}
 
 /// Why a generator argument is invalid.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -134,169 +57,6 @@ impl fmt::Display for GenerateError {
 }
 
 impl std::error::Error for GenerateError {}
-
-/// Primitive Pythagorean triples `(a, b, c)`, `a² + b² = c²`, by increasing `c`: the
-/// rotations [`Placement::random`] picks from.
-pub const PYTHAGOREAN_TRIPLES: [(i64, i64, i64); 12] = [
-    (3, 4, 5),
-    (5, 12, 13),
-    (8, 15, 17),
-    (7, 24, 25),
-    (20, 21, 29),
-    (12, 35, 37),
-    (9, 40, 41),
-    (28, 45, 53),
-    (11, 60, 61),
-    (33, 56, 65),
-    (48, 55, 73),
-    (65, 72, 97),
-];
-
-/// An exact rotation by the angle whose cosine is `a/c` and sine `b/c`.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Rotation {
-    a: i64,
-    b: i64,
-    c: i64,
-}
-
-impl Rotation {
-    /// The identity.
-    pub const IDENTITY: Rotation = Rotation { a: 1, b: 0, c: 1 };
-
-    /// The rotation with cosine `a/c` and sine `b/c`; `a² + b² = c²` and `c > 0` are checked.
-    ///
-    /// ```
-    /// use apart::geom2::Rotation;
-    /// assert!(Rotation::pythagorean(3, -4, 5).is_ok());
-    /// assert!(Rotation::pythagorean(1, 1, 1).is_err());
-    /// ```
-    pub fn pythagorean(a: i64, b: i64, c: i64) -> Result<Rotation, GenerateError> {
-        let sq = |x: i64| x as i128 * x as i128;
-        if c <= 0 || sq(a) + sq(b) != sq(c) {
-            return Err(GenerateError::NotPythagorean(a, b, c));
-        }
-        Ok(Rotation { a, b, c })
-    }
-
-    /// `(a, b, c)`.
-    pub fn triple(&self) -> (i64, i64, i64) {
-        (self.a, self.b, self.c)
-    }
-}
-
-/// An exact similarity `x ↦ scale · R · x + translation` (orientation-preserving).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Placement {
-    /// The rotation `R`.
-    pub rotation: Rotation,
-    /// A positive scale.
-    pub scale: BigRational,
-    /// The translation.
-    pub translation: RatPoint,
-}
-
-impl Placement {
-    /// The identity.
-    pub fn identity() -> Placement {
-        Placement {
-            rotation: Rotation::IDENTITY,
-            scale: BigRational::one(),
-            translation: [BigRational::zero(), BigRational::zero()],
-        }
-    }
-
-    /// A placement; the scale must be positive.
-    pub fn new(
-        rotation: Rotation,
-        scale: BigRational,
-        translation: RatPoint,
-    ) -> Result<Placement, GenerateError> {
-        if !scale.is_positive() {
-            return Err(GenerateError::NonPositiveScale(scale));
-        }
-        Ok(Placement {
-            rotation,
-            scale,
-            translation,
-        })
-    }
-
-    /// A random placement drawn from `rng`:
-    /// - `rotate`: a rotation from [`PYTHAGOREAN_TRIPLES`] in a random quadrant (with
-    ///   `decimal` only those whose `c` divides a power of ten — `(3, 4, 5)`, `(7, 24, 25)` —
-    ///   so coordinates stay finite decimals), otherwise none;
-    /// - `decimal`: scale `1/10` or `1/100` and a translation by decimals with at most two
-    ///   digits after the point (what CAD files in millimetres look like), otherwise scale 1
-    ///   and, when rotating, a translation by fractions `p/q`, `q ≤ 7`.
-    ///
-    /// Unrotated, non-decimal placements are the identity. No coordinate of a result is a
-    /// float; the float kernels round them when they read them.
-    pub fn random(rng: &mut SplitMix64, rotate: bool, decimal: bool) -> Placement {
-        let rotation = if rotate {
-            let (a, b, c) = if decimal {
-                [(3, 4, 5), (7, 24, 25)][rng.index(2)]
-            } else {
-                PYTHAGOREAN_TRIPLES[rng.index(PYTHAGOREAN_TRIPLES.len())]
-            };
-            let (a, b) = if rng.chance(1, 2) { (a, b) } else { (b, a) };
-            let a = if rng.chance(1, 2) { a } else { -a };
-            let b = if rng.chance(1, 2) { b } else { -b };
-            Rotation { a, b, c }
-        } else {
-            Rotation::IDENTITY
-        };
-        let frac = |rng: &mut SplitMix64, den: u64| -> BigRational {
-            let num = rng.below(40 * den + 1) as i64 - (20 * den) as i64;
-            BigRational::new(num.into(), (den as i64).into())
-        };
-        let (scale, translation) = if decimal {
-            let den = [10u64, 100][rng.index(2)];
-            let scale = BigRational::new(1.into(), (den as i64).into());
-            (scale, [frac(rng, den), frac(rng, den)])
-        } else if rotate {
-            let den = 1 + rng.below(7);
-            (BigRational::one(), [frac(rng, den), frac(rng, den)])
-        } else {
-            (
-                BigRational::one(),
-                [BigRational::zero(), BigRational::zero()],
-            )
-        };
-        Placement {
-            rotation,
-            scale,
-            translation,
-        }
-    }
-
-    /// Whether this is the identity map.
-    pub fn is_identity(&self) -> bool {
-        *self == Placement::identity()
-    }
-
-    /// The image of a point.
-    ///
-    /// ```
-    /// use apart::geom2::{Placement, Rotation};
-    /// use num_rational::BigRational;
-    /// let r = |n: i64, d: i64| BigRational::new(n.into(), d.into());
-    /// let p = Placement::new(Rotation::pythagorean(3, 4, 5).unwrap(), r(1, 1), [r(0, 1), r(1, 2)]).unwrap();
-    /// assert_eq!(p.apply(&[r(1, 1), r(0, 1)]), [r(3, 5), r(13, 10)]);
-    /// ```
-    pub fn apply(&self, p: &RatPoint) -> RatPoint {
-        let Rotation { a, b, c } = self.rotation;
-        let k = &self.scale / BigRational::from_integer(c.into());
-        let (a, b) = (
-            BigRational::from_integer(a.into()),
-            BigRational::from_integer(b.into()),
-        );
-        [
-            (&a * &p[0] - &b * &p[1]) * &k + &self.translation[0],
-            (&b * &p[0] + &a * &p[1]) * &k + &self.translation[1],
-        ]
-    }
-}
 
 /// The four random families of [`random_assembly`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -439,7 +199,7 @@ fn from_integer_parts(name: String, parts: Vec<PartCells>) -> Generated {
 /// Complexity: O(rows · cols).
 ///
 /// ```
-/// use apart::geom2::wall;
+/// use apart::families::wall;
 /// let w = wall(3, 4);
 /// assert_eq!(w.parts.len(), 3 * 4 + 1);
 /// let asm = w.assembly().unwrap();
@@ -485,7 +245,7 @@ pub fn wall(rows: usize, cols: usize) -> Generated {
 /// case), O(C³) in the worst case (outline checks while splitting a part).
 ///
 /// ```
-/// use apart::geom2::{random_assembly, Family};
+/// use apart::families::{random_assembly, Family};
 /// for f in Family::ALL {
 ///     let g = random_assembly(f, 6, 42);
 ///     assert_eq!(g.parts.len(), 6);
