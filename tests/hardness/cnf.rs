@@ -6,6 +6,7 @@ use apart::hardness::cnf::{
     Cnf, DimacsErrorKind, brute_force_count, count_models, evaluate, parse_dimacs, solve,
 };
 use num_bigint::BigUint;
+use num_traits::ToPrimitive;
 use proptest::prelude::*;
 
 proptest! {
@@ -83,4 +84,19 @@ fn dimacs_errors() {
     // a clause may span lines and lines may hold several clauses
     let f = parse_dimacs("p cnf 3 3\n1 2\n3 0 -1 0\n-2\n0\n").unwrap();
     assert_eq!(f.clauses, vec![vec![1, 2, 3], vec![-1], vec![-2]]);
+}
+
+#[test]
+fn seeded_formulas_agree_with_brute_force() {
+    for seed in 0..200u64 {
+        let n = 1 + (seed % 7) as usize;
+        let m = (seed % 23) as usize;
+        let f = random_ksat(n, m, 3, seed);
+        let bf = brute_force_count(&f).unwrap();
+        assert_eq!(count_models(&f).to_u64().unwrap(), bf, "{f:?}");
+        match solve(&f) {
+            Some(a) => assert!(evaluate(&f, &a)),
+            None => assert_eq!(bf, 0, "{f:?}"),
+        }
+    }
 }

@@ -329,23 +329,6 @@ pub fn count_models_bounded(cnf: &Cnf, max_decisions: u64) -> Option<BigUint> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::families::random_ksat;
-    use num_traits::ToPrimitive;
-
-    #[test]
-    fn agrees_with_brute_force() {
-        for seed in 0..200u64 {
-            let n = 1 + (seed % 7) as usize;
-            let m = (seed % 23) as usize;
-            let f = random_ksat(n, m, 3, seed);
-            let bf = brute_force_count(&f).unwrap();
-            assert_eq!(count_models(&f).to_u64().unwrap(), bf, "{f:?}");
-            match solve(&f) {
-                Some(a) => assert!(evaluate(&f, &a)),
-                None => assert_eq!(bf, 0, "{f:?}"),
-            }
-        }
-    }
 
     #[test]
     fn empty_and_trivial() {

@@ -432,7 +432,6 @@ fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::families::engine_model;
     use num_traits::Signed;
 
     fn q(n: i64, d: i64) -> BigRational {
@@ -565,7 +564,12 @@ mod tests {
     #[test]
     fn the_engine_frame_is_inside_the_engine() {
         // contact points span [-1, 16] × [0, 8] × [0, 16]; cylinders and threads included
-        let f = Frame::fit(&engine_model().rows());
+        let doc: serde_json::Value = serde_json::from_str(include_str!(
+            "../../../fixtures/contact/models/engine40.json"
+        ))
+        .unwrap();
+        let engine = crate::contact::json::contact_model_from_json(&doc).unwrap();
+        let f = Frame::fit(&engine.rows());
         assert!(f.unit == q(8, 1) || f.unit == q(16, 1), "{}", f.unit);
         for (c, (lo, hi)) in f.centre.iter().zip([(-1, 16), (0, 8), (0, 16)]) {
             assert!(*c >= q(lo, 1) && *c <= q(hi, 1), "{c}");
