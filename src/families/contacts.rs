@@ -54,6 +54,23 @@ fn point(rng: &mut SplitMix64, dim: usize) -> Vec<i64> {
     (0..dim).map(|_| small(rng, -2, 2)).collect()
 }
 
+/// The next pair of distinct parts of a random contact model: while the chain `1, 2, …`
+/// has not reached the last part, the next part of the chain against a random earlier one
+/// (so that the contact graph is connected); after that a random ordered pair.
+fn next_pair(rng: &mut SplitMix64, chain: &mut usize, parts: usize) -> (usize, usize) {
+    if *chain + 1 < parts {
+        *chain += 1;
+        (*chain, rng.index(*chain))
+    } else {
+        let a = rng.index(parts);
+        let mut b = rng.index(parts - 1);
+        if b >= a {
+            b += 1;
+        }
+        (a, b)
+    }
+}
+
 /// A random contact model: `parts` parts, `contacts` contacts (at least `parts − 1`, a chain
 /// keeps the contact graph connected), reproducible from `seed`.
 ///
@@ -70,17 +87,7 @@ pub fn random_contact_model(dim: usize, parts: usize, contacts: usize, seed: u64
     let mut chain = 0;
     while out.len() < contacts {
         let k = out.len();
-        let (a, b) = if chain + 1 < parts {
-            chain += 1;
-            (chain, rng.index(chain))
-        } else {
-            let a = rng.index(parts);
-            let mut b = rng.index(parts - 1);
-            if b >= a {
-                b += 1;
-            }
-            (a, b)
-        };
+        let (a, b) = next_pair(&mut rng, &mut chain, parts);
         let pair = if rng.chance(1, 2) { [a, b] } else { [b, a] };
         let roll = rng.below(20);
         let c = if roll < 7 {
@@ -173,19 +180,9 @@ pub fn random_point_contacts(parts: usize, c: usize, faces: bool, seed: u64) -> 
     let names: Vec<String> = (0..parts).map(|i| format!("P{i}")).collect();
     let mut out = Vec::new();
     let mut made = 0;
-    let mut k = 0;
+    let mut chain = 0;
     while made < c {
-        let (a, b) = if k + 1 < parts {
-            (k + 1, rng.index(k + 1))
-        } else {
-            let a = rng.index(parts);
-            let mut b = rng.index(parts - 1);
-            if b >= a {
-                b += 1;
-            }
-            (a, b)
-        };
-        k += 1;
+        let (a, b) = next_pair(&mut rng, &mut chain, parts);
         let n = loop {
             let v: Vec<i64> = (0..3).map(|_| small(&mut rng, -8, 8)).collect();
             if v.iter().any(|&x| x != 0) {

@@ -79,14 +79,18 @@ pub fn engine() -> Vec<PartInput3> {
         "head",
         box_with_holes("head", [0, 0, 11], [16, 8, 14], &head_holes),
     ));
-    for (k, &(x, y)) in head_bolts.iter().enumerate() {
-        parts.push(part(
-            &format!("head_bolt{k}"),
+    // a bolt: its shank from height `z0` up to its head, the top layer below `z1`
+    let bolt = |name: String, (x, y): (i64, i64), z0: i64, z1: i64| {
+        part(
+            &name,
             vec![
-                box_piece("shank", [x, y, 7], [x + 1, y + 1, 14]),
-                box_piece("head", [x - 1, y, 14], [x + 2, y + 1, 15]),
+                box_piece("shank", [x, y, z0], [x + 1, y + 1, z1 - 1]),
+                box_piece("head", [x - 1, y, z1 - 1], [x + 2, y + 1, z1]),
             ],
-        ));
+        )
+    };
+    for (k, &b) in head_bolts.iter().enumerate() {
+        parts.push(bolt(format!("head_bolt{k}"), b, 7, 15));
     }
     for (k, &(x, y)) in plugs.iter().enumerate() {
         parts.push(one(&format!("plug{k}"), [x, y, 12], [x + 1, y + 1, 14]));
@@ -96,14 +100,8 @@ pub fn engine() -> Vec<PartInput3> {
         "valve_cover",
         box_with_holes("cover", [3, 3, 14], [13, 6, 15], &cover_holes),
     ));
-    for (k, &(x, y)) in cover_bolts.iter().enumerate() {
-        parts.push(part(
-            &format!("cover_bolt{k}"),
-            vec![
-                box_piece("shank", [x, y, 12], [x + 1, y + 1, 15]),
-                box_piece("head", [x - 1, y, 15], [x + 2, y + 1, 16]),
-            ],
-        ));
+    for (k, &b) in cover_bolts.iter().enumerate() {
+        parts.push(bolt(format!("cover_bolt{k}"), b, 12, 16));
     }
     parts.push(one("intake", [2, 8, 12], [14, 10, 14]));
     parts.push(one("exhaust", [2, -2, 12], [14, 0, 14]));
@@ -213,35 +211,24 @@ pub fn engine_model() -> ContactModel {
         g(&names, "starter"),
         g(&names, "oil_filter"),
     );
-    // the crankshaft and the camshaft: bearings and thrust faces at both ends
+    // the crankshaft and the camshaft: a bearing at height `axis` and a thrust face spanning
+    // heights `faces` at both ends
+    let shaft =
+        |contacts: &mut Vec<Contact>, s: usize, housing: usize, axis: i64, [z0, z1]: [i64; 2]| {
+            contacts.push(cyl(s, housing, [0, 4, axis], x));
+            for (end, normal) in [(0, [-1, 0, 0]), (16, x)] {
+                contacts.push(face(
+                    s,
+                    housing,
+                    [[end, 3, z0], [end, 5, z0], [end, 5, z1], [end, 3, z1]],
+                    normal,
+                ));
+            }
+        };
     let crank = id(&mut names, "crankshaft");
-    contacts.push(cyl(crank, crankcase, [0, 4, 2], x));
-    contacts.push(face(
-        crank,
-        crankcase,
-        [[0, 3, 1], [0, 5, 1], [0, 5, 3], [0, 3, 3]],
-        [-1, 0, 0],
-    ));
-    contacts.push(face(
-        crank,
-        crankcase,
-        [[16, 3, 1], [16, 5, 1], [16, 5, 3], [16, 3, 3]],
-        x,
-    ));
+    shaft(&mut contacts, crank, crankcase, 2, [1, 3]);
     let cam = id(&mut names, "camshaft");
-    contacts.push(cyl(cam, head, [0, 4, 13], x));
-    contacts.push(face(
-        cam,
-        head,
-        [[0, 3, 12], [0, 5, 12], [0, 5, 13], [0, 3, 13]],
-        [-1, 0, 0],
-    ));
-    contacts.push(face(
-        cam,
-        head,
-        [[16, 3, 12], [16, 5, 12], [16, 5, 13], [16, 3, 13]],
-        x,
-    ));
+    shaft(&mut contacts, cam, head, 13, [12, 13]);
     // pistons in their bores, pinned to crank pins (offset axes, two up and two down)
     for k in 0..4i64 {
         let p = id(&mut names, &format!("piston{k}"));

@@ -309,9 +309,13 @@ pub fn random_quaternion(seed: u64, max: i64) -> [i64; 4] {
 /// ```
 pub fn transform_parts(parts: &[PartInput3], q: [i64; 4], t: &[BigRational; 3]) -> Vec<PartInput3> {
     let r = quaternion_matrix(q);
-    let map = |v: &RatPoint3| -> RatPoint3 {
+    map_vertices(parts, |v| {
         [0, 1, 2].map(|i| &r[i][0] * &v[0] + &r[i][1] * &v[1] + &r[i][2] * &v[2] + &t[i])
-    };
+    })
+}
+
+/// The parts with every vertex mapped by `f` (names and faces kept).
+fn map_vertices(parts: &[PartInput3], f: impl Fn(&RatPoint3) -> RatPoint3) -> Vec<PartInput3> {
     parts
         .iter()
         .map(|p| PartInput3 {
@@ -321,7 +325,7 @@ pub fn transform_parts(parts: &[PartInput3], q: [i64; 4], t: &[BigRational; 3]) 
                 .iter()
                 .map(|piece| PieceInput {
                     name: piece.name.clone(),
-                    vertices: piece.vertices.iter().map(map).collect(),
+                    vertices: piece.vertices.iter().map(&f).collect(),
                     faces: piece.faces.clone(),
                 })
                 .collect(),
@@ -340,28 +344,9 @@ pub fn transform_parts(parts: &[PartInput3], q: [i64; 4], t: &[BigRational; 3]) 
 pub fn scale_parts(parts: &[PartInput3], s: &BigInt, shift: &[BigInt; 3]) -> Vec<PartInput3> {
     assert!(s > &BigInt::zero(), "the scale factor must be positive");
     let s = BigRational::from_integer(s.clone());
-    parts
-        .iter()
-        .map(|p| PartInput3 {
-            name: p.name.clone(),
-            pieces: p
-                .pieces
-                .iter()
-                .map(|piece| PieceInput {
-                    name: piece.name.clone(),
-                    vertices: piece
-                        .vertices
-                        .iter()
-                        .map(|v| {
-                            [0, 1, 2]
-                                .map(|i| &v[i] * &s + BigRational::from_integer(shift[i].clone()))
-                        })
-                        .collect(),
-                    faces: piece.faces.clone(),
-                })
-                .collect(),
-        })
-        .collect()
+    map_vertices(parts, |v| {
+        [0, 1, 2].map(|i| &v[i] * &s + BigRational::from_integer(shift[i].clone()))
+    })
 }
 
 /// A stack of `n` boxes `[0, 2]² × [i, i + 1]`, parts `S0` (bottom) … `S{n−1}`: every part
