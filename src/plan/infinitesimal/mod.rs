@@ -37,27 +37,31 @@
 //! error); [`ContactRows::check_twist`] re-checks any answer exactly on the model's rows.
 
 mod cone;
+mod error;
 mod frame;
+mod ndbg;
 mod rays;
 mod search;
 
 pub use cone::EngineStats;
+pub use error::InfinitesimalError;
+use error::engine_error;
 pub use rays::{DEFAULT_MAX_LINES, InfinitesimalNdbg, RayCell, RaysError};
 
-use crate::blocking::{Dbg, Ndbg, PartSet};
-use crate::contact::model::{primitive_bigints, primitive_ints};
+#[cfg(doc)]
+use crate::blocking::Ndbg;
+use crate::blocking::PartSet;
+use crate::contact::model::primitive_ints;
 use crate::contact::{ContactModel, ContactRows};
 use crate::exact::row_kernel::{RowNum, RowTask};
-use crate::exact::{KernelError, RowKernel, RowSet, Sign};
+use crate::exact::{RowKernel, RowSet, Sign};
 use cone::{Engine, EngineError, Group};
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
 use search::{Mode, RawOutput, SearchTask, Spec, engine_bits};
 use std::cell::RefCell;
-use std::collections::HashSet;
 use std::fmt;
 use std::marker::PhantomData;
-use std::ops::ControlFlow;
 
 use frame::Frame;
 
@@ -151,61 +155,6 @@ impl Default for SearchOptions {
             node_budget: 5_000_000,
             verify_certificates: false,
         }
-    }
-}
-
-/// Why the planner could not answer.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum InfinitesimalError {
-    /// The kernel cannot represent the rows.
-    Kernel(KernelError),
-    /// A float kernel's LP failed.
-    Numerical {
-        /// The kernel.
-        kernel: &'static str,
-        /// What happened.
-        message: String,
-    },
-    /// An LP answer did not verify (checked runs only).
-    Certificate(String),
-    /// The search ran out of its node budget before it could answer (no split found yet, or,
-    /// for an [`Ndbg`] visit, the covering twists incomplete).
-    Budget {
-        /// The node budget ([`SearchOptions::node_budget`]).
-        budget: u64,
-    },
-}
-
-impl fmt::Display for InfinitesimalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            InfinitesimalError::Kernel(e) => write!(f, "{e}"),
-            InfinitesimalError::Numerical { kernel, message } => {
-                write!(f, "kernel {kernel}: {message}")
-            }
-            InfinitesimalError::Certificate(m) => write!(f, "an LP certificate failed: {m}"),
-            InfinitesimalError::Budget { budget } => {
-                write!(f, "the search ran out of its node budget ({budget} nodes)")
-            }
-        }
-    }
-}
-
-impl std::error::Error for InfinitesimalError {}
-
-impl From<KernelError> for InfinitesimalError {
-    fn from(e: KernelError) -> InfinitesimalError {
-        InfinitesimalError::Kernel(e)
-    }
-}
-
-fn engine_error<K: RowKernel>(e: EngineError) -> InfinitesimalError {
-    match e {
-        EngineError::Lp(l) => InfinitesimalError::Numerical {
-            kernel: K::NAME,
-            message: l.to_string(),
-        },
-        EngineError::Certificate(m) => InfinitesimalError::Certificate(m),
     }
 }
 
@@ -542,22 +491,6 @@ impl<K: RowKernel> Infinitesimal<K> {
         })
     }
 
-    /// Twists whose blocking graphs (restricted to `sub`) show every locally free
-    /// subassembly of `sub`, with those graphs' arcs `(i, j)` (`i` blocked by `j`); `false`
-    /// when the node budget ran out (the list is then incomplete). The cells of
-    /// [`Ndbg::visit`].
-    fn covering_twists(&self, sub: &PartSet) -> Result<(Vec<Cover>, bool), InfinitesimalError> {
-        let raw = self.search(sub, Mode::Cover, &self.ndbg_options, &mut |_, _| {})?;
-        let mut seen = HashSet::new();
-        let mut out = Vec::new();
-        for (w, arcs) in raw.witnesses.iter().zip(raw.blocked) {
-            if seen.insert(arcs.clone()) {
-                out.push((primitive_ints(&self.frame.twist_out(w)), arcs));
-            }
-        }
-        Ok((out, raw.finished))
-    }
-
     /// The best witness of one split (separating when possible), `None` when only the zero
     /// twist moves `moving` relative to `rest` (contacts with other parts are ignored).
     pub fn witness(
@@ -618,103 +551,5 @@ impl RowTask for WitnessTask<'_> {
         let mut e = Engine::new(self.d, rows, cands, self.constraints, false);
         Ok(e.find(&self.groups, &[], true, true)?
             .map(|f| (f.x.iter().map(RowNum::to_rational).collect(), f.separating)))
-    }
-}
-
-impl<K: RowKernel> Ndbg for Infinitesimal<K> {
-    type Cell = TwistCell;
-    type FreeSet = CutCone;
-    type Motion = Vec<BigInt>;
-    /// A budget stop ([`InfinitesimalError::Budget`], within [`Infinitesimal::ndbg_options`])
-    /// or an arithmetic limit of the kernel.
-    type Error = InfinitesimalError;
-
-    fn part_count(&self) -> usize {
-        self.rows.part_count()
-    }
-
-    /// The twists collected by the visits so far.
-    fn cell_count(&self) -> usize {
-        self.covers.borrow().len()
-    }
-
-    /// Visits one twist per distinct blocking graph of a covering set found by the search
-    /// (`Mode::Cover`). When the search ran out of its node budget the twists it found are
-    /// visited, then the visit fails with [`InfinitesimalError::Budget`] unless the visitor
-    /// stopped it: a split found in them is real, the absence of one means nothing.
-    fn visit(
-        &self,
-        sub: &PartSet,
-        visitor: &mut dyn FnMut(TwistCell, &Dbg) -> ControlFlow<()>,
-    ) -> Result<(), InfinitesimalError> {
-        if sub.len() < 2 {
-            return Ok(());
-        }
-        let (twists, complete) = self.covering_twists(sub)?;
-        let parts = sub.to_vec();
-        let mut local = vec![usize::MAX; self.rows.part_count()];
-        for (k, &p) in parts.iter().enumerate() {
-            local[p] = k;
-        }
-        for (twist, arcs) in twists {
-            let id = {
-                let mut c = self.covers.borrow_mut();
-                c.push(twist);
-                c.len() - 1
-            };
-            let mut dbg = Dbg::new(parts.clone());
-            for (i, j) in arcs {
-                dbg.add_arc(local[i], local[j]);
-            }
-            if visitor(TwistCell(id as u32), &dbg).is_break() {
-                return Ok(());
-            }
-        }
-        if complete {
-            Ok(())
-        } else {
-            Err(InfinitesimalError::Budget {
-                budget: self.ndbg_options.node_budget,
-            })
-        }
-    }
-
-    fn free_set(&self, moving: &PartSet, rest: &PartSet) -> CutCone {
-        let across = self.cut_groups(moving, rest).len();
-        match self.witness(moving, rest) {
-            Ok(w) => CutCone {
-                witness: w,
-                across,
-                error: None,
-            },
-            Err(e) => CutCone {
-                witness: None,
-                across,
-                error: Some(e),
-            },
-        }
-    }
-
-    fn free_set_is_empty(&self, free: &CutCone) -> bool {
-        free.witness.is_none()
-    }
-
-    fn pick_motion(&self, free: &CutCone) -> Option<Vec<BigInt>> {
-        free.witness.as_ref().map(|w| w.0.clone())
-    }
-
-    fn cell_motion(&self, cell: TwistCell, reversed: bool) -> Vec<BigInt> {
-        let t = self
-            .covers
-            .borrow()
-            .get(cell.0 as usize)
-            .cloned()
-            .unwrap_or_default();
-        let t = primitive_bigints(&t);
-        if reversed {
-            t.iter().map(|x| -x).collect()
-        } else {
-            t
-        }
     }
 }
