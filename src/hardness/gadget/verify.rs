@@ -301,6 +301,33 @@ pub fn removal_certificate(g: &Gadget, asm: &Assembly2, assignment: &[bool]) -> 
     removal_certificate_with_progress(g, asm, assignment, &mut |_, _, _| {})
 }
 
+/// One translation leg of a removal: the path found in the free space `fs` of `moving` among
+/// `fixed` from the origin to `target` (empty when there is none), re-checked by the swept
+/// collision test, and the first failure as a message (`what: error`, or "no translation
+/// path `into` the cavity").
+fn leg(
+    fs: &FreeSpace2,
+    moving: &[Vec<[BigInt; 2]>],
+    fixed: &[Vec<[BigInt; 2]>],
+    target: [i64; 2],
+    what: &str,
+    into: &str,
+) -> (Vec<RatPoint2>, Option<String>) {
+    match fs.path(&point([0, 0]), &point(target)) {
+        Ok(Some(p)) => {
+            let failed = check_translation_path(moving, fixed, &p)
+                .err()
+                .map(|e| format!("{what}: {e}"));
+            (p, failed)
+        }
+        Ok(None) => (
+            Vec::new(),
+            Some(format!("no translation path {into} the cavity")),
+        ),
+        Err(e) => (Vec::new(), Some(format!("{what}: {e}"))),
+    }
+}
+
 /// [`removal_certificate`], reporting the free-space stages.
 pub fn removal_certificate_with_progress(
     g: &Gadget,
@@ -326,15 +353,17 @@ pub fn removal_certificate_with_progress(
             c.failure = Some(m);
         }
     };
-    match fs.path(&point([0, 0]), &point(g.rotation_translation)) {
-        Ok(Some(p)) => {
-            if let Err(e) = check_translation_path(&mv, &fx, &p) {
-                fail(&mut cert, format!("path to the cavity: {e}"));
-            }
-            cert.to_cavity = p;
-        }
-        Ok(None) => fail(&mut cert, "no translation path to the cavity".into()),
-        Err(e) => fail(&mut cert, format!("path to the cavity: {e}")),
+    let (path, failed) = leg(
+        &fs,
+        &mv,
+        &fx,
+        g.rotation_translation,
+        "path to the cavity",
+        "to",
+    );
+    cert.to_cavity = path;
+    if let Some(m) = failed {
+        fail(&mut cert, m);
     }
     let placed = translate(&mv, g.rotation_translation);
     let c = [
@@ -349,15 +378,17 @@ pub fn removal_certificate_with_progress(
     let fs2 = FreeSpace2::with_progress(translation_obstacles(&turned, &fx), progress)
         .expect("pieces of a valid assembly are convex");
     cert.free_space[1] = fs2.stats;
-    match fs2.path(&point([0, 0]), &point(g.exit_translation)) {
-        Ok(Some(p)) => {
-            if let Err(e) = check_translation_path(&turned, &fx, &p) {
-                fail(&mut cert, format!("exit path: {e}"));
-            }
-            cert.exit = p;
-        }
-        Ok(None) => fail(&mut cert, "no translation path out of the cavity".into()),
-        Err(e) => fail(&mut cert, format!("exit path: {e}")),
+    let (path, failed) = leg(
+        &fs2,
+        &turned,
+        &fx,
+        g.exit_translation,
+        "exit path",
+        "out of",
+    );
+    cert.exit = path;
+    if let Some(m) = failed {
+        fail(&mut cert, m);
     }
     // outside: the turned subassembly at the exit translation lies above the box
     let lowest = turned
