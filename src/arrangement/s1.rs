@@ -204,28 +204,13 @@ pub fn ccw_cmp_from<K: Kernel>(
     a: &[K::Coord; 2],
     b: &[K::Coord; 2],
 ) -> Ordering {
-    let half = |x: &[K::Coord; 2]| -> u8 {
-        match K::cross_sign(base, x) {
-            Sign::Positive => 0,
-            Sign::Negative => 1,
-            Sign::Zero => {
-                if K::dot_sign(base, x).is_positive() {
-                    0
-                } else {
-                    1
-                }
-            }
-        }
-    };
-    let (ha, hb) = (half(a), half(b));
-    if ha != hb {
-        return ha.cmp(&hb);
-    }
-    match K::cross_sign(a, b) {
-        Sign::Positive => Ordering::Less,
-        Sign::Negative => Ordering::Greater,
-        Sign::Zero => Ordering::Equal,
-    }
+    super::sort::ccw_cmp(
+        a,
+        b,
+        |x| K::cross_sign(base, x),
+        |x| K::dot_sign(base, x).is_positive(),
+        |a, b| K::cross_sign(a, b),
+    )
 }
 
 /// Whether `d` lies on the closed arc running counter-clockwise from `from` to `to`.

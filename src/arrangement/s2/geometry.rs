@@ -16,28 +16,13 @@ pub fn ccw_cmp_on_circle<K: Kernel3>(
     a: &K::Dir,
     b: &K::Dir,
 ) -> Ordering {
-    let half = |x: &K::Dir| -> u8 {
-        match K::det3(n, base, x) {
-            Sign::Positive => 0,
-            Sign::Negative => 1,
-            Sign::Zero => {
-                if K::dot3(base, x).is_positive() {
-                    0
-                } else {
-                    1
-                }
-            }
-        }
-    };
-    let (ha, hb) = (half(a), half(b));
-    if ha != hb {
-        return ha.cmp(&hb);
-    }
-    match K::det3(n, a, b) {
-        Sign::Positive => Ordering::Less,
-        Sign::Negative => Ordering::Greater,
-        Sign::Zero => Ordering::Equal,
-    }
+    crate::arrangement::sort::ccw_cmp(
+        a,
+        b,
+        |x| K::det3(n, base, x),
+        |x| K::dot3(base, x).is_positive(),
+        |a, b| K::det3(n, a, b),
+    )
 }
 
 /// Whether `x` (on the circle of `n`) lies on the closed arc from `s` to `e`, counter-clockwise.
