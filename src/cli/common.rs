@@ -1,63 +1,10 @@
-//! Helpers shared by the subcommands: loading models, choosing kernels, formatting.
+//! Helpers shared by the subcommands: choosing kernels, formatting, progress bars, flag values.
 
-use super::{Error, KernelChoice};
+use super::KernelChoice;
 use crate::blocking::PartSet;
-use crate::geom2::Assembly2;
-use crate::io::{assembly2_from_json, parse_json};
 use crate::plan::FreeDirections;
 use num_bigint::BigInt;
 use serde_json::{Value, json};
-use std::path::Path;
-
-/// Default of `--max-piece-pairs` for planar assemblies: the planar NDBG computes one blocked
-/// arc set per pair of convex pieces of different parts, about 5 µs and 150 bytes each
-/// (2,000 separate squares: 2·10⁶ pairs, 9 s, 310 MB; 10,000 would need 8 GB).
-pub const MAX_PIECE_PAIRS_2D: u64 = 2_000_000;
-
-/// Default of `--max-piece-pairs` for polyhedral assemblies: the arrangement on S² grows
-/// faster than the pairs (100 separate cubes, 4,950 pairs: 6 s; 200 cubes: over a minute);
-/// the largest fixture, the stick maze, has 1,377.
-pub const MAX_PIECE_PAIRS_3D: u64 = 10_000;
-
-/// Pairs of pieces of different parts, for parts with the given numbers of pieces.
-fn piece_pairs(pieces: impl Iterator<Item = usize>) -> u128 {
-    let (mut sum, mut squares) = (0u128, 0u128);
-    for p in pieces {
-        sum += p as u128;
-        squares += (p as u128) * (p as u128);
-    }
-    (sum * sum - squares) / 2
-}
-
-/// Refuses (naming the file, the limit and `--max-piece-pairs`) an assembly with more
-/// pairs of pieces of different parts than [`super::max_piece_pairs`] allows.
-fn check_piece_pairs(
-    path: &Path,
-    pieces: impl Iterator<Item = usize>,
-    planar: bool,
-) -> Result<(), Error> {
-    let pairs = piece_pairs(pieces);
-    let limit = super::max_piece_pairs(planar);
-    if pairs > limit as u128 {
-        return Err(Error::file(
-            path,
-            format!(
-                "the assembly has {pairs} pairs of convex pieces of different parts, more than the limit of {limit} for {} assemblies (raise it with --max-piece-pairs)",
-                if planar { "planar" } else { "polyhedral" }
-            ),
-        ));
-    }
-    Ok(())
-}
-
-/// Reads and validates a planar assembly file; errors are prefixed with the file name.
-pub fn load_assembly2(path: &Path) -> Result<Assembly2, Error> {
-    let text = super::read_input(path)?;
-    let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
-    let a = assembly2_from_json(&doc).map_err(|e| Error::file(path, e))?;
-    check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)?;
-    Ok(a)
-}
 
 /// The name of a kernel choice for a model, as printed.
 pub fn kernel_label(choice: KernelChoice, fits_i64: bool) -> &'static str {
@@ -200,105 +147,6 @@ impl crate::experiments::Progress for Bars {
             b.finish();
         }
     }
-}
-
-/// An assembly of either dimension.
-pub enum Model {
-    /// A planar assembly (JSON with `"polygon"`/`"polygons"` parts).
-    Planar(Assembly2),
-    /// A polyhedral assembly (OBJ, or JSON with `"pieces"` parts).
-    Polyhedral(crate::geom3::Assembly3),
-}
-
-impl Model {
-    /// Part names.
-    pub fn names(&self) -> Vec<String> {
-        match self {
-            Model::Planar(a) => a.names(),
-            Model::Polyhedral(a) => a.names(),
-        }
-    }
-    /// Whether the exact kernel runs on machine integers.
-    pub fn fits_i64(&self) -> bool {
-        match self {
-            Model::Planar(a) => a.fits_exact_i64(),
-            Model::Polyhedral(a) => a.fits_exact_i64(),
-        }
-    }
-}
-
-/// An input file of the planners: an assembly, or a contact model (JSON with `"contacts"`).
-pub enum Input {
-    /// A validated planar or polyhedral assembly.
-    Model(Model),
-    /// A validated contact model.
-    Contacts(crate::contact::ContactModel),
-}
-
-/// Reads an input file once, within the input limits ([`super::read_input`]): `.obj` files
-/// are polyhedral assemblies; JSON files are contact models when they have `"contacts"`,
-/// polyhedral assemblies when their parts have `"pieces"`, planar ones otherwise. An
-/// assembly with more pairs of pieces than `--max-piece-pairs` is refused before any
-/// planner runs.
-pub fn load_input(path: &Path) -> Result<Input, Error> {
-    let text = super::read_input(path)?;
-    let model = if is_obj_path(path) {
-        crate::io::read_obj(&text)
-            .map(Model::Polyhedral)
-            .map_err(|e| Error::file(path, e))?
-    } else {
-        let doc = parse_json(&text).map_err(|e| Error::file(path, e))?;
-        if crate::contact::is_contact_model_json(&doc) {
-            return crate::contact::contact_model_from_json(&doc)
-                .map(Input::Contacts)
-                .map_err(|e| Error::file(path, e));
-        }
-        model_from_json(path, &doc)?
-    };
-    check_model(path, model).map(Input::Model)
-}
-
-/// Reads and validates an assembly file of either dimension ([`load_input`]; a contact
-/// model is refused: it has no geometry).
-pub fn load_model(path: &Path) -> Result<Model, Error> {
-    match load_input(path)? {
-        Input::Model(m) => Ok(m),
-        Input::Contacts(_) => Err(Error::file(
-            path,
-            "a contact model has no geometry for translations to infinity: use partition --motion infinitesimal",
-        )),
-    }
-}
-
-/// Whether `path` names an OBJ file (by its extension, any case).
-fn is_obj_path(path: &Path) -> bool {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
-}
-
-/// The assembly of a parsed JSON document (planar or polyhedral); errors name `path`.
-fn model_from_json(path: &Path, doc: &Value) -> Result<Model, Error> {
-    if crate::io::is_assembly3_json(doc) {
-        crate::io::assembly3_from_json(doc)
-            .map(Model::Polyhedral)
-            .map_err(|e| Error::file(path, e))
-    } else {
-        assembly2_from_json(doc)
-            .map(Model::Planar)
-            .map_err(|e| Error::file(path, e))
-    }
-}
-
-/// `model` if its piece pairs are within `--max-piece-pairs`.
-fn check_model(path: &Path, model: Model) -> Result<Model, Error> {
-    match &model {
-        Model::Planar(a) => check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)?,
-        Model::Polyhedral(a) => {
-            check_piece_pairs(path, a.parts.iter().map(|p| p.pieces.len()), false)?
-        }
-    }
-    Ok(model)
 }
 
 /// What the subcommands need to print an NDBG's answers, in either dimension.

@@ -2,7 +2,7 @@
 //! how often floating-point planners give wrong answers on degenerate contacts
 //! ([`crate::experiments::compare`]; the report's forms: [`crate::io::experiments::compare`]).
 
-use super::common::{Bars, load_assembly2};
+use super::common::Bars;
 use super::{Error, Outcome};
 use crate::experiments::compare::{
     CompareError, CompareSettings, Comparison, Generation, Hooks, Inputs,
@@ -135,7 +135,7 @@ impl crate::experiments::Progress for CliHooks<'_> {
 impl Hooks for CliHooks<'_> {
     type Error = Error;
     fn load(&mut self, path: &Path) -> Result<Assembly2, Error> {
-        load_assembly2(path)
+        super::load(path, crate::io::load::Loader::planar)
     }
     fn save(&mut self, index: usize, asm: &Assembly2) -> Result<Option<String>, Error> {
         let Some(dir) = self.save_to else {

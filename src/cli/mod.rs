@@ -34,6 +34,7 @@ pub mod reproduce;
 mod scaling;
 mod sequence;
 
+use crate::io::load::{DEFAULT_MAX_INPUT_BYTES, Limits, LoadError, Loader};
 use clap::{Parser, Subcommand, ValueEnum};
 use std::fmt;
 use std::path::Path;
@@ -127,12 +128,11 @@ struct Cli {
     limits: InputLimits,
 }
 
-/// Default of `--max-input-bytes`: 64 MiB (the largest fixture is under 1 MB; a JSON model
-/// takes about ten times its size in memory once parsed).
-pub const DEFAULT_MAX_INPUT_BYTES: u64 = 64 << 20;
-
-static MAX_INPUT_BYTES: std::sync::atomic::AtomicU64 =
-    std::sync::atomic::AtomicU64::new(DEFAULT_MAX_INPUT_BYTES);
+/// The limits of the flags, installed once per [`run`] ([`InputLimits::install`]).
+static LIMITS: std::sync::Mutex<Limits> = std::sync::Mutex::new(Limits {
+    max_input_bytes: DEFAULT_MAX_INPUT_BYTES,
+    max_piece_pairs: None,
+});
 
 /// Bounds on what the readers accept, for every subcommand (given before or after it).
 /// Each refusal is an error naming the file, the limit and the flag.
@@ -160,28 +160,19 @@ struct InputLimits {
     time_limit: Option<std::time::Duration>,
 }
 
-static MAX_PIECE_PAIRS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-
-/// The `--max-piece-pairs` limit for an assembly of the given dimension (its default,
-/// [`common::MAX_PIECE_PAIRS_2D`] or [`common::MAX_PIECE_PAIRS_3D`], when not given).
-pub fn max_piece_pairs(planar: bool) -> u64 {
-    match MAX_PIECE_PAIRS.load(std::sync::atomic::Ordering::Relaxed) {
-        0 if planar => common::MAX_PIECE_PAIRS_2D,
-        0 => common::MAX_PIECE_PAIRS_3D,
-        n => n,
-    }
-}
-
 impl InputLimits {
     /// Makes the limits the process's (the readers consult them).
     fn install(&self) {
-        MAX_INPUT_BYTES.store(self.max_input_bytes, std::sync::atomic::Ordering::Relaxed);
         crate::exact::set_max_digits(self.max_digits);
         crate::exact::set_max_grid_bits(self.max_grid_bits.max(1));
-        MAX_PIECE_PAIRS.store(
-            self.max_piece_pairs.map_or(0, |n| n.max(1)),
-            std::sync::atomic::Ordering::Relaxed,
-        );
+        let limits = Limits {
+            max_input_bytes: self.max_input_bytes,
+            max_piece_pairs: self.max_piece_pairs.map(|n| n.max(1)),
+        };
+        match LIMITS.lock() {
+            Ok(mut l) => *l = limits,
+            Err(poisoned) => *poisoned.into_inner() = limits,
+        }
     }
 }
 
@@ -320,49 +311,20 @@ fn seconds_text(d: std::time::Duration) -> String {
     }
 }
 
-/// Reads a whole input file as UTF-8 text, without its byte-order mark; refuses (naming the
-/// file, the limit and `--max-input-bytes`) a file larger than the limit, reading no more
-/// than the limit (a device or a pipe that never ends is refused too).
-pub fn read_input(path: &Path) -> Result<String, Error> {
-    use std::io::Read;
-    let limit = MAX_INPUT_BYTES.load(std::sync::atomic::Ordering::Relaxed);
-    let too_large = || {
-        Error::file(
-            path,
-            format!(
-                "the file is larger than the limit of {limit} bytes (raise it with --max-input-bytes)"
-            ),
-        )
-    };
+/// Loads `path` with `read` ([`Loader::text`], [`Loader::model`], …) within the limits of
+/// the flags, noting the file for the time limit's message.
+pub fn load<T>(
+    path: &Path,
+    read: impl FnOnce(&Loader, &Path) -> Result<T, LoadError>,
+) -> Result<T, Error> {
     if let Ok(mut v) = INPUTS.lock() {
         v.push(path.to_path_buf());
     }
-    let file =
-        std::fs::File::open(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
-    if file
-        .metadata()
-        .is_ok_and(|m| m.is_file() && m.len() > limit)
-    {
-        return Err(too_large());
-    }
-    let mut bytes = Vec::new();
-    file.take(limit.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
-    if bytes.len() as u64 > limit {
-        return Err(too_large());
-    }
-    let mut text = String::from_utf8(bytes).map_err(|e| {
-        Error::file(
-            path,
-            format!(
-                "cannot read: not UTF-8 text (invalid byte at offset {})",
-                e.utf8_error().valid_up_to()
-            ),
-        )
-    })?;
-    if text.starts_with('\u{feff}') {
-        text.drain(..'\u{feff}'.len_utf8());
-    }
-    Ok(text)
+    let limits = LIMITS.lock().map_or_else(|p| *p.into_inner(), |l| *l);
+    read(&Loader::new(limits), path).map_err(|e| Error::new(e.to_string()))
+}
+
+/// Reads a whole input file as text within `--max-input-bytes` ([`Loader::text`]).
+pub fn read_input(path: &Path) -> Result<String, Error> {
+    load(path, Loader::text)
 }

@@ -2,7 +2,8 @@
 //! (planar or polyhedral) by a single translation; with `--motion infinitesimal` (also on a
 //! contact model) the locally free splits, see [`super::partition_infinitesimal`].
 
-use super::common::{Describe, Model, Progress, kernel_label, load_model, names_of, names_text};
+use super::common::{Describe, Progress, kernel_label, names_of, names_text};
+use crate::io::load::{Loader, Model};
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::PartSet;
 use crate::exact::{Kernel, Kernel3};
@@ -189,7 +190,7 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
         return super::partition_infinitesimal::run(args);
     }
     // a contact model is refused by `load_model`, after a bounded read
-    let model = load_model(&args.file)?;
+    let model = super::load(&args.file, Loader::model)?;
     let answer = match &model {
         Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
         Model::Polyhedral(a) => {

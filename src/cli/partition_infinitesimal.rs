@@ -8,13 +8,12 @@
 //! `vx vy vz wx wy wz` in space, the motion of `moving` relative to the rest) and `kind`
 //! (`separating` or `sliding`); these names are a contract.
 
-use super::common::{Input, Model, Progress, load_input, names_of, names_text};
+use super::common::{Progress, names_of, names_text};
+use crate::io::load::{LoadedContacts, Loader, Source};
 use super::partition::PartitionArgs;
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::{Ndbg, PartSet};
-use crate::contact::{
-    ContactModel, ContactRows, planar_contacts, polyhedral_contacts, simplify, twist_names,
-};
+use crate::contact::{ContactRows, simplify, twist_names};
 use crate::exact::{Exact, Kernel, NaiveF64, RobustF64, RowKernel};
 use crate::io::json::ints_json;
 use crate::plan::{
@@ -23,7 +22,6 @@ use crate::plan::{
 };
 use num_bigint::BigInt;
 use serde_json::{Value, json};
-use std::path::Path;
 
 /// How the locally free splits are found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Default)]
@@ -33,33 +31,6 @@ pub enum Method {
     Search,
     /// The paper's method: one blocking graph per ray of the arrangement on S⁵ (O(m·c⁵)).
     Rays,
-}
-
-/// Where a contact model came from.
-pub struct LoadedContacts {
-    /// The model as read or computed.
-    pub model: ContactModel,
-    /// `"contact model"`, `"planar assembly"` or `"polyhedral assembly"`.
-    pub source: &'static str,
-}
-
-/// Reads a contact model, or computes the exact contacts of an assembly file (the file is
-/// read once, within `--max-input-bytes`); errors name the file.
-pub fn load_contacts(path: &Path) -> Result<LoadedContacts, Error> {
-    match load_input(path)? {
-        Input::Contacts(model) => Ok(LoadedContacts {
-            model,
-            source: "contact model",
-        }),
-        Input::Model(Model::Planar(a)) => Ok(LoadedContacts {
-            model: planar_contacts(&a),
-            source: "planar assembly",
-        }),
-        Input::Model(Model::Polyhedral(a)) => Ok(LoadedContacts {
-            model: polyhedral_contacts(&a).map_err(|e| Error::file(path, e))?,
-            source: "polyhedral assembly",
-        }),
-    }
 }
 
 struct Answer {
@@ -129,7 +100,7 @@ fn finish(
     let mut text = format!(
         "{} ({}): {} parts, {} contacts, {} rows in R^{}, kernel {}\n{summary}",
         args.file.display(),
-        loaded.source,
+        loaded.source.name(),
         rows.part_count(),
         rows.constraints.len(),
         rows.rows.len(),
@@ -151,7 +122,7 @@ fn finish(
     out["contacts"] = json!(rows.constraints.len());
     out["rows"] = json!(rows.rows.len());
     out["input_contacts"] = json!(loaded.model.contacts.len());
-    out["source"] = json!(loaded.source);
+    out["source"] = json!(loaded.source.name());
     out["kernel"] = json!(kernel_name(args.kernel));
     out["exact"] = json!(args.kernel == KernelChoice::Exact);
     Answer {
@@ -342,8 +313,8 @@ fn rays<K: RowKernel>(
 
 /// Runs `apart partition --motion infinitesimal`.
 pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
-    let loaded = load_contacts(&args.file)?;
-    let model = if loaded.source == "contact model" {
+    let loaded = super::load(&args.file, Loader::contacts)?;
+    let model = if loaded.source == Source::ContactModel {
         loaded.model.clone()
     } else {
         simplify(&loaded.model)

@@ -230,11 +230,11 @@ fn draw<K: Kernel>(asm: &Assembly2, args: &RenderArgs) -> Result<String, Error> 
 
 /// Runs `apart render`.
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
-    let svg = match super::common::load_model(&args.file)? {
-        super::common::Model::Planar(asm) => {
+    let svg = match super::load(&args.file, crate::io::load::Loader::model)? {
+        crate::io::load::Model::Planar(asm) => {
             crate::with_kernel!(args.kernel, asm.fits_exact_i64(), draw, &asm, args)?
         }
-        super::common::Model::Polyhedral(asm) => crate::with_kernel!(
+        crate::io::load::Model::Polyhedral(asm) => crate::with_kernel!(
             args.kernel,
             asm.fits_exact_i64(),
             draw3,

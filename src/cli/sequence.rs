@@ -1,7 +1,8 @@
 //! `apart sequence FILE [--count] [--kernel K] [--json] [--dot]`: a full disassembly, and the
 //! number of assembly trees.
 
-use super::common::{Describe, Model, Progress, kernel_label, load_model, names_of, names_text};
+use super::common::{Describe, Progress, kernel_label, names_of, names_text};
+use crate::io::load::{Loader, Model};
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::PartSet;
 use crate::exact::{Kernel, Kernel3};
@@ -181,7 +182,7 @@ fn answer<N: Describe>(
 
 /// Runs `apart sequence`.
 pub fn run(args: &SequenceArgs) -> Result<Outcome, Error> {
-    let model = load_model(&args.file)?;
+    let model = super::load(&args.file, Loader::model)?;
     let (printed, yes) = match &model {
         Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
         Model::Polyhedral(a) => {

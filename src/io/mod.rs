@@ -11,6 +11,7 @@ mod error;
 pub mod experiments;
 pub mod gadget;
 pub mod json;
+pub mod load;
 pub mod svg;
 
 pub use assembly2::{

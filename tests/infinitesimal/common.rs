@@ -1,7 +1,7 @@
 //! Helpers: fixtures as contact models, answers of a kernel, the brute-force oracle.
 
 use apart::blocking::PartSet;
-use apart::cli::partition_infinitesimal::load_contacts;
+use apart::io::load::{Source, load_contacts};
 use apart::contact::{ContactModel, ContactRows, simplify};
 use apart::exact::lp::{Constraint, LpAnswer, solve_checked};
 use apart::exact::{RowKernel, RowSet, linalg};
@@ -14,7 +14,7 @@ use std::path::Path;
 /// simplified.
 pub fn fixture_model(path: &Path) -> ContactModel {
     let l = load_contacts(path).unwrap_or_else(|e| panic!("{e}"));
-    if l.source == "contact model" {
+    if l.source == Source::ContactModel {
         l.model
     } else {
         simplify(&l.model)

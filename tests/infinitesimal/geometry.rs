@@ -16,7 +16,7 @@
 
 use super::common::{search, splits_of};
 use apart::blocking::{Ndbg, PartSet};
-use apart::cli::common::{Model, load_model};
+use apart::io::load::{Model, load_model};
 use apart::contact::{ContactRows, planar_contacts, polyhedral_contacts, simplify};
 use apart::exact::lp::{Constraint, solve_checked};
 use apart::exact::{Exact, Sign};
