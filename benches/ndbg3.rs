@@ -7,9 +7,9 @@
 //! stick_maze_4 spent about 260 s) and the hand-made fixtures.
 
 use apart::blocking::PartSet;
-use apart::io::load::{Model, load_model};
 use apart::exact::{Exact, Kernel3, NaiveF64, RobustF64};
 use apart::geom3::Assembly3;
+use apart::io::load::{Model, load_model};
 use apart::plan::{TranslationNdbg3, partition_all};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -4,16 +4,15 @@
 //! sequences, trees and their linear orders, and a sequence chosen by a
 //! stated criterion. Exit 0 when the product has an assembly tree, 1 when not.
 
-use super::cone::cone_json;
 use super::{Error, Outcome, read_input};
-use crate::plan::{AndOrGraph, AssemblyTree};
+use crate::io::answers::andor::{self, AndorAnswer};
+use crate::io::answers::pretty;
 use crate::relational::{
-    FeasibilitySpec, GenerateOptions, GeometricSpec, LocalMotion, MechanicalSpec, Model, Origin,
-    StabilitySpec, WholeSpec, fewest_reorientations, generate_and_or_graph, hyperarc_motions,
-    parse_model, parse_oracle_file, reorientations,
+    FeasibilitySpec, GenerateOptions, GeometricSpec, MechanicalSpec, Model, StabilitySpec,
+    WholeSpec, fewest_reorientations, generate_and_or_graph, parse_model, parse_oracle_file,
+    reorientations,
 };
 use clap::ValueEnum;
-use serde_json::{Value, json};
 use std::path::PathBuf;
 
 /// The geometric predicate flag.
@@ -141,46 +140,6 @@ fn spec_of(args: &AndorArgs, model: &Model) -> Result<FeasibilitySpec, Error> {
     Ok(spec)
 }
 
-fn names(model: &Model, g: &AndOrGraph<Origin>, node: usize) -> Vec<String> {
-    model.part_names(g.nodes[node].iter())
-}
-
-fn tree_json(model: &Model, g: &AndOrGraph<Origin>, t: &AssemblyTree) -> Value {
-    json!({
-        "parts": names(model, g, t.node),
-        "hyperarc": t.hyperarc,
-        "children": t.children.iter().map(|c| tree_json(model, g, c)).collect::<Vec<_>>(),
-    })
-}
-
-fn tree_text(model: &Model, g: &AndOrGraph<Origin>, t: &AssemblyTree) -> String {
-    if t.children.is_empty() {
-        return names(model, g, t.node).join(" ");
-    }
-    format!(
-        "[{} + {}]",
-        tree_text(model, g, &t.children[0]),
-        tree_text(model, g, &t.children[1])
-    )
-}
-
-fn op_text(model: &Model, g: &AndOrGraph<Origin>, h: usize) -> String {
-    let a = &g.hyperarcs[h];
-    format!(
-        "join {{{}}} to {{{}}}",
-        names(model, g, a.children[0]).join(" "),
-        names(model, g, a.children[1]).join(" ")
-    )
-}
-
-fn motion_json(m: &LocalMotion<num_bigint::BigInt>) -> Value {
-    match m {
-        LocalMotion::Translation(c) => json!({"kind": "translation", "cone": cone_json(c)}),
-        LocalMotion::Screw(c) => json!({"kind": "screw", "cone": cone_json(c)}),
-        LocalMotion::Jammed(why) => json!({"kind": "none", "reason": why}),
-    }
-}
-
 /// Runs `apart andor`.
 pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
     let text = read_input(&args.model)?;
@@ -199,21 +158,16 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
     let trees = g.count_trees();
     let outcome = Outcome::from_bool(trees > num_bigint::BigUint::from(0u32));
     if args.dot {
-        let label = |o: &Origin| match o {
-            Origin::Analysed => String::new(),
-            Origin::Inferred => "inferred".to_string(),
-        };
-        let name = |i: usize| model.parts[i].name.clone();
-        out!("{}", g.to_dot(&name, &label));
+        out!("{}", andor::dot(&model, g));
         return Ok(outcome);
     }
     let listed = g.trees(args.trees.max(if args.sequences > 0 { 1 } else { 0 }));
-    let mut seqs: Vec<Vec<usize>> = Vec::new();
+    let mut sequences: Vec<Vec<usize>> = Vec::new();
     for t in &listed {
-        if seqs.len() >= args.sequences {
+        if sequences.len() >= args.sequences {
             break;
         }
-        seqs.extend(t.linear_orders(args.sequences - seqs.len()));
+        sequences.extend(t.linear_orders(args.sequences - sequences.len()));
     }
     let chosen = match args.choose {
         None => None,
@@ -226,104 +180,27 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
             (t, d, re)
         }),
     };
-    if args.json {
-        let mut v = json!({
-            "nodes": g.nodes.len(),
-            "hyperarcs": g.hyperarcs.len(),
-            "decompositions_analysed": r.analysed,
-            "decompositions_inferred_feasible": r.inferred_feasible,
-            "decompositions_inferred_infeasible": r.inferred_infeasible,
-            "cut_sets": r.cut_sets(),
-            "assembly_trees": trees.to_string(),
-            "assembly_sequences": g.count_sequences().to_string(),
-            "parts": model.parts.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
-        });
-        if !args.count {
-            let motions = hyperarc_motions(&model, g);
-            v["graph"] = json!({
-                "nodes": (0..g.nodes.len()).map(|i| json!({"id": i, "parts": names(&model, g, i)})).collect::<Vec<_>>(),
-                "hyperarcs": g.hyperarcs.iter().enumerate().map(|(k, h)| {
-                    let cut: Vec<String> = {
-                        let d = crate::relational::Decomposition {
-                            model: &model, assembly: &g.nodes[h.parent],
-                            moving: &g.nodes[h.children[0]], fixed: &g.nodes[h.children[1]],
-                        };
-                        d.cut_contacts().iter().map(|&c| model.contacts[c].name.clone()).collect()
-                    };
-                    json!({
-                        "id": k, "parent": h.parent, "children": h.children,
-                        "moving": names(&model, g, h.children[0]),
-                        "fixed": names(&model, g, h.children[1]),
-                        "contacts": cut,
-                        "origin": match h.label { Origin::Analysed => "analysed", Origin::Inferred => "inferred" },
-                        "motion": motion_json(&motions[k]),
-                    })
-                }).collect::<Vec<_>>(),
-            });
-        }
-        if args.trees > 0 {
-            v["trees"] = Value::Array(
-                listed
-                    .iter()
-                    .take(args.trees)
-                    .map(|t| tree_json(&model, g, t))
-                    .collect(),
-            );
-        }
-        if args.sequences > 0 {
-            v["sequences"] = json!(seqs);
-        }
-        if let Some((t, d, re)) = &chosen {
-            v["chosen"] = json!({
-                "criterion": format!("{:?}", args.choose.expect("set")).to_lowercase(),
-                "tree": tree_json(&model, g, t), "depth": d, "reorientations": re,
-                "sequence": t.linear_orders(1).swap_remove(0),
-            });
-        }
-        outln!("{}", serde_json::to_string_pretty(&v).expect("JSON"));
-        return Ok(outcome);
-    }
-    outln!("model: {}", model.name.as_deref().unwrap_or("(unnamed)"));
-    outln!("nodes: {}", g.nodes.len());
-    outln!("hyperarcs: {}", g.hyperarcs.len());
-    outln!("decompositions analysed: {}", r.analysed);
-    if args.prune {
-        outln!(
-            "decompositions inferred: {} feasible, {} infeasible",
-            r.inferred_feasible,
-            r.inferred_infeasible
-        );
-    }
-    outln!("assembly trees: {trees}");
-    outln!("assembly sequences: {}", g.count_sequences());
-    if !args.count {
-        for (k, h) in g.hyperarcs.iter().enumerate() {
-            outln!(
-                "  h{k}: {{{}}} -> {{{}}} + {{{}}}{}",
-                names(&model, g, h.parent).join(" "),
-                names(&model, g, h.children[0]).join(" "),
-                names(&model, g, h.children[1]).join(" "),
-                if h.label == Origin::Inferred {
-                    "  (inferred)"
-                } else {
-                    ""
-                }
-            );
-        }
-    }
-    for (i, t) in listed.iter().take(args.trees).enumerate() {
-        outln!("tree {}: {}", i + 1, tree_text(&model, g, t));
-    }
-    for (i, s) in seqs.iter().enumerate() {
-        let ops: Vec<String> = s.iter().map(|&h| op_text(&model, g, h)).collect();
-        outln!("sequence {}: {}", i + 1, ops.join("; "));
-    }
-    if let Some((t, d, re)) = &chosen {
-        outln!(
-            "chosen ({}): {}  depth {d}, reorientations {re}",
-            format!("{:?}", args.choose.expect("set")).to_lowercase(),
-            tree_text(&model, g, t)
-        );
-    }
+    let answer = AndorAnswer {
+        model: &model,
+        generated: &r,
+        trees,
+        count_only: args.count,
+        prune: args.prune,
+        listed,
+        max_trees: args.trees,
+        sequences,
+        max_sequences: args.sequences,
+        chosen: chosen.map(|(tree, depth, reorientations)| andor::Chosen {
+            criterion: format!("{:?}", args.choose.expect("set")).to_lowercase(),
+            tree,
+            depth,
+            reorientations,
+        }),
+    };
+    super::print_out(&if args.json {
+        pretty(&answer.json())
+    } else {
+        answer.text()
+    })?;
     Ok(outcome)
 }

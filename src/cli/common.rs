@@ -1,62 +1,49 @@
-//! Helpers shared by the subcommands: choosing kernels, formatting, progress bars, flag values.
+//! Helpers shared by the subcommands: kernel labels, the translation NDBGs with progress
+//! bars, progress bars, flag values.
 
-use super::KernelChoice;
-use crate::blocking::PartSet;
-use crate::plan::FreeDirections;
-use num_bigint::BigInt;
-use serde_json::{Value, json};
+use super::{Error, KernelChoice};
+use crate::exact::{Kernel, Kernel3};
+use crate::geom2::Assembly2;
+use crate::geom3::Assembly3;
+use crate::plan::{TranslationNdbg2, TranslationNdbg3};
+use std::path::Path;
 
 /// The name of a kernel choice for a model, as printed.
 pub fn kernel_label(choice: KernelChoice, fits_i64: bool) -> &'static str {
     crate::exact::KernelChoice::from(choice).label(fits_i64)
 }
 
-/// Part names of a set.
-pub fn names_of(names: &[String], set: &PartSet) -> Vec<String> {
-    set.iter().map(|i| names[i].clone()).collect()
+/// The planar NDBG of `asm` on kernel `K`, with a progress bar over the pairs of pieces.
+pub fn ndbg2<K: Kernel>(
+    asm: &Assembly2,
+    quiet: bool,
+    file: &Path,
+) -> Result<TranslationNdbg2<K>, Error> {
+    let progress = Progress::new(quiet, "blocked arcs");
+    let ndbg = TranslationNdbg2::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
+        .map_err(|e| Error::file(file, e))?;
+    progress.finish();
+    Ok(ndbg)
 }
 
-/// Part names of a set for text output: `a, b, c`, abbreviated beyond 12 names.
-pub fn names_text(names: &[String], set: &PartSet) -> String {
-    let n = set.len();
-    if n <= 12 {
-        return names_of(names, set).join(", ");
-    }
-    let head: Vec<String> = set.iter().take(8).map(|i| names[i].clone()).collect();
-    format!("{}, … ({} parts)", head.join(", "), n)
-}
-
-/// An integer vector as JSON.
-pub fn vec_json(v: &[BigInt]) -> Value {
-    crate::io::json::ints_json(v)
-}
-
-/// A vector as `(x, y)` text.
-pub fn vec_text(v: &[BigInt]) -> String {
-    let s: Vec<String> = v.iter().map(|x| x.to_string()).collect();
-    format!("({})", s.join(", "))
-}
-
-/// Free directions as JSON: `{"at": [x, y]}` or `{"from": [..], "to": [..]}`.
-pub fn free_json(d: &FreeDirections) -> Value {
-    match d {
-        FreeDirections::At(v) => json!({"at": vec_json(v)}),
-        FreeDirections::Arc { from, to } => json!({"from": vec_json(from), "to": vec_json(to)}),
-        FreeDirections::Circle => json!({"circle": true}),
-    }
-}
-
-/// Free directions as text.
-pub fn free_text(d: &FreeDirections) -> String {
-    match d {
-        FreeDirections::At(v) => format!("exactly {}", vec_text(v)),
-        FreeDirections::Arc { from, to } => format!(
-            "closed arc {} → {} (counter-clockwise)",
-            vec_text(from),
-            vec_text(to)
-        ),
-        FreeDirections::Circle => "every direction".to_string(),
-    }
+/// The spatial NDBG of `asm` on kernel `K`, with a progress bar over the pairs of pieces
+/// (and the stage `phase` once they are done, if given).
+pub fn ndbg3<K: Kernel3>(
+    asm: &Assembly3,
+    quiet: bool,
+    file: &Path,
+    phase: Option<&'static str>,
+) -> Result<TranslationNdbg3<K>, Error> {
+    let progress = Progress::new(quiet, "blocked regions");
+    let ndbg = TranslationNdbg3::<K>::with_progress(asm, &mut |d, t| {
+        progress.update(d, t);
+        if let Some(p) = phase.filter(|_| d == t) {
+            progress.phase(p);
+        }
+    })
+    .map_err(|e| Error::file(file, e))?;
+    progress.finish();
+    Ok(ndbg)
 }
 
 /// A progress bar on stderr (drawn only when stderr is a terminal and not quiet).
@@ -146,99 +133,6 @@ impl crate::experiments::Progress for Bars {
         if let Some((_, b)) = &self.bar {
             b.finish();
         }
-    }
-}
-
-/// What the subcommands need to print an NDBG's answers, in either dimension.
-pub trait Describe: crate::blocking::Ndbg {
-    /// Free cells as JSON entries.
-    fn free_entries(&self, free: &Self::FreeSet) -> Vec<Value>;
-    /// Free cells as text lines.
-    fn free_lines(&self, free: &Self::FreeSet) -> Vec<String>;
-    /// A motion as JSON.
-    fn motion_json(&self, m: &Self::Motion) -> Value;
-    /// A motion as text.
-    fn motion_text(&self, m: &Self::Motion) -> String;
-    /// Extra JSON fields describing the arrangement.
-    fn stats(&self) -> serde_json::Map<String, Value>;
-}
-
-impl<K: crate::exact::Kernel> Describe for crate::plan::TranslationNdbg2<K> {
-    fn free_entries(&self, free: &Self::FreeSet) -> Vec<Value> {
-        self.describe(free).iter().map(free_json).collect()
-    }
-    fn free_lines(&self, free: &Self::FreeSet) -> Vec<String> {
-        self.describe(free).iter().map(free_text).collect()
-    }
-    fn motion_json(&self, m: &[BigInt; 2]) -> Value {
-        vec_json(m)
-    }
-    fn motion_text(&self, m: &[BigInt; 2]) -> String {
-        vec_text(m)
-    }
-    fn stats(&self) -> serde_json::Map<String, Value> {
-        let mut o = serde_json::Map::new();
-        o.insert("dimension".into(), json!(2));
-        o.insert("critical_directions".into(), json!(self.directions().len()));
-        o.insert("piece_pairs".into(), json!(self.piece_pairs));
-        o
-    }
-}
-
-/// A free cell of S² as JSON.
-pub fn free3_json(c: &crate::plan::FreeCell3) -> Value {
-    use crate::plan::FreeCell3;
-    match c {
-        FreeCell3::At(v) => json!({"kind": "vertex", "at": vec_json(v)}),
-        FreeCell3::Arc { from, to, normal } => {
-            json!({"kind": "arc", "from": vec_json(from), "to": vec_json(to), "normal": vec_json(normal)})
-        }
-        FreeCell3::Circle { normal } => json!({"kind": "circle", "normal": vec_json(normal)}),
-        FreeCell3::Face { interior } => json!({"kind": "face", "interior": vec_json(interior)}),
-    }
-}
-
-/// A free cell of S² as text.
-pub fn free3_text(c: &crate::plan::FreeCell3) -> String {
-    use crate::plan::FreeCell3;
-    match c {
-        FreeCell3::At(v) => format!("exactly {}", vec_text(v)),
-        FreeCell3::Arc { from, to, normal } => {
-            format!(
-                "arc {} → {} of the great circle ⟂ {} (counter-clockwise about it)",
-                vec_text(from),
-                vec_text(to),
-                vec_text(normal)
-            )
-        }
-        FreeCell3::Circle { normal } => format!("the whole great circle ⟂ {}", vec_text(normal)),
-        FreeCell3::Face { interior } => format!(
-            "a face (region) of directions around {}",
-            vec_text(interior)
-        ),
-    }
-}
-
-impl<K: crate::exact::Kernel3> Describe for crate::plan::TranslationNdbg3<K> {
-    fn free_entries(&self, free: &Self::FreeSet) -> Vec<Value> {
-        self.describe(free).iter().map(free3_json).collect()
-    }
-    fn free_lines(&self, free: &Self::FreeSet) -> Vec<String> {
-        self.describe(free).iter().map(free3_text).collect()
-    }
-    fn motion_json(&self, m: &[BigInt; 3]) -> Value {
-        vec_json(m)
-    }
-    fn motion_text(&self, m: &[BigInt; 3]) -> String {
-        vec_text(m)
-    }
-    fn stats(&self) -> serde_json::Map<String, Value> {
-        let (v, e, f) = self.arrangement.cell_counts();
-        let mut o = serde_json::Map::new();
-        o.insert("dimension".into(), json!(3));
-        o.insert("arrangement".into(), json!({"vertices": v, "edges": e, "faces": f, "circles": self.arrangement.circles.len()}));
-        o.insert("piece_pairs".into(), json!(self.piece_pairs));
-        o
     }
 }
 

@@ -29,7 +29,6 @@ mod generate;
 mod partition;
 pub mod partition_infinitesimal;
 mod render;
-mod render3;
 pub mod reproduce;
 mod scaling;
 mod sequence;

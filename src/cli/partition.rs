@@ -2,13 +2,16 @@
 //! (planar or polyhedral) by a single translation; with `--motion infinitesimal` (also on a
 //! contact model) the locally free splits, see [`super::partition_infinitesimal`].
 
-use super::common::{Describe, Progress, kernel_label, names_of, names_text};
-use crate::io::load::{Loader, Model};
+use super::common::{Progress, kernel_label, ndbg2, ndbg3};
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::PartSet;
 use crate::exact::{Kernel, Kernel3};
-use crate::plan::{TranslationNdbg2, TranslationNdbg3, partition_all, partition_one};
-use serde_json::{Value, json};
+use crate::geom2::Assembly2;
+use crate::geom3::Assembly3;
+use crate::io::answers::partition::{AllStats, PartitionAnswer};
+use crate::io::answers::{Describe, pretty};
+use crate::io::load::{Loader, Model};
+use crate::plan::{partition_all, partition_one};
 use std::path::PathBuf;
 
 /// Arguments of `apart partition`.
@@ -62,124 +65,69 @@ pub enum Motion {
     Infinitesimal,
 }
 
-struct Answer {
-    json: Value,
-    text: String,
-    yes: bool,
-}
-
 fn answer<N: Describe>(
     ndbg: &N,
     names: &[String],
     args: &PartitionArgs,
     label: &str,
     kernel: (&str, bool),
-) -> Result<Answer, Error> {
-    let all = PartSet::full(names.len());
+) -> Result<(String, bool), Error> {
+    let whole = PartSet::full(names.len());
     let failed = |e| Error::file(&args.file, e);
-    let (splits, truncated, visited, at_cap) = if args.all {
-        let r = partition_all(ndbg, &all, args.cap).map_err(failed)?;
-        (r.splits, r.truncated, Some(r.cells_visited), r.count_at_cap)
+    let (splits, all) = if args.all {
+        let r = partition_all(ndbg, &whole, args.cap).map_err(failed)?;
+        let all = AllStats {
+            truncated: r.truncated,
+            cells_visited: r.cells_visited,
+            count_at_cap: r.count_at_cap,
+            cap: args.cap,
+        };
+        (r.splits, Some(all))
     } else {
-        (
-            partition_one(ndbg, &all)
-                .map_err(failed)?
-                .into_iter()
-                .collect(),
-            false,
-            None,
-            None,
-        )
+        let one = partition_one(ndbg, &whole).map_err(failed)?;
+        (one.into_iter().collect(), None)
     };
-    let cells = ndbg.cell_count();
-    let mut text = String::new();
-    if splits.is_empty() {
-        text.push_str(&format!(
-            "not partitionable by a single translation ({cells} cells, {label} kernel)\n"
-        ));
-    } else {
-        text.push_str(&format!(
-            "partitionable: {} split{}{} ({cells} cells, {label} kernel)\n",
-            splits.len(),
-            if splits.len() == 1 { "" } else { "s" },
-            if truncated { " (truncated)" } else { "" }
-        ));
-    }
-    let mut js = Vec::new();
     // each split's free directions are an arrangement of its own (in 3D, the blocked
     // regions between its two sides): with --all, many of them
     let progress = Progress::new(
         args.quiet || splits.len() < 2,
         "free directions of each split",
     );
-    for (k, s) in splits.iter().enumerate() {
-        progress.update(k, splits.len());
-        let free = ndbg.free_set(&s.moving, &s.rest);
-        text.push_str(&format!(
-            "split {}: {{{}}} moves away from {{{}}}\n",
-            k + 1,
-            names_text(names, &s.moving),
-            names_text(names, &s.rest)
-        ));
-        for line in ndbg.free_lines(&free) {
-            text.push_str(&format!("    {line}\n"));
-        }
-        js.push(
-            json!({"moving": names_of(names, &s.moving), "directions": ndbg.free_entries(&free)}),
-        );
-    }
+    let total = splits.len();
+    let splits = (splits.into_iter().enumerate())
+        .map(|(k, s)| {
+            progress.update(k, total);
+            let free = ndbg.free_set(&s.moving, &s.rest);
+            (s, free)
+        })
+        .collect();
     progress.finish();
-    let mut out = json!({
-        "partitionable": !splits.is_empty(),
-        "splits": js,
-        "cells": cells,
-        "kernel": kernel.0,
-        "exact": kernel.1,
-    });
-    for (k, v) in ndbg.stats() {
-        out[k] = v;
-    }
-    if args.all {
-        out["truncated"] = json!(truncated);
-        out["cells_visited"] = json!(visited);
-        if truncated {
-            out["free_subassemblies_at_cap"] = json!(at_cap.as_ref().map(|c| c.to_string()));
-            text.push_str(&format!(
-                "(stopped at --cap {}: the cell where it stopped alone has {} free subassemblies)\n",
-                args.cap,
-                at_cap.map(|c| c.to_string()).unwrap_or_else(|| "too many to count".into())
-            ));
-        }
-    }
-    Ok(Answer {
-        json: out,
-        text,
-        yes: !splits.is_empty(),
-    })
+    let answer = PartitionAnswer {
+        ndbg,
+        names,
+        splits,
+        all,
+        label,
+        kernel: kernel.0,
+        exact: kernel.1,
+    };
+    let printed = if args.json {
+        pretty(&answer.json())
+    } else {
+        answer.text()
+    };
+    Ok((printed, answer.yes()))
 }
 
-fn solve2<K: Kernel>(asm: &crate::geom2::Assembly2, args: &PartitionArgs) -> Result<Answer, Error> {
-    let progress = Progress::new(args.quiet, "blocked arcs");
-    let ndbg = TranslationNdbg2::<K>::with_progress(asm, &mut |d, t| progress.update(d, t))
-        .map_err(|e| Error::file(&args.file, e))?;
-    progress.finish();
+fn solve2<K: Kernel>(asm: &Assembly2, args: &PartitionArgs) -> Result<(String, bool), Error> {
+    let ndbg = ndbg2::<K>(asm, args.quiet, &args.file)?;
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
     answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
 }
 
-fn solve3<K: Kernel3>(
-    asm: &crate::geom3::Assembly3,
-    args: &PartitionArgs,
-) -> Result<Answer, Error> {
-    let progress = Progress::new(args.quiet, "blocked regions");
-    let ndbg = TranslationNdbg3::<K>::with_progress(asm, &mut |d, t| {
-        progress.update(d, t);
-        if d == t {
-            progress.phase("arrangement on S² of the blocked regions");
-        }
-    })
-    .map_err(|e| Error::file(&args.file, e))?;
-    progress.finish();
+fn solve3<K: Kernel3>(asm: &Assembly3, args: &PartitionArgs) -> Result<(String, bool), Error> {
+    let phase = Some("arrangement on S² of the blocked regions");
+    let ndbg = ndbg3::<K>(asm, args.quiet, &args.file, phase)?;
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
     answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
 }
@@ -191,16 +139,12 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
     }
     // a contact model is refused by `load_model`, after a bounded read
     let model = super::load(&args.file, Loader::model)?;
-    let answer = match &model {
+    let (printed, yes) = match &model {
         Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
         Model::Polyhedral(a) => {
             crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve3, a, args)?
         }
     };
-    if args.json {
-        super::print_out(&(serde_json::to_string_pretty(&answer.json).expect("json") + "\n"))?;
-    } else {
-        super::print_out(&answer.text)?;
-    }
-    Ok(Outcome::from_bool(answer.yes))
+    super::print_out(&printed)?;
+    Ok(Outcome::from_bool(yes))
 }

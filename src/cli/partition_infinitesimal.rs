@@ -8,20 +8,20 @@
 //! `vx vy vz wx wy wz` in space, the motion of `moving` relative to the rest) and `kind`
 //! (`separating` or `sliding`); these names are a contract.
 
-use super::common::{Progress, names_of, names_text};
-use crate::io::load::{LoadedContacts, Loader, Source};
+use super::common::Progress;
 use super::partition::PartitionArgs;
 use super::{Error, KernelChoice, Outcome};
 use crate::blocking::{Ndbg, PartSet};
-use crate::contact::{ContactRows, simplify, twist_names};
+use crate::contact::{ContactRows, simplify};
 use crate::exact::{Exact, Kernel, NaiveF64, RobustF64, RowKernel};
-use crate::io::json::ints_json;
+use crate::io::answers::infinitesimal::{self as answers, Header, InfinitesimalAnswer};
+use crate::io::answers::pretty;
+use crate::io::load::{Loader, Source};
 use crate::plan::{
-    FirstFree, FreeSplit, Infinitesimal, InfinitesimalError, InfinitesimalNdbg, MotionKind,
-    SearchOptions, partition_all, partition_one,
+    FirstFree, FreeSplit, Infinitesimal, InfinitesimalError, InfinitesimalNdbg, SearchOptions,
+    partition_all, partition_one,
 };
-use num_bigint::BigInt;
-use serde_json::{Value, json};
+use serde_json::Value;
 
 /// How the locally free splits are found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Default)]
@@ -33,104 +33,8 @@ pub enum Method {
     Rays,
 }
 
-struct Answer {
-    json: Value,
-    text: String,
-    yes: bool,
-}
-
-fn twist_text(t: &[BigInt]) -> String {
-    let s: Vec<String> = t.iter().map(|x| x.to_string()).collect();
-    format!("({})", s.join(", "))
-}
-
-/// One split as JSON and text, with its exact re-check on the model's rows.
-fn describe_split(rows: &ContactRows, s: &FreeSplit, k: usize) -> (Value, String) {
-    let names = &rows.parts;
-    let moving: Vec<bool> = (0..rows.part_count())
-        .map(|i| s.moving.contains(i))
-        .collect();
-    let check = rows.check_twist(&moving, &s.twist);
-    let verified = check.allowed && check.separating == (s.kind == MotionKind::Separating);
-    let sliding = rows.sliding_dimension(&moving);
-    let suggested = rows.suggested_by(&moving, &s.twist);
-    let mut js = json!({
-        "moving": names_of(names, &s.moving),
-        "twist": ints_json(&s.twist),
-        "kind": s.kind.name(),
-        "verified": verified,
-        "sliding_dimension": sliding,
-        "contacts_across": check.across,
-    });
-    let mut text = format!(
-        "split {}: {{{}}} moves away from {{{}}}\n    twist {} ({}{}), contacts across {}, sliding motions of dimension {}{}\n",
-        k + 1,
-        names_text(names, &s.moving),
-        names_text(names, &s.rest),
-        twist_text(&s.twist),
-        s.kind.name(),
-        if verified {
-            ""
-        } else {
-            ", NOT verified exactly"
-        },
-        check.across,
-        sliding,
-        suggested.map_or_else(String::new, |c| format!(
-            ", the motion suggested by contact {c}"
-        )),
-    );
-    if let Some(c) = suggested {
-        js["suggested_by"] = json!(c);
-    }
-    if check.across == 0 {
-        text.push_str("    (no contact across: the two sides do not touch)\n");
-    }
-    (js, text)
-}
-
-fn finish(
-    rows: &ContactRows,
-    loaded: &LoadedContacts,
-    args: &PartitionArgs,
-    splits: &[FreeSplit],
-    mut out: Value,
-    summary: String,
-) -> Answer {
-    let mut text = format!(
-        "{} ({}): {} parts, {} contacts, {} rows in R^{}, kernel {}\n{summary}",
-        args.file.display(),
-        loaded.source.name(),
-        rows.part_count(),
-        rows.constraints.len(),
-        rows.rows.len(),
-        rows.twist_dimension(),
-        kernel_name(args.kernel),
-    );
-    let mut js = Vec::new();
-    for (k, s) in splits.iter().enumerate() {
-        let (j, t) = describe_split(rows, s, k);
-        js.push(j);
-        text.push_str(&t);
-    }
-    out["partitionable"] = json!(!splits.is_empty());
-    out["splits"] = Value::Array(js);
-    out["motion"] = json!("infinitesimal");
-    out["dimension"] = json!(rows.dimension);
-    out["twist_coordinates"] = json!(twist_names(rows.dimension));
-    out["parts"] = json!(rows.part_count());
-    out["contacts"] = json!(rows.constraints.len());
-    out["rows"] = json!(rows.rows.len());
-    out["input_contacts"] = json!(loaded.model.contacts.len());
-    out["source"] = json!(loaded.source.name());
-    out["kernel"] = json!(kernel_name(args.kernel));
-    out["exact"] = json!(args.kernel == KernelChoice::Exact);
-    Answer {
-        json: out,
-        text,
-        yes: !splits.is_empty(),
-    }
-}
+/// The answer of a method: the splits, its JSON fields and its summary.
+type Found = (Vec<FreeSplit>, Value, String);
 
 fn kernel_name(k: KernelChoice) -> &'static str {
     match k {
@@ -140,11 +44,7 @@ fn kernel_name(k: KernelChoice) -> &'static str {
     }
 }
 
-fn search<K: RowKernel>(
-    rows: ContactRows,
-    loaded: &LoadedContacts,
-    args: &PartitionArgs,
-) -> Result<Answer, Error> {
+fn search<K: RowKernel>(rows: &ContactRows, args: &PartitionArgs) -> Result<Found, Error> {
     let planner = Infinitesimal::<K>::new(rows.clone()).map_err(|e| Error::file(&args.file, e))?;
     let all = PartSet::full(rows.part_count());
     let opts = SearchOptions {
@@ -188,61 +88,19 @@ fn search<K: RowKernel>(
             counted: r.counted.clone().max(counted.into()),
             ..r
         };
-        let count_text = match &r.count {
-            Some(c) => format!("{c}"),
-            None if args.count => format!("at least {} (node budget reached)", r.counted),
-            None => format!("at least {} (--count counts them all)", r.counted),
-        };
-        let summary = if r.splits.is_empty() {
-            "not partitionable by an infinitesimal rigid motion: no locally free split\n".into()
-        } else {
-            format!(
-                "partitionable: {count_text} locally free split{}{}\n",
-                if r.count.as_ref().is_some_and(|c| *c == 1u32.into()) {
-                    ""
-                } else {
-                    "s"
-                },
-                if r.truncated {
-                    format!(", the first {} listed", r.splits.len())
-                } else {
-                    String::new()
-                }
-            )
-        };
-        let out = json!({
-            "method": "search",
-            "count": r.count.as_ref().map(|c| Value::String(c.to_string())),
-            "count_at_least": r.counted.to_string(),
-            "truncated": r.truncated,
-            "complete": r.count.is_some(),
-            "nodes": r.nodes,
-            "lps": r.stats.lps,
-            "pivots": r.stats.pivots,
-            "number_type": r.number_type,
-        });
-        Ok(finish(&rows, loaded, args, &r.splits, out, summary))
+        let (out, summary) = answers::search_all(&r, args.count);
+        Ok((r.splits, out, summary))
     } else {
         let FirstFree { split, nodes } = planner
             .first_free(&all, &opts, &mut tick)
             .map_err(|e| failed(e, &progress))?;
         progress.finish();
-        let summary = if split.is_some() {
-            "partitionable: a locally free split\n".to_string()
-        } else {
-            "not partitionable by an infinitesimal rigid motion: no locally free split\n".into()
-        };
-        let splits: Vec<FreeSplit> = split.into_iter().collect();
-        let out = json!({"method": "search", "nodes": nodes});
-        Ok(finish(&rows, loaded, args, &splits, out, summary))
+        let (out, summary) = answers::search_first(split.is_some(), nodes);
+        Ok((split.into_iter().collect(), out, summary))
     }
 }
 
-fn rays<K: RowKernel>(
-    rows: ContactRows,
-    loaded: &LoadedContacts,
-    args: &PartitionArgs,
-) -> Result<Answer, Error> {
+fn rays<K: RowKernel>(rows: &ContactRows, args: &PartitionArgs) -> Result<Found, Error> {
     let ndbg = InfinitesimalNdbg::<K>::with_limit(rows.clone(), args.max_rays)
         .map_err(|e| Error::file(&args.file, e))?;
     let all = PartSet::full(rows.part_count());
@@ -279,36 +137,16 @@ fn rays<K: RowKernel>(
             kind,
         });
     }
-    let summary = if splits.is_empty() {
-        "not partitionable by an infinitesimal rigid motion: no locally free split\n".to_string()
-    } else {
-        format!(
-            "partitionable: {} locally free split{}{} ({} rays, {} distinct blocking graphs)\n",
-            splits.len(),
-            if splits.len() == 1 { "" } else { "s" },
-            if found.truncated { " (truncated)" } else { "" },
-            ndbg.rays,
-            ndbg.distinct_graphs()
-        )
+    let report = answers::RaysReport {
+        rays: ndbg.rays,
+        cells: ndbg.cell_count(),
+        distinct_graphs: ndbg.distinct_graphs(),
+        lineality: ndbg.lineality,
+        hyperplanes: ndbg.hyperplanes,
+        all: args.all.then_some((found.truncated, found.cells_visited)),
     };
-    let mut out = json!({
-        "method": "rays",
-        "rays": ndbg.rays,
-        "cells": ndbg.cell_count(),
-        "distinct_graphs": ndbg.distinct_graphs(),
-        "lineality_dimension": ndbg.lineality,
-        "hyperplanes": ndbg.hyperplanes,
-    });
-    if args.all {
-        out["truncated"] = json!(found.truncated);
-        out["count"] = if found.truncated {
-            Value::Null
-        } else {
-            Value::String(splits.len().to_string())
-        };
-        out["cells_visited"] = json!(found.cells_visited);
-    }
-    Ok(finish(&rows, loaded, args, &splits, out, summary))
+    let (out, summary) = answers::rays(&report, splits.len());
+    Ok((splits, out, summary))
 }
 
 /// Runs `apart partition --motion infinitesimal`.
@@ -320,18 +158,28 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
         simplify(&loaded.model)
     };
     let rows = model.rows();
-    let answer = match (args.method, args.kernel) {
-        (Method::Search, KernelChoice::Exact) => search::<Exact>(rows, &loaded, args)?,
-        (Method::Search, KernelChoice::Robust) => search::<RobustF64>(rows, &loaded, args)?,
-        (Method::Search, KernelChoice::Naive) => search::<NaiveF64>(rows, &loaded, args)?,
-        (Method::Rays, KernelChoice::Exact) => rays::<Exact>(rows, &loaded, args)?,
-        (Method::Rays, KernelChoice::Robust) => rays::<RobustF64>(rows, &loaded, args)?,
-        (Method::Rays, KernelChoice::Naive) => rays::<NaiveF64>(rows, &loaded, args)?,
+    let (splits, method, summary) = match (args.method, args.kernel) {
+        (Method::Search, KernelChoice::Exact) => search::<Exact>(&rows, args)?,
+        (Method::Search, KernelChoice::Robust) => search::<RobustF64>(&rows, args)?,
+        (Method::Search, KernelChoice::Naive) => search::<NaiveF64>(&rows, args)?,
+        (Method::Rays, KernelChoice::Exact) => rays::<Exact>(&rows, args)?,
+        (Method::Rays, KernelChoice::Robust) => rays::<RobustF64>(&rows, args)?,
+        (Method::Rays, KernelChoice::Naive) => rays::<NaiveF64>(&rows, args)?,
     };
-    if args.json {
-        super::print_out(&(serde_json::to_string_pretty(&answer.json).expect("json") + "\n"))?;
-    } else {
-        super::print_out(&answer.text)?;
-    }
-    Ok(Outcome::from_bool(answer.yes))
+    let answer = InfinitesimalAnswer {
+        rows: &rows,
+        header: Header {
+            file: &args.file,
+            source: loaded.source,
+            input_contacts: loaded.model.contacts.len(),
+            kernel: kernel_name(args.kernel),
+            exact: args.kernel == KernelChoice::Exact,
+        },
+        splits: &splits,
+        method,
+        summary,
+    };
+    let (json, text) = answer.render();
+    super::print_out(&if args.json { pretty(&json) } else { text })?;
+    Ok(Outcome::from_bool(answer.yes()))
 }

@@ -282,7 +282,9 @@ impl Loader {
         let text = self.text(path)?;
         let assembly = |e| LoadError::new(path, LoadErrorKind::Assembly(e));
         let model = if is_obj_path(path) {
-            super::read_obj(&text).map(Model::Polyhedral).map_err(assembly)?
+            super::read_obj(&text)
+                .map(Model::Polyhedral)
+                .map_err(assembly)?
         } else {
             let doc = parse_json(&text).map_err(assembly)?;
             if is_contact_model_json(&doc) {
@@ -337,7 +339,9 @@ impl Loader {
     /// `Ok` if the model's piece pairs are within the limit.
     fn check_model(&self, path: &Path, model: &Model) -> Result<(), LoadError> {
         match model {
-            Model::Planar(a) => self.check_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true),
+            Model::Planar(a) => {
+                self.check_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)
+            }
             Model::Polyhedral(a) => {
                 self.check_pairs(path, a.parts.iter().map(|p| p.pieces.len()), false)
             }

@@ -1,17 +1,20 @@
-//! Input and output formats: JSON and OBJ models, exact numbers in JSON, cones, the 3-SAT
-//! gadget, the experiments' reports, SVG (DOT is written by `plan::AndOrGraph::to_dot` and
-//! the `sequence` command).
+//! Input and output formats: loading input files once (`load`), JSON and OBJ models, rows,
+//! exact numbers in JSON, cones, the 3-SAT gadget, the planners' answers (`answers`), the
+//! experiments' reports, SVG and DOT.
 //!
 //! May depend on every module below it; nothing here prints.
 
+pub mod answers;
 mod assembly2;
 mod assembly3;
 pub mod cone;
+pub mod dot;
 mod error;
 pub mod experiments;
 pub mod gadget;
 pub mod json;
 pub mod load;
+pub mod rows;
 pub mod svg;
 
 pub use assembly2::{

@@ -15,7 +15,7 @@ mod translation;
 
 pub use andor::{
     AndOrError, AndOrGraph, AndOrLimits, AndOrSanityError, AssemblyTree, Hyperarc, LimitExceeded,
-    and_or_graph, dot_escape,
+    and_or_graph,
 };
 pub use disassemble::{Disassembly, Step, Stuck, disassemble};
 pub use infinitesimal::{

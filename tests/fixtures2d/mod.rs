@@ -10,9 +10,9 @@
 //! `APART_BLESS=1` to (re)write the float records.
 
 use apart::blocking::{Ndbg, PartSet};
-use apart::cli::common::free_json;
 use apart::exact::{ExactBig, Kernel, NaiveF64, RobustF64};
 use apart::geom2::Assembly2;
+use apart::io::answers::free_json;
 use apart::io::read_assembly2;
 use apart::plan::{AndOrLimits, TranslationNdbg2, and_or_graph, disassemble, partition_all};
 use serde_json::{Value, json};

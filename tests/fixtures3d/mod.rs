@@ -7,9 +7,9 @@
 //! different answer is recorded under `"kernels"` (`APART_BLESS=1` rewrites the records).
 
 use apart::blocking::{Ndbg, PartSet};
-use apart::io::load::{Model, load_model};
 use apart::exact::{Exact, Kernel3, NaiveF64, RobustF64};
 use apart::geom3::Assembly3;
+use apart::io::load::{Model, load_model};
 use apart::plan::{
     AndOrLimits, FreeCell3, TranslationNdbg3, and_or_graph, disassemble, partition_all,
 };

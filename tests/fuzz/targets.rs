@@ -19,7 +19,7 @@ pub enum Target {
     Relational,
     /// Oracle tables: `apart::relational::parse_oracle_file` (against a fixture model).
     Oracle,
-    /// Rows files: `apart::cli::arrangement::parse_rows`.
+    /// Rows files: `apart::io::rows::parse_rows`.
     Rows,
     /// DIMACS CNF: `apart::hardness::cnf::parse_dimacs`.
     Dimacs,
@@ -541,7 +541,7 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
                 Ok(_) => Verdict::Ok("ok".into()),
             }
         }
-        Target::Rows => match apart::cli::arrangement::parse_rows(Path::new("rows.json"), text) {
+        Target::Rows => match apart::io::rows::parse_rows(Path::new("rows.json"), text) {
             Err(e) => check_error(&e.to_string(), bytes),
             Ok(_) => Verdict::Ok("ok".into()),
         },

@@ -3,8 +3,9 @@
 //! that kernel's answer (`kernels`); every other kernel must give the exact answer.
 
 use apart::arrangement::hyperplane::{Arrangement, Options};
-use apart::cli::arrangement::{parse_rows, report_json};
 use apart::exact::{Exact, ExactBig, NaiveF64, RobustF64, RowKernel, RowSet};
+use apart::io::answers::arrangement::report_json;
+use apart::io::rows::parse_rows;
 use serde_json::Value;
 use std::path::PathBuf;
 

@@ -1,10 +1,10 @@
 //! Helpers: fixtures as contact models, answers of a kernel, the brute-force oracle.
 
 use apart::blocking::PartSet;
-use apart::io::load::{Source, load_contacts};
 use apart::contact::{ContactModel, ContactRows, simplify};
 use apart::exact::lp::{Constraint, LpAnswer, solve_checked};
 use apart::exact::{RowKernel, RowSet, linalg};
+use apart::io::load::{Source, load_contacts};
 use apart::plan::{Infinitesimal, LocallyFree, MotionKind, SearchOptions};
 use num_rational::BigRational;
 use std::collections::BTreeMap;

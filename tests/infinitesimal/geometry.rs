@@ -16,7 +16,6 @@
 
 use super::common::{search, splits_of};
 use apart::blocking::{Ndbg, PartSet};
-use apart::io::load::{Model, load_model};
 use apart::contact::{ContactRows, planar_contacts, polyhedral_contacts, simplify};
 use apart::exact::lp::{Constraint, solve_checked};
 use apart::exact::{Exact, Sign};
@@ -24,6 +23,7 @@ use apart::exact::{RowSet, linalg};
 use apart::families::{Family, SplitMix64, random_assembly, wall};
 use apart::geom2::{Assembly2, interior_witness};
 use apart::geom3::Assembly3;
+use apart::io::load::{Model, load_model};
 use apart::plan::{TranslationNdbg2, TranslationNdbg3, partition_all};
 use num_bigint::BigInt;
 use num_rational::BigRational;

@@ -237,7 +237,7 @@ fn rows_fixtures_arrangement() {
     for (k, path) in fixture_files("fixtures/rows", "json").iter().enumerate() {
         tally.input();
         let text = std::fs::read_to_string(path).unwrap();
-        let rows = apart::cli::arrangement::parse_rows(path, &text).unwrap();
+        let rows = apart::io::rows::parse_rows(path, &text).unwrap();
         let _ = arrangement_case(&tally, Mode::Record, &short(path), &rows, 40 + k as u64);
     }
     tally.finish();

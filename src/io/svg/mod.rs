@@ -1,11 +1,14 @@
 //! A small SVG writer for pictures of assemblies, arrangements and gadgets.
 //!
 //! Coordinates are `f64` here and only here in the output path: a picture is
-//! not a predicate. [`gadget`]: the picture of a 3-SAT gadget; [`plot`]: the plot of the
+//! not a predicate. [`planar`] and [`spatial`]: the pictures of `render`; [`gadget`]: the
+//! picture of a 3-SAT gadget; [`plot`]: the plot of the
 //! gadget experiment.
 
 pub mod gadget;
+pub mod planar;
 pub mod plot;
+pub mod spatial;
 
 use std::fmt::Write;
 

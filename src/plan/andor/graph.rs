@@ -13,7 +13,6 @@ use num_bigint::BigUint;
 use num_traits::{One, Zero};
 use std::collections::HashMap;
 use std::fmt;
-use std::fmt::Write;
 
 /// A hyperarc: `parent` splits into `children`, with the planner's label.
 #[derive(Clone, Debug)]
@@ -289,30 +288,6 @@ impl<M> AndOrGraph<M> {
         }
         memo.insert(node, result.clone());
         result
-    }
-
-    /// The graph in Graphviz DOT: subassembly nodes (boxes) and hyperarcs (points joining a
-    /// parent to its two children). `name` gives a part's name, `label` a hyperarc's label.
-    pub fn to_dot(&self, name: &dyn Fn(usize) -> String, label: &dyn Fn(&M) -> String) -> String {
-        let mut s = String::from(
-            "digraph andor {\n  rankdir=TB;\n  node [shape=box, fontname=\"Helvetica\"];\n",
-        );
-        for (i, set) in self.nodes.iter().enumerate() {
-            let names: Vec<String> = set.iter().map(name).collect();
-            let _ = writeln!(s, "  n{i} [label=\"{}\"];", dot_escape(&names.join(" ")));
-        }
-        for (k, h) in self.hyperarcs.iter().enumerate() {
-            let _ = writeln!(
-                s,
-                "  h{k} [shape=point, width=0.08, xlabel=\"{}\"];\n  n{} -> h{k} [arrowhead=none];\n  h{k} -> n{};\n  h{k} -> n{};",
-                dot_escape(&label(&h.label)),
-                h.parent,
-                h.children[0],
-                h.children[1]
-            );
-        }
-        s.push_str("}\n");
-        s
     }
 }
 
@@ -612,13 +587,6 @@ impl<M> AndOrGraph<M> {
     }
 }
 
-/// Escapes a string for a double-quoted DOT label.
-pub fn dot_escape(s: &str) -> String {
-    s.replace('\\', "\\\\")
-        .replace('"', "\\\"")
-        .replace('\n', "\\n")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -673,10 +641,6 @@ mod tests {
         assert_eq!(g.trees(1000).len(), 15);
         assert_eq!(g.trees(7).len(), 7);
         assert_eq!(g.sanity_check(), Ok(()));
-        assert!(
-            g.to_dot(&|i| format!("P{i}"), &|_| String::new())
-                .contains("digraph")
-        );
     }
 
     #[test]

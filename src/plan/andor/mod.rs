@@ -6,4 +6,4 @@ mod build;
 mod graph;
 
 pub use build::{AndOrError, AndOrLimits, LimitExceeded, and_or_graph};
-pub use graph::{AndOrGraph, AndOrSanityError, AssemblyTree, Hyperarc, dot_escape};
+pub use graph::{AndOrGraph, AndOrSanityError, AssemblyTree, Hyperarc};

@@ -1,4 +1,5 @@
-//! `apart render FILE.obj -o out.svg`: the arrangement on the sphere of directions.
+//! The picture of `render` for a polyhedral assembly: the arrangement on the sphere of
+//! directions.
 //!
 //! Two discs: the upper hemisphere (z ≥ 0) seen from above and the lower one seen from
 //! below, each in Lambert's azimuthal equal-area projection. Edges and vertices are green
@@ -6,14 +7,14 @@
 //! subassembly can leave along them), grey elsewhere; free faces get a green dot at an
 //! interior direction. Isolated free vertices (tight insertions) are ringed.
 
-use super::Error;
-use super::common::{Describe, names_text};
+use super::{Svg, color};
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::exact::Kernel3;
 use crate::geom3::Assembly3;
-use crate::io::svg::{Svg, color};
+use crate::io::answers::{Describe, names_text};
 use crate::plan::{TranslationNdbg3, partition_all};
 use num_traits::ToPrimitive;
+use std::path::Path;
 
 fn unit(v: &[num_bigint::BigInt; 3]) -> [f64; 3] {
     let f = |x: &num_bigint::BigInt| x.to_f64().unwrap_or(0.0);
@@ -75,13 +76,15 @@ fn sample(a: [f64; 3], b: Option<[f64; 3]>, n: [f64; 3]) -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// Draws the sphere's arrangement of a polyhedral assembly.
-pub fn draw3<K: Kernel3>(
+/// The picture of a polyhedral assembly's arrangement on S² (two hemispheres) with its free
+/// cells and at most `max_splits` splits' own free cells; titled with the assembly's name,
+/// or `file` when it has none.
+pub fn spatial<K: Kernel3>(
     asm: &Assembly3,
-    file: &std::path::Path,
+    ndbg: &TranslationNdbg3<K>,
+    file: &Path,
     max_splits: usize,
-) -> Result<String, Error> {
-    let ndbg = TranslationNdbg3::<K>::new(asm).map_err(|e| Error::file(file, e))?;
+) -> String {
     let names = asm.names();
     let n = names.len();
     let arr = &ndbg.arrangement;
@@ -103,7 +106,7 @@ pub fn draw3<K: Kernel3>(
         (120.0 + 3.0 * disc, 80.0 + disc),
     ];
     let all = PartSet::full(n);
-    let Ok(splits) = partition_all(&ndbg, &all, max_splits);
+    let Ok(splits) = partition_all(ndbg, &all, max_splits);
     let height = 2.0 * disc + 140.0 + 30.0 * splits.splits.len().min(max_splits) as f64 + 40.0;
     let mut svg = Svg::new(160.0 + 4.0 * disc, height);
     let title = asm
@@ -241,5 +244,5 @@ pub fn draw3<K: Kernel3>(
             "no split: every cell's blocking graph is strongly connected",
         );
     }
-    Ok(svg.finish())
+    svg.finish()
 }

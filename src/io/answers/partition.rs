@@ -1,0 +1,116 @@
+//! The answer of `partition` by single translations: the splits found, each with its free
+//! directions, as JSON (`partitionable`, `splits` with `moving` and `directions`, `cells`,
+//! `kernel`, `exact`, the arrangement's statistics, and with `--all` `truncated`,
+//! `cells_visited`, `free_subassemblies_at_cap`) and as text.
+
+use super::{Describe, names_of, names_text};
+use crate::plan::CellSplit;
+use num_bigint::BigUint;
+use serde_json::{Value, json};
+
+/// How an enumeration of every split ended (`partition --all`).
+pub struct AllStats {
+    /// Whether the cap stopped it.
+    pub truncated: bool,
+    /// Cells visited.
+    pub cells_visited: usize,
+    /// When truncated: the free subassemblies of the cell where it stopped, if counted.
+    pub count_at_cap: Option<BigUint>,
+    /// The cap (`--cap`).
+    pub cap: usize,
+}
+
+/// The splits of an assembly by single translations, with their free sets.
+pub struct PartitionAnswer<'a, N: Describe> {
+    /// The NDBG the splits were found in.
+    pub ndbg: &'a N,
+    /// Part names.
+    pub names: &'a [String],
+    /// Each split with its free set.
+    pub splits: Vec<(CellSplit<N::Cell>, N::FreeSet)>,
+    /// With `--all`: how the enumeration ended.
+    pub all: Option<AllStats>,
+    /// The kernel as printed in text (`exact (i64)`, …).
+    pub label: &'a str,
+    /// The kernel's name.
+    pub kernel: &'a str,
+    /// Whether the kernel is exact.
+    pub exact: bool,
+}
+
+impl<N: Describe> PartitionAnswer<'_, N> {
+    /// Whether the assembly is partitionable.
+    pub fn yes(&self) -> bool {
+        !self.splits.is_empty()
+    }
+
+    /// The answer as JSON.
+    pub fn json(&self) -> Value {
+        let names = self.names;
+        let js: Vec<Value> = self
+            .splits
+            .iter()
+            .map(|(s, free)| {
+                json!({"moving": names_of(names, &s.moving), "directions": self.ndbg.free_entries(free)})
+            })
+            .collect();
+        let mut out = json!({
+            "partitionable": self.yes(),
+            "splits": js,
+            "cells": self.ndbg.cell_count(),
+            "kernel": self.kernel,
+            "exact": self.exact,
+        });
+        for (k, v) in self.ndbg.stats() {
+            out[k] = v;
+        }
+        if let Some(all) = &self.all {
+            out["truncated"] = json!(all.truncated);
+            out["cells_visited"] = json!(all.cells_visited);
+            if all.truncated {
+                out["free_subassemblies_at_cap"] =
+                    json!(all.count_at_cap.as_ref().map(|c| c.to_string()));
+            }
+        }
+        out
+    }
+
+    /// The answer as text.
+    pub fn text(&self) -> String {
+        let (names, label) = (self.names, self.label);
+        let cells = self.ndbg.cell_count();
+        let n = self.splits.len();
+        let truncated = self.all.as_ref().is_some_and(|a| a.truncated);
+        let mut text = if n == 0 {
+            format!("not partitionable by a single translation ({cells} cells, {label} kernel)\n")
+        } else {
+            format!(
+                "partitionable: {n} split{}{} ({cells} cells, {label} kernel)\n",
+                if n == 1 { "" } else { "s" },
+                if truncated { " (truncated)" } else { "" }
+            )
+        };
+        for (k, (s, free)) in self.splits.iter().enumerate() {
+            text.push_str(&format!(
+                "split {}: {{{}}} moves away from {{{}}}\n",
+                k + 1,
+                names_text(names, &s.moving),
+                names_text(names, &s.rest)
+            ));
+            for line in self.ndbg.free_lines(free) {
+                text.push_str(&format!("    {line}\n"));
+            }
+        }
+        if let Some(all) = self.all.as_ref().filter(|a| a.truncated) {
+            text.push_str(&format!(
+                "(stopped at --cap {}: the cell where it stopped alone has {} free subassemblies)\n",
+                all.cap,
+                all.count_at_cap
+                    .as_ref()
+                    .map(|c| c.to_string())
+                    .unwrap_or_else(|| "too many to count".into())
+            ));
+        }
+        text
+    }
+}
