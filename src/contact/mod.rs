@@ -10,7 +10,8 @@
 //!
 //! - [`model`]: the [`ContactModel`] (parts and contacts, exact, validated) and its compiled
 //!   form [`ContactRows`] (rows, one [`PairConstraint`] per contact, suggested motions);
-//! - [`json`]: the JSON format `{"dimension": 2|3, "parts": [..], "contacts": [..]}`;
+//! - the JSON format `{"dimension": 2|3, "parts": [..], "contacts": [..]}` is in
+//!   `io::contact`;
 //! - [`planar`] and [`polyhedral`]: the exact contacts of planar and polyhedral assemblies
 //!   (between convex pieces), emitted as a contact model;
 //! - [`local`]: the contact of two *parts* at a point, merged from the blocked cones of every
@@ -26,18 +27,13 @@
 
 pub mod cone;
 pub mod error;
-pub mod json;
 pub mod local;
 pub mod model;
 pub mod planar;
 pub mod polyhedral;
 pub mod simplify;
 
-pub use error::{
-    ContactError, ContactField, ContactJsonError, ContactJsonProblem, ContactPairProblem,
-    ContactProblem, ContactVector, DimensionFound, PolyhedralContactError,
-};
-pub use json::{contact_model_from_json, contact_model_to_json, is_contact_model_json};
+pub use error::{ContactError, ContactProblem, ContactVector, PolyhedralContactError};
 pub use model::{
     Contact, ContactModel, ContactRows, PairConstraint, Suggestion, point_plane_row, twist_names,
 };

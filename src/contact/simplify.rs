@@ -140,7 +140,8 @@ fn spans(k: &Key, hull: &[Vector], alts: &[&Contact]) -> bool {
 /// of parts, the same allowed twists and the same separating ones.
 ///
 /// ```
-/// use apart::contact::{contact_model_from_json, simplify};
+/// use apart::contact::{simplify};
+/// use apart::io::contact::{contact_model_from_json};
 /// // a face split into two pieces, an edge contact along the seam written as an any_of of
 /// // two points of the face, and a corner contact with another normal
 /// let doc = serde_json::from_str(r#"{"dimension": 3, "parts": ["A", "B"], "contacts": [

@@ -7,11 +7,9 @@
 //! otherwise. An assembly with more pairs of convex pieces of different parts than
 //! [`Limits::max_piece_pairs`] allows is refused before any planner runs.
 
+use super::contact::{ContactJsonError, contact_model_from_json, is_contact_model_json};
 use super::{InputError, assembly2_from_json, assembly3_from_json, parse_json};
-use crate::contact::{
-    ContactJsonError, ContactModel, PolyhedralContactError, contact_model_from_json,
-    is_contact_model_json, planar_contacts, polyhedral_contacts,
-};
+use crate::contact::{ContactModel, PolyhedralContactError, planar_contacts, polyhedral_contacts};
 use crate::geom2::Assembly2;
 use crate::geom3::Assembly3;
 use serde_json::Value;

@@ -8,6 +8,7 @@ pub mod answers;
 mod assembly2;
 mod assembly3;
 pub mod cone;
+pub mod contact;
 pub mod dot;
 mod error;
 pub mod experiments;

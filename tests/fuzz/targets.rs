@@ -13,7 +13,7 @@ pub enum Target {
     Json3,
     /// Wavefront OBJ: `apart::io::read_obj`.
     Obj,
-    /// Contact models: `apart::contact::contact_model_from_json`.
+    /// Contact models: `apart::io::contact::contact_model_from_json`.
     Contact,
     /// Relational models: `apart::relational::parse_model`.
     Relational,
@@ -511,17 +511,17 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
                 Ok(d) => d,
                 Err(e) => return check_error(&format!("invalid JSON: {e}"), bytes),
             };
-            match apart::contact::contact_model_from_json(&doc) {
+            match apart::io::contact::contact_model_from_json(&doc) {
                 Err(e) => check_error(&e.to_string(), bytes),
                 Ok(m) => {
-                    let j = apart::contact::contact_model_to_json(&m);
-                    match apart::contact::contact_model_from_json(&j) {
+                    let j = apart::io::contact::contact_model_to_json(&m);
+                    match apart::io::contact::contact_model_from_json(&j) {
                         Err(e) => roundtrip("the written contact model is refused", false, || {
                             e.to_string()
                         }),
                         Ok(m2) => roundtrip(
                             "writing, reading and writing again changes the contact model",
-                            apart::contact::contact_model_to_json(&m2) == j,
+                            apart::io::contact::contact_model_to_json(&m2) == j,
                             || j.to_string().chars().take(200).collect(),
                         ),
                     }

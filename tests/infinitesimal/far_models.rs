@@ -10,9 +10,10 @@
 use crate::metamorphic::contact_transforms::{Sim2OrSim3, sim_model};
 use crate::metamorphic::transforms::Sim3;
 use apart::blocking::PartSet;
-use apart::contact::{ContactModel, contact_model_to_json};
+use apart::contact::ContactModel;
 use apart::exact::{Exact, NaiveF64, RobustF64, RowKernel};
 use apart::families::{engine_model, moved};
+use apart::io::contact::contact_model_to_json;
 use apart::plan::{Infinitesimal, LocallyFree, SearchOptions};
 use num_bigint::BigInt;
 use num_rational::BigRational;

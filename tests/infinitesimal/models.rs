@@ -4,10 +4,11 @@
 //! against what its construction implies.
 
 use super::common::search;
-use apart::contact::{Contact, ContactModel, contact_model_to_json, polyhedral_contacts, simplify};
+use apart::contact::{Contact, ContactModel, polyhedral_contacts, simplify};
 use apart::exact::Exact;
 use apart::families::{cube_grid, engine, engine_model};
 use apart::geom3::{Assembly3, PartInput3};
+use apart::io::contact::contact_model_to_json;
 use apart::plan::MotionKind;
 use serde_json::{Value, json};
 use std::path::Path;

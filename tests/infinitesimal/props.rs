@@ -8,9 +8,10 @@
 
 use super::common::{brute, search, splits_of};
 use apart::blocking::{Ndbg, PartSet};
-use apart::contact::{ContactRows, contact_model_from_json, contact_model_to_json, simplify};
+use apart::contact::{ContactRows, simplify};
 use apart::exact::{Exact, ExactBig, NaiveF64, RobustF64};
 use apart::families::random_contact_model;
+use apart::io::contact::{contact_model_from_json, contact_model_to_json};
 use apart::plan::{Infinitesimal, InfinitesimalNdbg, MotionKind, disassemble, partition_all};
 use num_bigint::BigUint;
 use proptest::prelude::*;

@@ -9,10 +9,11 @@
 
 use super::contact_transforms::*;
 use super::transforms::*;
-use apart::contact::{Contact, ContactModel, contact_model_from_json, contact_model_to_json};
+use apart::contact::{Contact, ContactModel};
 use apart::families::{PYTHAGOREAN_TRIPLES, SplitMix64};
 use apart::geom2::{Assembly2, PartInput};
 use apart::geom3::{Assembly3, PartInput3, PieceInput};
+use apart::io::contact::{contact_model_from_json, contact_model_to_json};
 use std::collections::BTreeMap;
 
 /// Convex cells of every part of a planar assembly, from its own decomposition (for inputs

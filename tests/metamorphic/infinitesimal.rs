@@ -26,15 +26,13 @@ use super::pegs::{PegSlot2, PegSlot3, arb_peg2, arb_peg3, peg_slot2, peg_slot3};
 use super::spatial::{keep3, polyhedral_fixtures, polyhedral_parts};
 use super::transforms::{Q, Sim2, Sim3, json2, json3, json3_of};
 use super::{Check, Mode, Tally, fail, fixture_files, run_prop, short};
-use apart::contact::{
-    ContactModel, ContactRows, contact_model_from_json, contact_model_to_json, planar_contacts,
-    polyhedral_contacts, simplify,
-};
+use apart::contact::{ContactModel, ContactRows, planar_contacts, polyhedral_contacts, simplify};
 use apart::exact::Exact;
 use apart::families::random_contact_model;
 use apart::families::{Family, SplitMix64, random_assembly};
 use apart::geom2::{Assembly2, PartInput};
 use apart::geom3::{Assembly3, PartInput3};
+use apart::io::contact::{contact_model_from_json, contact_model_to_json};
 use apart::plan::{Infinitesimal, MotionKind};
 use num_bigint::BigInt;
 use proptest::prelude::*;
@@ -251,7 +249,7 @@ fn contact_fixtures() -> (
         // the two 40-part assemblies of boxes cost about a second per variant for their
         // contacts alone: only with APART_METAMORPHIC_HEAVY (their contact models stay)
         let doc = apart::io::parse_json(&std::fs::read_to_string(&p).unwrap()).unwrap();
-        let geometry = !apart::contact::is_contact_model_json(&doc);
+        let geometry = !apart::io::contact::is_contact_model_json(&doc);
         if geometry && p.to_string_lossy().contains("models/") && !super::heavy() {
             continue;
         }

@@ -224,7 +224,7 @@ fn the_relations_can_fail() {
         &std::fs::read_to_string(root().join("fixtures/contact/bolt_in_plate.json")).unwrap(),
     )
     .unwrap();
-    let m = apart::contact::contact_model_from_json(&doc).unwrap();
+    let m = apart::io::contact::contact_model_from_json(&doc).unwrap();
     tally.input();
     let want = local(&m.rows(), &m.parts[0]);
     let refl = Sim3::reflection([0, 1, 1]).then(&Sim3::translation([q(1), qf(2, 3), q(0)]));

@@ -568,7 +568,7 @@ mod tests {
             "../../../fixtures/contact/models/engine40.json"
         ))
         .unwrap();
-        let engine = crate::contact::json::contact_model_from_json(&doc).unwrap();
+        let engine = crate::io::contact::contact_model_from_json(&doc).unwrap();
         let f = Frame::fit(&engine.rows());
         assert!(f.unit == q(8, 1) || f.unit == q(16, 1), "{}", f.unit);
         for (c, (lo, hi)) in f.centre.iter().zip([(-1, 16), (0, 8), (0, 16)]) {

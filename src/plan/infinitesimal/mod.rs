@@ -325,7 +325,7 @@ impl<K: RowKernel> Infinitesimal<K> {
     ///
     /// ```
     /// use apart::blocking::PartSet;
-    /// use apart::contact::contact_model_from_json;
+    /// use apart::io::contact::contact_model_from_json;
     /// use apart::exact::Exact;
     /// use apart::plan::{Infinitesimal, MotionKind, SearchOptions};
     /// // a block on a table: it lifts off (separating) and slides (sliding)

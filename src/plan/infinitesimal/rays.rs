@@ -84,7 +84,7 @@ impl<K: RowKernel> InfinitesimalNdbg<K> {
     ///
     /// ```
     /// use apart::blocking::PartSet;
-    /// use apart::contact::contact_model_from_json;
+    /// use apart::io::contact::contact_model_from_json;
     /// use apart::exact::Exact;
     /// use apart::plan::{InfinitesimalNdbg, partition_all};
     /// let doc = serde_json::from_str(r#"{"dimension": 2, "parts": ["floor", "box"], "contacts": [

@@ -22,37 +22,36 @@
 //! per number ([`crate::exact::max_digits`]), and the common grid of all the model's numbers
 //! ([`crate::exact::max_grid_bits`]), which bounds the bit size of every contact row.
 
-use super::error::{
+mod error;
+
+pub use error::{
     ContactField, ContactJsonError, ContactJsonProblem, ContactPairProblem, DimensionFound,
 };
-use super::model::{Contact, ContactModel, Vector};
-use crate::exact::{format_rational, parse_rational};
+
+use crate::contact::model::Vector;
+use crate::contact::{Contact, ContactModel};
+use crate::exact::NumberError;
 use num_rational::BigRational;
-use num_traits::{One, ToPrimitive};
 use serde_json::{Map, Value, json};
 
-use crate::io::json::json_kind as kind;
+use crate::io::json::{json_kind as kind, number_from_json, rational_json, rationals_json};
 
 fn number(
     v: &Value,
     field: ContactField,
     index: Option<usize>,
 ) -> Result<BigRational, ContactPairProblem> {
-    let r = match v {
-        Value::Number(n) => parse_rational(&n.to_string()),
-        Value::String(s) => parse_rational(s),
-        other => {
-            return Err(ContactPairProblem::NotANumber {
-                field,
-                index,
-                found: kind(other),
-            });
-        }
-    };
-    r.map_err(|source| ContactPairProblem::Number {
-        field,
-        index,
-        source,
+    number_from_json(v).map_err(|source| match source {
+        NumberError::WrongType(found) => ContactPairProblem::NotANumber {
+            field,
+            index,
+            found,
+        },
+        source => ContactPairProblem::Number {
+            field,
+            index,
+            source,
+        },
     })
 }
 
@@ -220,7 +219,7 @@ fn parse_contact(
 /// Reads and validates a contact model from a parsed JSON document.
 ///
 /// ```
-/// use apart::contact::{ContactJsonError, ContactJsonProblem, contact_model_from_json};
+/// use apart::io::contact::{ContactJsonError, ContactJsonProblem, contact_model_from_json};
 /// let doc = serde_json::from_str(r#"{"dimension": 2, "parts": ["A", "B"],
 ///     "contacts": [{"parts": ["A", "B"], "point": [0, "1/2"], "normal": [0, 1]}]}"#).unwrap();
 /// let m = contact_model_from_json(&doc).unwrap();
@@ -299,19 +298,6 @@ pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactJsonE
     Ok(ContactModel::new(name, dimension, names, parsed)?)
 }
 
-fn num_json(x: &BigRational) -> Value {
-    if x.denom().is_one()
-        && let Some(v) = x.numer().to_i64()
-    {
-        return Value::from(v);
-    }
-    Value::String(format_rational(x))
-}
-
-fn vec_json(v: &[BigRational]) -> Value {
-    Value::Array(v.iter().map(num_json).collect())
-}
-
 fn contact_json(m: &ContactModel, c: &Contact) -> Value {
     let names = |p: &[usize; 2]| json!([m.parts[p[0]], m.parts[p[1]]]);
     match c {
@@ -319,23 +305,25 @@ fn contact_json(m: &ContactModel, c: &Contact) -> Value {
             parts,
             point,
             normal,
-        } => json!({"parts": names(parts), "point": vec_json(point), "normal": vec_json(normal)}),
+        } => {
+            json!({"parts": names(parts), "point": rationals_json(point), "normal": rationals_json(normal)})
+        }
         Contact::Polygon {
             parts,
             points,
             normal,
         } => json!({
             "parts": names(parts),
-            "polygon": points.iter().map(|p| vec_json(p)).collect::<Vec<_>>(),
-            "normal": vec_json(normal)
+            "polygon": points.iter().map(|p| rationals_json(p)).collect::<Vec<_>>(),
+            "normal": rationals_json(normal)
         }),
         Contact::AnyOf(alts) => {
             json!({"any_of": alts.iter().map(|a| contact_json(m, a)).collect::<Vec<_>>()})
         }
         Contact::Cylinder { parts, point, axis } => {
-            let mut c = json!({"point": vec_json(point)});
+            let mut c = json!({"point": rationals_json(point)});
             if let Some(a) = axis {
-                c["axis"] = vec_json(a);
+                c["axis"] = rationals_json(a);
             }
             json!({"parts": names(parts), "cylinder": c})
         }
@@ -346,7 +334,7 @@ fn contact_json(m: &ContactModel, c: &Contact) -> Value {
             pitch,
         } => json!({
             "parts": names(parts),
-            "thread": {"point": vec_json(point), "axis": vec_json(axis), "pitch": num_json(pitch)}
+            "thread": {"point": rationals_json(point), "axis": rationals_json(axis), "pitch": rational_json(pitch)}
         }),
     }
 }
