@@ -13,13 +13,13 @@ pub enum Target {
     Json3,
     /// Wavefront OBJ: `apart::io::read_obj`.
     Obj,
-    /// Contact models: `apart::contact::contact_model_from_json`.
+    /// Contact models: `apart::io::contact::contact_model_from_json`.
     Contact,
     /// Relational models: `apart::relational::parse_model`.
     Relational,
     /// Oracle tables: `apart::relational::parse_oracle_file` (against a fixture model).
     Oracle,
-    /// Rows files: `apart::cli::arrangement::parse_rows`.
+    /// Rows files: `apart::io::rows::parse_rows`.
     Rows,
     /// DIMACS CNF: `apart::hardness::cnf::parse_dimacs`.
     Dimacs,
@@ -511,17 +511,17 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
                 Ok(d) => d,
                 Err(e) => return check_error(&format!("invalid JSON: {e}"), bytes),
             };
-            match apart::contact::contact_model_from_json(&doc) {
+            match apart::io::contact::contact_model_from_json(&doc) {
                 Err(e) => check_error(&e.to_string(), bytes),
                 Ok(m) => {
-                    let j = apart::contact::contact_model_to_json(&m);
-                    match apart::contact::contact_model_from_json(&j) {
+                    let j = apart::io::contact::contact_model_to_json(&m);
+                    match apart::io::contact::contact_model_from_json(&j) {
                         Err(e) => roundtrip("the written contact model is refused", false, || {
                             e.to_string()
                         }),
                         Ok(m2) => roundtrip(
                             "writing, reading and writing again changes the contact model",
-                            apart::contact::contact_model_to_json(&m2) == j,
+                            apart::io::contact::contact_model_to_json(&m2) == j,
                             || j.to_string().chars().take(200).collect(),
                         ),
                     }
@@ -541,7 +541,7 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
                 Ok(_) => Verdict::Ok("ok".into()),
             }
         }
-        Target::Rows => match apart::cli::arrangement::parse_rows(Path::new("rows.json"), text) {
+        Target::Rows => match apart::io::rows::parse_rows(Path::new("rows.json"), text) {
             Err(e) => check_error(&e.to_string(), bytes),
             Ok(_) => Verdict::Ok("ok".into()),
         },
