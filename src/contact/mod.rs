@@ -31,6 +31,7 @@ pub mod local;
 pub mod model;
 pub mod planar;
 pub mod polyhedral;
+pub mod rows;
 pub mod simplify;
 
 pub use error::{ContactError, ContactProblem, ContactVector, PolyhedralContactError};
