@@ -46,9 +46,10 @@ fn network(c: &mut Criterion) {
         );
     }
     // The paper's implementation on a real model: local cones and mechanical inspection.
-    let fig3 =
-        apart::relational::parse_model(include_str!("../fixtures/relational/fig3_cap_stick.json"))
-            .unwrap();
+    let fig3 = apart::io::relational::parse_model(include_str!(
+        "../fixtures/relational/fig3_cap_stick.json"
+    ))
+    .unwrap();
     g.throughput(Throughput::Elements(17));
     g.bench_function("figure3-local", |b| {
         b.iter(|| {

@@ -7,10 +7,10 @@
 use super::{Error, Outcome, read_input};
 use crate::io::answers::andor::{self, AndorAnswer};
 use crate::io::answers::pretty;
+use crate::io::relational::{parse_model, parse_oracle_file};
 use crate::relational::{
     FeasibilitySpec, GenerateOptions, GeometricSpec, MechanicalSpec, Model, StabilitySpec,
-    WholeSpec, fewest_reorientations, generate_and_or_graph, parse_model, parse_oracle_file,
-    reorientations,
+    WholeSpec, fewest_reorientations, generate_and_or_graph, reorientations,
 };
 use clap::ValueEnum;
 use std::path::PathBuf;

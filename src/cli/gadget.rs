@@ -26,12 +26,13 @@ use crate::experiments::gadget::RatioError;
 use crate::experiments::gadget::experiment::{ExperimentError, ExperimentSettings, experiment};
 use crate::experiments::gadget::sizes::{SizesError, SizesSettings, Sweep, sizes};
 use crate::families::random_ksat;
-use crate::hardness::cnf::{Cnf, DimacsErrorKind, DimacsLimit, parse_dimacs_bounded};
+use crate::hardness::cnf::{Cnf, DimacsLimit};
 use crate::hardness::gadget::{
     FormulaLimits, FormulaTooLarge, Gadget, Limit, SweepTooLarge, VerifyOptions, random_rectangles,
     verify,
 };
 use crate::hardness::sidon::SidonKind;
+use crate::io::dimacs::{DimacsErrorKind, parse_dimacs_bounded};
 use crate::io::experiments::gadget::{experiment_json, experiment_text, sizes_json, sizes_text};
 use crate::io::gadget::{VerifyReport, gadget_document, verification_json, verification_text};
 use std::path::PathBuf;

@@ -1,4 +1,5 @@
-//! DIMACS CNF input.
+//! DIMACS CNF: the reader ([`parse_dimacs`], [`parse_dimacs_bounded`]) with its typed
+//! errors naming the line, and the writer ([`ToDimacs`]) of a [`Cnf`].
 //!
 //! The format: comment lines starting with `c`, one header `p cnf N M`, then clauses as
 //! whitespace-separated nonzero literals each terminated by `0` (a clause may span lines,
@@ -13,62 +14,9 @@
 //! allocates per variable or per clause is then bounded by its limits, not by a number
 //! written in a 19-byte file.
 
-use super::Cnf;
 use crate::exact::text::quote;
+use crate::hardness::cnf::{Cnf, DimacsLimit, DimacsLimits};
 use std::fmt;
-
-/// What a [`DimacsLimits`] bound is about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DimacsLimit {
-    /// The number of variables (the header's `N`).
-    Variables,
-    /// The number of clauses (the header's `M`, or the clauses read).
-    Clauses,
-    /// The number of literals read (all clauses together).
-    Literals,
-}
-
-impl DimacsLimit {
-    /// `"variables"`, `"clauses"` or `"literals"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            DimacsLimit::Variables => "variables",
-            DimacsLimit::Clauses => "clauses",
-            DimacsLimit::Literals => "literals",
-        }
-    }
-}
-
-/// Bounds for [`parse_dimacs_bounded`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct DimacsLimits {
-    /// Most variables (`N` of the header).
-    pub max_variables: usize,
-    /// Most clauses (`M` of the header).
-    pub max_clauses: usize,
-    /// Most literals in all clauses together.
-    pub max_literals: usize,
-}
-
-impl DimacsLimits {
-    /// No bound beyond the format's (`N ≤ i32::MAX`).
-    pub fn unbounded() -> DimacsLimits {
-        DimacsLimits {
-            max_variables: i32::MAX as usize,
-            max_clauses: usize::MAX,
-            max_literals: usize::MAX,
-        }
-    }
-
-    /// The bound of one kind.
-    pub fn get(&self, what: DimacsLimit) -> usize {
-        match what {
-            DimacsLimit::Variables => self.max_variables,
-            DimacsLimit::Clauses => self.max_clauses,
-            DimacsLimit::Literals => self.max_literals,
-        }
-    }
-}
 
 /// What is wrong with a DIMACS text.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -155,7 +103,7 @@ impl std::error::Error for DimacsError {}
 /// Complexity: linear in the text.
 ///
 /// ```
-/// use apart::hardness::cnf::{parse_dimacs, DimacsErrorKind};
+/// use apart::io::dimacs::{parse_dimacs, DimacsErrorKind};
 /// let f = parse_dimacs("c a comment\np cnf 2 2\n1 -2 0 2\n 0\n").unwrap();
 /// assert_eq!(f.clauses, vec![vec![1, -2], vec![2]]);
 /// let e = parse_dimacs("p cnf 2 1\n1 3 0\n").unwrap_err();
@@ -171,7 +119,8 @@ pub fn parse_dimacs(text: &str) -> Result<Cnf, DimacsError> {
 /// are refused as soon as they are read.
 ///
 /// ```
-/// use apart::hardness::cnf::{parse_dimacs_bounded, DimacsErrorKind, DimacsLimit, DimacsLimits};
+/// use apart::hardness::cnf::{DimacsLimit, DimacsLimits};
+/// use apart::io::dimacs::{parse_dimacs_bounded, DimacsErrorKind};
 /// let limits = DimacsLimits { max_variables: 100, max_clauses: 10, max_literals: 30 };
 /// let e = parse_dimacs_bounded("p cnf 1000000000 0\n", &limits).unwrap_err();
 /// assert_eq!(e.line, 1);
@@ -278,6 +227,43 @@ pub fn parse_dimacs_bounded(text: &str, limits: &DimacsLimits) -> Result<Cnf, Di
         num_vars: n,
         clauses,
     })
+}
+
+/// The DIMACS text of a formula (read back by [`parse_dimacs`] to the same formula).
+pub trait ToDimacs {
+    /// The formula in DIMACS CNF format, with optional comment lines first.
+    fn to_dimacs(&self, comments: &[&str]) -> String;
+}
+
+impl ToDimacs for Cnf {
+    ///
+    /// ```
+    /// use apart::hardness::cnf::Cnf;
+    /// use apart::io::dimacs::{ToDimacs, parse_dimacs};
+    /// let f = Cnf { num_vars: 3, clauses: vec![vec![1, -2, 3], vec![-1, 2]] };
+    /// let text = f.to_dimacs(&["example"]);
+    /// assert_eq!(text, "c example\np cnf 3 2\n1 -2 3 0\n-1 2 0\n");
+    /// assert_eq!(parse_dimacs(&text).unwrap(), f);
+    /// ```
+    fn to_dimacs(&self, comments: &[&str]) -> String {
+        let mut s = String::new();
+        for c in comments {
+            for line in c.lines() {
+                s.push_str("c ");
+                s.push_str(line);
+                s.push('\n');
+            }
+        }
+        s.push_str(&format!("p cnf {} {}\n", self.num_vars, self.clauses.len()));
+        for c in &self.clauses {
+            for l in c {
+                s.push_str(&l.to_string());
+                s.push(' ');
+            }
+            s.push_str("0\n");
+        }
+        s
+    }
 }
 
 #[cfg(test)]

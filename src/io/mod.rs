@@ -9,12 +9,14 @@ mod assembly2;
 mod assembly3;
 pub mod cone;
 pub mod contact;
+pub mod dimacs;
 pub mod dot;
 mod error;
 pub mod experiments;
 pub mod gadget;
 pub mod json;
 pub mod load;
+pub mod relational;
 pub mod rows;
 pub mod svg;
 

@@ -66,7 +66,8 @@ impl<B: Bits> Connections<B> {
     /// The subassembly predicate `sa(θ)`: `θ` nonempty and its induced subgraph connected.
     ///
     /// ```
-    /// use apart::relational::{Connections, parse_model};
+    /// use apart::io::relational::parse_model;
+    /// use apart::relational::Connections;
     /// let m = parse_model(r#"{"parts": [{"name": "a"}, {"name": "b"}, {"name": "c"}],
     ///   "contacts": [{"name": "C1", "type": "planar", "normal": [0, 0, 1], "back": "a", "forward": "b"},
     ///                {"name": "C2", "type": "planar", "normal": [0, 0, 1], "back": "b", "forward": "c"}]}"#).unwrap();

@@ -24,7 +24,8 @@ use std::ops::ControlFlow;
 /// O(N·2^N).
 ///
 /// ```
-/// use apart::relational::{Connections, for_each_decomposition, parse_model};
+/// use apart::io::relational::parse_model;
+/// use apart::relational::{Connections, for_each_decomposition};
 /// let m = parse_model(r#"{"parts": [{"name": "a"}, {"name": "b"}, {"name": "c"}],
 ///   "contacts": [{"name": "C1", "type": "planar", "normal": [0, 0, 1], "back": "a", "forward": "b"},
 ///                {"name": "C2", "type": "planar", "normal": [0, 0, 1], "back": "b", "forward": "c"}]}"#).unwrap();

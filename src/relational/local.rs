@@ -20,8 +20,8 @@
 //! exact; the cone of the free translations is returned for reports.
 
 use super::bits::Bits;
+use super::error::q;
 use super::feasibility::{Decomposition, DecompositionPredicate, FeasibilityError};
-use super::format::q;
 use super::model::{ContactGeometry, ContactKind, Model};
 use crate::cone::{Cone, Scalar, V3, convert, fits_small, neg, parallel, perp_basis, solve_in};
 use num_bigint::BigInt;

@@ -20,8 +20,8 @@
 //! drop blocking parts and attached contacts.
 
 use super::bits::Bits;
+use super::error::q;
 use super::feasibility::{Decomposition, DecompositionPredicate, FeasibilityError};
-use super::format::q;
 use super::model::{Agent, Model};
 
 /// Why an attachment keeps a decomposition from being done, if it does.

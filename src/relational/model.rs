@@ -5,7 +5,7 @@
 //! (part-contact, target-attachment, agent-attachment,
 //! blocking-part-attachment). A validated [`Model`] has every name resolved to
 //! an index and satisfies the paper's consistency and syntactic constraints
-//! (see [`super::format`]); the derived tables (contacts of a part,
+//! (checked by the reader, `io::relational`); the derived tables (contacts of a part,
 //! attachments acting on a contact) are built once.
 
 use crate::cone::V3;

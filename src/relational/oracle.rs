@@ -2,19 +2,15 @@
 //! oracles that make the AND/OR graph a balanced tree, a one-part-at-a-time
 //! tree or a network (Section 6.5).
 //!
-//! Table format (JSON), for a decomposition predicate:
-//! `{"default": true, "decompositions": [{"sides": [["cap"], ["stick", "receptacle", "handle"]], "feasible": false}]}`;
-//! for stability: `{"default": true, "subassemblies": [{"parts": ["stick", "receptacle"], "stable": false}]}`.
-//! An oracle file holds any of `geometric`, `mechanical`, `stability`,
-//! `feasibility` (the whole test); each one given replaces that predicate.
+//! An oracle file ([`OracleFile`], read by `io::relational::parse_oracle_file`) holds any
+//! of `geometric`, `mechanical`, `stability`, `feasibility` (the whole test); each one
+//! given replaces that predicate.
 
 use super::bits::Bits;
-use super::error::{OracleAt, OracleError, OracleProblem as P};
 use super::feasibility::{
     Decomposition, DecompositionPredicate, FeasibilityError, SubassemblyPredicate,
 };
 use super::model::Model;
-use serde_json::Value;
 use std::collections::HashMap;
 
 /// A table of answers for decompositions (sides as sorted part indices).
@@ -46,169 +42,6 @@ pub struct OracleFile {
     pub stability: Option<StabilityTable>,
     /// Replaces FEASIBILITY-TEST as a whole.
     pub feasibility: Option<OracleTable>,
-}
-
-fn names_to_parts(model: &Model, v: &Value, who: &OracleAt) -> Result<Vec<usize>, OracleError> {
-    let a = v.as_array().ok_or_else(|| err(who, P::SideNotList))?;
-    let mut out = Vec::new();
-    for x in a {
-        let name = x.as_str().ok_or_else(|| {
-            err(
-                who,
-                P::PartNameNotString {
-                    found: crate::io::json::json_kind(x),
-                },
-            )
-        })?;
-        let p = model.part_index(name).ok_or_else(|| {
-            err(
-                who,
-                P::NotAPart {
-                    name: name.to_string(),
-                },
-            )
-        })?;
-        if out.contains(&p) {
-            return Err(err(
-                who,
-                P::PartTwice {
-                    name: name.to_string(),
-                },
-            ));
-        }
-        out.push(p);
-    }
-    if out.is_empty() {
-        return Err(err(who, P::EmptySide));
-    }
-    out.sort_unstable();
-    Ok(out)
-}
-
-fn err(who: &OracleAt, problem: P) -> OracleError {
-    OracleError::Invalid {
-        at: who.clone(),
-        problem,
-    }
-}
-
-/// A table object's fields, strictly: only `default` (a boolean, `true` when absent),
-/// `list` (an array, empty when absent) and `comment`.
-fn table_fields<'a>(
-    v: &'a Value,
-    who: &OracleAt,
-    list: &'static str,
-) -> Result<(bool, &'a [Value]), OracleError> {
-    let o = v.as_object().ok_or_else(|| err(who, P::NotAnObject))?;
-    if let Some(k) = o
-        .keys()
-        .find(|k| !["default", list, "comment"].contains(&k.as_str()))
-    {
-        return Err(err(
-            who,
-            P::UnknownField {
-                field: k.clone(),
-                expected: vec!["default", list],
-            },
-        ));
-    }
-    let default = match o.get("default") {
-        None => true,
-        Some(Value::Bool(b)) => *b,
-        Some(_) => return Err(err(who, P::DefaultNotBool)),
-    };
-    let entries = match o.get(list) {
-        None => &[][..],
-        Some(Value::Array(a)) => a.as_slice(),
-        Some(_) => return Err(err(who, P::ListNotArray { key: list })),
-    };
-    Ok((default, entries))
-}
-
-fn decomposition_table(
-    model: &Model,
-    v: &Value,
-    key: &'static str,
-) -> Result<OracleTable, OracleError> {
-    let (default, list) = table_fields(v, &OracleAt::Table(key), "decompositions")?;
-    let mut entries = Vec::new();
-    for (i, e) in list.iter().enumerate() {
-        let w = OracleAt::Entry {
-            table: key,
-            index: i,
-        };
-        let sides = e
-            .get("sides")
-            .and_then(Value::as_array)
-            .filter(|s| s.len() == 2)
-            .ok_or_else(|| err(&w, P::NeedsSides))?;
-        let a = names_to_parts(model, &sides[0], &w)?;
-        let b = names_to_parts(model, &sides[1], &w)?;
-        if a.iter().any(|p| b.contains(p)) {
-            return Err(err(&w, P::SidesShare));
-        }
-        let ans = e
-            .get("feasible")
-            .and_then(Value::as_bool)
-            .ok_or_else(|| err(&w, P::NeedsFeasible))?;
-        entries.push((a, b, ans));
-    }
-    Ok(OracleTable { default, entries })
-}
-
-/// Reads an oracle file for a model.
-pub fn parse_oracle_file(model: &Model, text: &str) -> Result<OracleFile, OracleError> {
-    let v: Value = serde_json::from_str(crate::exact::text::strip_bom(text))?;
-    let o = v
-        .as_object()
-        .ok_or_else(|| err(&OracleAt::File, P::NotAnObject))?;
-    for k in o.keys() {
-        if ![
-            "geometric",
-            "mechanical",
-            "stability",
-            "feasibility",
-            "comment",
-        ]
-        .contains(&k.as_str())
-        {
-            return Err(err(
-                &OracleAt::File,
-                P::UnknownField {
-                    field: k.clone(),
-                    expected: vec!["geometric", "mechanical", "stability", "feasibility"],
-                },
-            ));
-        }
-    }
-    let mut f = OracleFile::default();
-    if let Some(t) = o.get("geometric") {
-        f.geometric = Some(decomposition_table(model, t, "geometric")?);
-    }
-    if let Some(t) = o.get("mechanical") {
-        f.mechanical = Some(decomposition_table(model, t, "mechanical")?);
-    }
-    if let Some(t) = o.get("feasibility") {
-        f.feasibility = Some(decomposition_table(model, t, "feasibility")?);
-    }
-    if let Some(t) = o.get("stability") {
-        let (default, list) = table_fields(t, &OracleAt::Table("stability"), "subassemblies")?;
-        let mut entries = Vec::new();
-        for (i, e) in list.iter().enumerate() {
-            let w = OracleAt::Entry {
-                table: "stability",
-                index: i,
-            };
-            let parts = names_to_parts(model, e.get("parts").unwrap_or(&Value::Null), &w)?;
-            let ans = e
-                .get("stable")
-                .and_then(Value::as_bool)
-                .ok_or_else(|| err(&w, P::NeedsStable))?;
-            entries.push((parts, ans));
-        }
-        f.stability = Some(StabilityTable { default, entries });
-    }
-    Ok(f)
 }
 
 fn to_bits<B: Bits>(n: usize, v: &[usize]) -> B {

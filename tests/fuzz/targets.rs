@@ -2,6 +2,7 @@
 //! execution of one input.
 
 use crate::findings::{head, normalize, short, template};
+use apart::io::dimacs::ToDimacs;
 use std::path::{Path, PathBuf};
 
 /// A fuzz target.
@@ -15,13 +16,13 @@ pub enum Target {
     Obj,
     /// Contact models: `apart::io::contact::contact_model_from_json`.
     Contact,
-    /// Relational models: `apart::relational::parse_model`.
+    /// Relational models: `apart::io::relational::parse_model`.
     Relational,
-    /// Oracle tables: `apart::relational::parse_oracle_file` (against a fixture model).
+    /// Oracle tables: `apart::io::relational::parse_oracle_file` (against a fixture model).
     Oracle,
     /// Rows files: `apart::io::rows::parse_rows`.
     Rows,
-    /// DIMACS CNF: `apart::hardness::cnf::parse_dimacs`.
+    /// DIMACS CNF: `apart::io::dimacs::parse_dimacs`.
     Dimacs,
     /// The planners through the `apart` binary (subprocesses).
     Cli,
@@ -253,7 +254,7 @@ pub fn relational_models(files: &[(String, Vec<u8>)]) -> Vec<RelModel> {
         .iter()
         .filter(|(p, _)| p.ends_with(".json"))
         .filter_map(|(p, b)| {
-            let model = apart::relational::parse_model(std::str::from_utf8(b).ok()?).ok()?;
+            let model = apart::io::relational::parse_model(std::str::from_utf8(b).ok()?).ok()?;
             let names = model.parts.iter().map(|x| x.name.clone()).collect();
             Some(RelModel {
                 path: root.join(p),
@@ -528,7 +529,7 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
                 }
             }
         }
-        Target::Relational => match apart::relational::parse_model(text) {
+        Target::Relational => match apart::io::relational::parse_model(text) {
             Err(e) => check_error(&e.to_string(), bytes),
             Ok(_) => Verdict::Ok("ok".into()),
         },
@@ -536,7 +537,7 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
             let Some(m) = oracle_model(models, text) else {
                 return Verdict::Ok("no model".into());
             };
-            match apart::relational::parse_oracle_file(&m.model, text) {
+            match apart::io::relational::parse_oracle_file(&m.model, text) {
                 Err(e) => check_error(&e.to_string(), bytes),
                 Ok(_) => Verdict::Ok("ok".into()),
             }
@@ -545,10 +546,10 @@ pub fn run(target: Target, models: &[RelModel], bytes: &[u8]) -> Verdict {
             Err(e) => check_error(&e.to_string(), bytes),
             Ok(_) => Verdict::Ok("ok".into()),
         },
-        Target::Dimacs => match apart::hardness::cnf::parse_dimacs(text) {
+        Target::Dimacs => match apart::io::dimacs::parse_dimacs(text) {
             Err(e) => check_error(&e.to_string(), bytes),
             Ok(cnf) => {
-                let back = apart::hardness::cnf::parse_dimacs(&cnf.to_dimacs(&[]));
+                let back = apart::io::dimacs::parse_dimacs(&cnf.to_dimacs(&[]));
                 let same = back
                     .as_ref()
                     .is_ok_and(|b| b.num_vars == cnf.num_vars && b.clauses == cnf.clauses);

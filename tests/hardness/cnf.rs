@@ -2,9 +2,8 @@
 
 use super::strategies::arb_cnf;
 use apart::families::random_ksat;
-use apart::hardness::cnf::{
-    Cnf, DimacsErrorKind, brute_force_count, count_models, evaluate, parse_dimacs, solve,
-};
+use apart::hardness::cnf::{Cnf, brute_force_count, count_models, evaluate, solve};
+use apart::io::dimacs::{DimacsErrorKind, ToDimacs, parse_dimacs};
 use num_bigint::BigUint;
 use num_traits::ToPrimitive;
 use proptest::prelude::*;

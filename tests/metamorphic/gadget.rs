@@ -14,8 +14,9 @@ use super::families::shuffled;
 use super::{Check, Mode, Tally, fixture_files, run_prop, short};
 use apart::families::SplitMix64;
 use apart::families::random_ksat;
-use apart::hardness::cnf::{Cnf, parse_dimacs};
+use apart::hardness::cnf::Cnf;
 use apart::hardness::gadget::{Gadget, Verification, VerifyOptions, verify};
+use apart::io::dimacs::parse_dimacs;
 use proptest::prelude::*;
 
 fn run(f: &Cnf) -> Verification {

@@ -16,9 +16,9 @@ use super::families::{random_fraction, random_rotation3, random_scale, shuffled}
 use super::transforms::{Q, Sim2, Sim3, q, rat_text};
 use super::{Check, Mode, Tally, fixture_files, run_prop, short};
 use apart::families::{PYTHAGOREAN_TRIPLES, SplitMix64};
+use apart::io::relational::{ModelBuilder, model_from_json};
 use apart::relational::{
-    FeasibilitySpec, GenerateOptions, GeometricSpec, ModelBuilder, SingleTranslation,
-    generate_and_or_graph, model_from_json,
+    FeasibilitySpec, GenerateOptions, GeometricSpec, SingleTranslation, generate_and_or_graph,
 };
 use num_bigint::BigUint;
 use proptest::prelude::*;

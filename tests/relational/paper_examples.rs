@@ -4,6 +4,7 @@
 //! of Figures 6/8 and 9/10 (mechanical feasibility), Figure 22 (cones).
 
 use apart::blocking::PartSet;
+use apart::io::relational::parse_model;
 use apart::relational::*;
 use std::collections::BTreeSet;
 

@@ -3,6 +3,7 @@
 //! small random relational models (degenerate on purpose: repeated normals,
 //! coaxial and non-coaxial threads, attachments blocked by their own parts).
 
+use apart::io::relational::ModelBuilder;
 use apart::relational::*;
 use num_bigint::BigUint;
 use num_traits::{One, Zero};

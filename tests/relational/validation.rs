@@ -1,8 +1,9 @@
 //! Bad relational models: each violation is one error naming the entity.
 
-use apart::relational::{
-    ContactKind, Entity, EntityKind, ModelError, ModelNumber, ModelProblem as P, parse_model,
+use apart::io::relational::{
+    Entity, EntityKind, ModelError, ModelNumber, ModelProblem as P, parse_model,
 };
+use apart::relational::ContactKind;
 use std::collections::BTreeSet;
 
 fn err(json: &str) -> ModelError {

@@ -256,7 +256,8 @@ impl<'a> Search<'a> {
 /// A satisfying assignment (`a[v - 1]` for variable `v`), or `None` when unsatisfiable.
 ///
 /// ```
-/// use apart::hardness::cnf::{parse_dimacs, solve};
+/// use apart::hardness::cnf::solve;
+/// use apart::io::dimacs::parse_dimacs;
 /// let f = parse_dimacs("p cnf 2 3\n1 2 0\n-1 2 0\n1 -2 0\n").unwrap();
 /// assert_eq!(solve(&f), Some(vec![true, true]));
 /// let g = parse_dimacs("p cnf 1 2\n1 0\n-1 0\n").unwrap();
@@ -277,7 +278,8 @@ pub fn solve_with_stats(cnf: &Cnf) -> (Option<Vec<bool>>, SolveStats) {
 /// variables), the budget keeps callers such as `gadget verify` bounded.
 ///
 /// ```
-/// use apart::hardness::cnf::{parse_dimacs, solve_bounded};
+/// use apart::hardness::cnf::solve_bounded;
+/// use apart::io::dimacs::parse_dimacs;
 /// let f = parse_dimacs("p cnf 2 3\n1 2 0\n-1 2 0\n1 -2 0\n").unwrap();
 /// assert_eq!(solve_bounded(&f, 10).0, Some(Some(vec![true, true])));
 /// // four pigeons, three holes: unsatisfiable, and not decided in 2 decisions
@@ -302,7 +304,8 @@ pub fn solve_bounded(cnf: &Cnf, max_decisions: u64) -> (Option<Option<Vec<bool>>
 /// The exact number of satisfying assignments over all `num_vars` variables.
 ///
 /// ```
-/// use apart::hardness::cnf::{count_models, parse_dimacs};
+/// use apart::hardness::cnf::count_models;
+/// use apart::io::dimacs::parse_dimacs;
 /// let f = parse_dimacs("p cnf 3 1\n1 2 0\n").unwrap();
 /// assert_eq!(count_models(&f), 6u32.into()); // x3 is free
 /// ```

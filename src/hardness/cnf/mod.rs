@@ -1,15 +1,11 @@
-//! CNF formulas: the [`Cnf`] type, DIMACS input and output ([`parse_dimacs`],
-//! [`Cnf::to_dimacs`]), a seeded random k-SAT generator (in [`crate::families`]) and a complete
+//! CNF formulas: the [`Cnf`] type, the bounds a reader of one keeps to ([`DimacsLimits`];
+//! DIMACS input and output are `io::dimacs`), a seeded random k-SAT generator (in [`crate::families`]) and a complete
 //! SAT solver with an exact model counter ([`solve`], [`count_models`]).
 //!
 //! Depends on nothing else in the crate but `exact::text` (quoting in messages).
 
-mod dimacs;
 mod dpll;
 
-pub use dimacs::{
-    DimacsError, DimacsErrorKind, DimacsLimit, DimacsLimits, parse_dimacs, parse_dimacs_bounded,
-};
 pub use dpll::{
     SolveStats, brute_force_count, count_models, count_models_bounded, evaluate, solve,
     solve_bounded, solve_with_stats,
@@ -29,38 +25,62 @@ pub struct Cnf {
 }
 
 impl Cnf {
-    /// The formula in DIMACS CNF format, with optional comment lines first.
-    ///
-    /// ```
-    /// use apart::hardness::cnf::{Cnf, parse_dimacs};
-    /// let f = Cnf { num_vars: 3, clauses: vec![vec![1, -2, 3], vec![-1, 2]] };
-    /// let text = f.to_dimacs(&["example"]);
-    /// assert_eq!(text, "c example\np cnf 3 2\n1 -2 3 0\n-1 2 0\n");
-    /// assert_eq!(parse_dimacs(&text).unwrap(), f);
-    /// ```
-    pub fn to_dimacs(&self, comments: &[&str]) -> String {
-        let mut s = String::new();
-        for c in comments {
-            for line in c.lines() {
-                s.push_str("c ");
-                s.push_str(line);
-                s.push('\n');
-            }
-        }
-        s.push_str(&format!("p cnf {} {}\n", self.num_vars, self.clauses.len()));
-        for c in &self.clauses {
-            for l in c {
-                s.push_str(&l.to_string());
-                s.push(' ');
-            }
-            s.push_str("0\n");
-        }
-        s
-    }
-
     /// Whether an assignment (`assignment[v - 1]` is the value of variable `v`) satisfies
     /// every clause.
     pub fn satisfied_by(&self, assignment: &[bool]) -> bool {
         evaluate(self, assignment)
+    }
+}
+
+/// What a [`DimacsLimits`] bound is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DimacsLimit {
+    /// The number of variables (the header's `N`).
+    Variables,
+    /// The number of clauses (the header's `M`, or the clauses read).
+    Clauses,
+    /// The number of literals read (all clauses together).
+    Literals,
+}
+
+impl DimacsLimit {
+    /// `"variables"`, `"clauses"` or `"literals"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            DimacsLimit::Variables => "variables",
+            DimacsLimit::Clauses => "clauses",
+            DimacsLimit::Literals => "literals",
+        }
+    }
+}
+
+/// Bounds for a DIMACS reader (`io::dimacs::parse_dimacs_bounded`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DimacsLimits {
+    /// Most variables (`N` of the header).
+    pub max_variables: usize,
+    /// Most clauses (`M` of the header).
+    pub max_clauses: usize,
+    /// Most literals in all clauses together.
+    pub max_literals: usize,
+}
+
+impl DimacsLimits {
+    /// No bound beyond the format's (`N ≤ i32::MAX`).
+    pub fn unbounded() -> DimacsLimits {
+        DimacsLimits {
+            max_variables: i32::MAX as usize,
+            max_clauses: usize::MAX,
+            max_literals: usize::MAX,
+        }
+    }
+
+    /// The bound of one kind.
+    pub fn get(&self, what: DimacsLimit) -> usize {
+        match what {
+            DimacsLimit::Variables => self.max_variables,
+            DimacsLimit::Clauses => self.max_clauses,
+            DimacsLimit::Literals => self.max_literals,
+        }
     }
 }

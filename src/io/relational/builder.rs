@@ -1,8 +1,8 @@
 //! Building relational models in code (the shorthand JSON form, validated by
-//! the same code as files), and the synthetic assemblies of Section 6.5.
+//! the same code as files).
 
-use super::format::{ModelError, model_from_json};
-use super::model::Model;
+use super::{ModelError, model_from_json};
+use crate::relational::Model;
 use serde_json::{Value, json};
 
 /// A relational model under construction.
@@ -79,39 +79,35 @@ impl ModelBuilder {
     }
 }
 
-/// The weakly connected assembly of Section 6.5: `n` parts `p1 … pn`, contact
-/// `i` between parts `i` and `i+1` (planar, normal `(0 0 1)`).
-pub fn chain_model(n: usize) -> Model {
-    let mut b = ModelBuilder::new();
-    for i in 1..=n {
-        b.part(&format!("p{i}"));
-    }
-    for i in 1..n {
-        b.planar(
-            &format!("c{i}"),
-            &format!("p{i}"),
-            &format!("p{}", i + 1),
-            [0, 0, 1],
-        );
-    }
-    b.build().expect("a chain is a valid model")
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::relational::{chain_model, complete_model};
 
-/// The strongly connected assembly of Section 6.5: `n` parts, every pair in contact.
-pub fn complete_model(n: usize) -> Model {
-    let mut b = ModelBuilder::new();
-    for i in 1..=n {
-        b.part(&format!("p{i}"));
-    }
-    for i in 1..=n {
-        for j in i + 1..=n {
-            b.planar(
-                &format!("c{i}_{j}"),
-                &format!("p{i}"),
-                &format!("p{j}"),
-                [0, 0, 1],
-            );
+    /// The synthetic assemblies, built directly by `relational`, are the models their
+    /// shorthand JSON reads to.
+    #[test]
+    fn synthetic_models_are_their_shorthand() {
+        for n in 1..=6 {
+            let mut chain = ModelBuilder::new();
+            let mut complete = ModelBuilder::new();
+            for i in 1..=n {
+                chain.part(&format!("p{i}"));
+                complete.part(&format!("p{i}"));
+            }
+            for i in 1..n {
+                let (a, b) = (format!("p{i}"), format!("p{}", i + 1));
+                chain.planar(&format!("c{i}"), &a, &b, [0, 0, 1]);
+            }
+            for i in 1..=n {
+                for j in i + 1..=n {
+                    let (a, b) = (format!("p{i}"), format!("p{j}"));
+                    complete.planar(&format!("c{i}_{j}"), &a, &b, [0, 0, 1]);
+                }
+            }
+            let debug = |m: &Model| format!("{m:?}");
+            assert_eq!(debug(&chain.build().unwrap()), debug(&chain_model(n)));
+            assert_eq!(debug(&complete.build().unwrap()), debug(&complete_model(n)));
         }
     }
-    b.build().expect("a complete graph is a valid model")
 }

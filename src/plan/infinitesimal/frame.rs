@@ -564,11 +564,9 @@ mod tests {
     #[test]
     fn the_engine_frame_is_inside_the_engine() {
         // contact points span [-1, 16] × [0, 8] × [0, 16]; cylinders and threads included
-        let doc: serde_json::Value = serde_json::from_str(include_str!(
-            "../../../fixtures/contact/models/engine40.json"
-        ))
-        .unwrap();
-        let engine = crate::io::contact::contact_model_from_json(&doc).unwrap();
+        // (the generator of `fixtures/contact/models/engine40.json`, which
+        // `tests/infinitesimal/models.rs` checks to be that model)
+        let engine = crate::families::engine_model();
         let f = Frame::fit(&engine.rows());
         assert!(f.unit == q(8, 1) || f.unit == q(16, 1), "{}", f.unit);
         for (c, (lo, hi)) in f.centre.iter().zip([(-1, 16), (0, 8), (0, 16)]) {
