@@ -12,8 +12,8 @@
 //! - `apart gadget experiment`: partitionability by brute force over subsets versus the SAT
 //!   solver, with a plot ([`crate::experiments::gadget::experiment`]).
 //!
-//! Limits ([`LimitArgs`], [`FormulaLimits`]), checked before anything is built, each refusal
-//! naming the limit and its flag: the variables (`--max-variables`, at the DIMACS header),
+//! Limits ([`LimitArgs`], [`FormulaLimits`]), checked before anything is built
+//! ([`crate::io::formula`]), each refusal naming the limit and its flag: the variables (`--max-variables`, at the DIMACS header),
 //! the clauses (`--max-clauses`), and the gadget's size estimated from the formula
 //! (`--max-rectangles`, [`crate::hardness::gadget::estimated_rectangles`]): generation and
 //! verification have different defaults ([`FormulaLimits::GENERATE`],
@@ -22,21 +22,21 @@
 use super::common::Bars;
 use super::{Error, Outcome, print_out, write_output};
 use crate::experiments::Progress as _;
-use crate::experiments::gadget::RatioError;
-use crate::experiments::gadget::experiment::{ExperimentError, ExperimentSettings, experiment};
-use crate::experiments::gadget::sizes::{SizesError, SizesSettings, Sweep, sizes};
-use crate::families::random_ksat;
-use crate::hardness::cnf::{Cnf, DimacsLimit};
-use crate::hardness::gadget::{
-    FormulaLimits, FormulaTooLarge, Gadget, Limit, SweepTooLarge, VerifyOptions, random_rectangles,
-    verify,
-};
+use crate::experiments::gadget::experiment::{ExperimentSettings, experiment};
+use crate::experiments::gadget::sizes::{SizesSettings, sizes};
+use crate::hardness::cnf::Cnf;
+use crate::hardness::gadget::{FormulaLimits, Gadget, VerifyOptions, verify};
 use crate::hardness::sidon::SidonKind;
-use crate::io::dimacs::{DimacsErrorKind, parse_dimacs_bounded};
-use crate::io::experiments::gadget::{experiment_json, experiment_text, sizes_json, sizes_text};
+use crate::io::experiments::gadget::{
+    experiment_error, experiment_json, experiment_text, sizes_error, sizes_json, sizes_text,
+};
+use crate::io::formula::{dimacs_formula, random_formula};
 use crate::io::gadget::{VerifyReport, gadget_document, verification_json, verification_text};
 use std::path::PathBuf;
 use std::time::Instant;
+
+/// The refusal when no formula is given.
+const NO_FORMULA: &str = "give the formula: --cnf F.cnf or --random N,M,SEED";
 
 /// Where the formula comes from.
 #[derive(clap::Args, Debug, Clone)]
@@ -76,29 +76,6 @@ impl LimitArgs {
             rectangles: self.max_rectangles.unwrap_or(defaults.rectangles),
         }
     }
-}
-
-/// The flag raising a limit.
-fn flag(limit: Limit) -> &'static str {
-    match limit {
-        Limit::Variables => "--max-variables",
-        Limit::Clauses => "--max-clauses",
-        Limit::Rectangles => "--max-rectangles",
-    }
-}
-
-/// A formula beyond its limits, naming the limit's flag.
-fn too_large(label: &str, e: FormulaTooLarge) -> Error {
-    Error::new(format!("{label}: {e} (raise it with {})", flag(e.limit())))
-}
-
-/// A sweep beyond `--max-rectangles`.
-fn sweep_too_large(what: &str, e: SweepTooLarge) -> Error {
-    Error::new(format!("{what}: {e} (raise it with --max-rectangles)"))
-}
-
-fn ratio_error(e: RatioError) -> Error {
-    Error::new(format!("--ratio {e}"))
 }
 
 /// The Sidon construction of the positions.
@@ -248,60 +225,14 @@ pub struct GadgetArgs {
     pub generate: GenerateArgs,
 }
 
-/// Parses `N,M,SEED` within `limits`: a formula beyond them is refused before it is
-/// generated.
-fn parse_random(spec: &str, limits: &FormulaLimits) -> Result<(usize, usize, u64), Error> {
-    let bad = || {
-        Error::new(format!(
-            "--random: expected N,M,SEED (three non-negative integers, N ≥ 1, e.g. 4,10,1), found {}",
-            crate::exact::text::quote(spec)
-        ))
-    };
-    let t: Vec<&str> = spec.split(',').map(str::trim).collect();
-    if t.len() != 3 {
-        return Err(bad());
-    }
-    let n: usize = t[0].parse().map_err(|_| bad())?;
-    let m: usize = t[1].parse().map_err(|_| bad())?;
-    let seed: u64 = t[2].parse().map_err(|_| bad())?;
-    if n == 0 {
-        return Err(bad());
-    }
-    // generation time grows quadratically in n (about 8 s at n = 20000 on 2 cores)
-    limits
-        .check(n, m, random_rectangles(n, m))
-        .map_err(|e| too_large("--random", e))?;
-    Ok((n, m, seed))
-}
-
-/// The formula of a source, within `limits`: a DIMACS file beyond them is refused at its
-/// header or as soon as the count is passed, a random formula before it is generated, and
-/// the gadget's estimated size before it is built.
+/// The formula of a source, within `limits` ([`crate::io::formula`]).
 fn load_source(src: &Source, limits: &FormulaLimits) -> Result<(Cnf, String), Error> {
-    if let Some(path) = &src.cnf {
-        let text = super::read_input(path)?;
-        let cnf = parse_dimacs_bounded(&text, &limits.dimacs()).map_err(|e| match e.kind {
-            DimacsErrorKind::TooLarge { what, .. } => {
-                let limit = match what {
-                    DimacsLimit::Variables => Limit::Variables,
-                    DimacsLimit::Clauses => Limit::Clauses,
-                    DimacsLimit::Literals => Limit::Rectangles,
-                };
-                Error::file(path, format!("{e} (raise it with {})", flag(limit)))
-            }
-            _ => Error::file(path, e),
-        })?;
-        let label = path.display().to_string();
-        limits.check_cnf(&cnf).map_err(|e| too_large(&label, e))?;
-        Ok((cnf, label))
-    } else if let Some(spec) = &src.random {
-        let (n, m, seed) = parse_random(spec, limits)?;
-        Ok((random_ksat(n, m, 3, seed), format!("--random {spec}")))
-    } else {
-        Err(Error::new(
-            "give the formula: --cnf F.cnf or --random N,M,SEED",
-        ))
-    }
+    let loaded = match (&src.cnf, &src.random) {
+        (Some(path), _) => dimacs_formula(path, &super::read_input(path)?, limits),
+        (None, Some(spec)) => random_formula(spec, limits),
+        (None, None) => return Err(Error::new(NO_FORMULA)),
+    };
+    loaded.map_err(|e| Error::new(e.to_string()))
 }
 
 fn build(cnf: &Cnf, label: &str, seq: SequenceChoice) -> Result<Gadget, Error> {
@@ -309,10 +240,7 @@ fn build(cnf: &Cnf, label: &str, seq: SequenceChoice) -> Result<Gadget, Error> {
 }
 
 fn generate(args: &GenerateArgs) -> Result<Outcome, Error> {
-    let src = args
-        .source
-        .as_ref()
-        .ok_or_else(|| Error::new("give the formula: --cnf F.cnf or --random N,M,SEED"))?;
+    let src = args.source.as_ref().ok_or_else(|| Error::new(NO_FORMULA))?;
     let (cnf, label) = load_source(src, &args.limits.resolve(FormulaLimits::GENERATE))?;
     let g = build(&cnf, &label, args.sequence)?;
     let asm = g
@@ -384,17 +312,7 @@ fn run_sizes(args: &SizesArgs) -> Result<Outcome, Error> {
         seed: args.seed,
         max_rectangles: args.max_rectangles,
     };
-    let report = sizes(&settings).map_err(|e| match e {
-        SizesError::Ratio(e) => ratio_error(e),
-        SizesError::TooLarge { sweep, error } => sweep_too_large(
-            match sweep {
-                Sweep::VersusN => "gadget sizes --n-max",
-                Sweep::VersusM => "gadget sizes --fixed-n",
-            },
-            error,
-        ),
-        e => Error::new(e.to_string()),
-    })?;
+    let report = sizes(&settings).map_err(|e| Error::new(sizes_error(&e)))?;
     if args.json {
         print_out(&(serde_json::to_string_pretty(&sizes_json(&report)).expect("json") + "\n"))?;
     } else {
@@ -414,14 +332,8 @@ fn run_experiment(args: &ExperimentArgs) -> Result<Outcome, Error> {
         budget_seconds: args.budget_seconds,
         max_rectangles: args.max_rectangles,
     };
-    let report = experiment(&settings, &mut Bars::new(args.quiet)).map_err(|e| match e {
-        ExperimentError::Range { n_min, n_max } => Error::new(format!(
-            "--n-min {n_min} --n-max {n_max}: need 1 ≤ n-min ≤ n-max ≤ 20 (2^41 subsets)"
-        )),
-        ExperimentError::Ratio(e) => ratio_error(e),
-        ExperimentError::TooLarge(e) => sweep_too_large("gadget experiment", e),
-        e => Error::new(e.to_string()),
-    })?;
+    let report = experiment(&settings, &mut Bars::new(args.quiet))
+        .map_err(|e| Error::new(experiment_error(&e)))?;
     if let Some(path) = &args.svg {
         write_output(path, &crate::io::svg::plot::experiment_plot(&report))?;
     }

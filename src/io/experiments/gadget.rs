@@ -1,9 +1,10 @@
 //! The answers of `apart gadget sizes` and `apart gadget experiment`
-//! ([`crate::experiments::gadget`]) as JSON and as text; the experiment's plot is
-//! [`crate::io::svg::plot::experiment_plot`].
+//! ([`crate::experiments::gadget`]) as JSON and as text, and their refusals naming the flag
+//! to change; the experiment's plot is [`crate::io::svg::plot::experiment_plot`].
 
-use crate::experiments::gadget::experiment::ExperimentReport;
-use crate::experiments::gadget::sizes::{Exponents, GadgetSize, SizesReport};
+use crate::experiments::gadget::experiment::{ExperimentError, ExperimentReport};
+use crate::experiments::gadget::sizes::{Exponents, GadgetSize, SizesError, SizesReport, Sweep};
+use crate::hardness::gadget::SweepTooLarge;
 use serde_json::{Value, json};
 use std::fmt::Write;
 
@@ -183,4 +184,36 @@ pub fn experiment_text(r: &ExperimentReport) -> String {
         );
     }
     t
+}
+
+/// A sweep beyond `--max-rectangles`, after the flags that chose it.
+fn sweep_too_large(what: &str, e: &SweepTooLarge) -> String {
+    format!("{what}: {e} (raise it with --max-rectangles)")
+}
+
+/// Why `apart gadget sizes` refused, naming the flag to change.
+pub fn sizes_error(e: &SizesError) -> String {
+    match e {
+        SizesError::Ratio(e) => format!("--ratio {e}"),
+        SizesError::TooLarge { sweep, error } => sweep_too_large(
+            match sweep {
+                Sweep::VersusN => "gadget sizes --n-max",
+                Sweep::VersusM => "gadget sizes --fixed-n",
+            },
+            error,
+        ),
+        e => e.to_string(),
+    }
+}
+
+/// Why `apart gadget experiment` refused, naming the flag to change.
+pub fn experiment_error(e: &ExperimentError) -> String {
+    match e {
+        ExperimentError::Range { n_min, n_max } => {
+            format!("--n-min {n_min} --n-max {n_max}: need 1 ≤ n-min ≤ n-max ≤ 20 (2^41 subsets)")
+        }
+        ExperimentError::Ratio(e) => format!("--ratio {e}"),
+        ExperimentError::TooLarge(e) => sweep_too_large("gadget experiment", e),
+        e => e.to_string(),
+    }
 }
