@@ -5,12 +5,12 @@
 //! stated criterion. Exit 0 when the product has an assembly tree, 1 when not.
 
 use super::{Error, Outcome, read_input};
-use crate::io::answers::andor::{self, AndorAnswer};
+use crate::io::answers::andor::{self, AndorAnswer, Listing};
 use crate::io::answers::pretty;
 use crate::io::relational::{parse_model, parse_oracle_file};
 use crate::relational::{
     FeasibilitySpec, GenerateOptions, GeometricSpec, MechanicalSpec, Model, StabilitySpec,
-    WholeSpec, fewest_reorientations, generate_and_or_graph, reorientations,
+    generate_and_or_graph,
 };
 use clap::ValueEnum;
 use std::path::PathBuf;
@@ -91,7 +91,7 @@ pub struct AndorArgs {
 }
 
 fn spec_of(args: &AndorArgs, model: &Model) -> Result<FeasibilitySpec, Error> {
-    let mut spec = FeasibilitySpec {
+    let spec = FeasibilitySpec {
         geometric: match args.geometric {
             GeometricChoice::Local => GeometricSpec::Local,
             GeometricChoice::Off => GeometricSpec::Off,
@@ -109,35 +109,12 @@ fn spec_of(args: &AndorArgs, model: &Model) -> Result<FeasibilitySpec, Error> {
         },
         whole: None,
     };
-    if let Some(path) = &args.oracle {
-        let text = read_input(path)?;
-        let f = parse_oracle_file(model, &text).map_err(|e| Error::file(path, e))?;
-        // the inference of --prune carries verdicts over to larger or smaller sides, which
-        // holds for the geometric and mechanical predicates (monotone) and for a constant
-        // table, not for a table that lists individual decompositions
-        let listed = [&f.geometric, &f.mechanical, &f.feasibility]
-            .iter()
-            .any(|t| t.as_ref().is_some_and(|t| !t.entries.is_empty()));
-        if args.prune && listed {
-            return Err(Error::file(
-                path,
-                "--prune infers verdicts from decompositions already analysed, which assumes monotone predicates; a table listing individual decompositions need not be: drop --prune or the table's entries",
-            ));
-        }
-        if let Some(t) = f.geometric {
-            spec.geometric = GeometricSpec::Table(t);
-        }
-        if let Some(t) = f.mechanical {
-            spec.mechanical = MechanicalSpec::Table(t);
-        }
-        if let Some(t) = f.stability {
-            spec.stability = StabilitySpec::Table(t);
-        }
-        if let Some(t) = f.feasibility {
-            spec.whole = Some(WholeSpec::Table(t));
-        }
-    }
-    Ok(spec)
+    let Some(path) = &args.oracle else {
+        return Ok(spec);
+    };
+    let f = parse_oracle_file(model, &read_input(path)?).map_err(|e| Error::file(path, e))?;
+    spec.with_oracle(f, args.prune)
+        .map_err(|e| Error::file(path, e))
 }
 
 /// Runs `apart andor`.
@@ -154,49 +131,23 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
         },
     )
     .map_err(|e| Error::file(&args.model, e))?;
-    let g = &r.graph;
-    let trees = g.count_trees();
+    let trees = r.graph.count_trees();
     let outcome = Outcome::from_bool(trees > num_bigint::BigUint::from(0u32));
     if args.dot {
-        out!("{}", andor::dot(&model, g));
+        out!("{}", andor::dot(&model, &r.graph));
         return Ok(outcome);
     }
-    let listed = g.trees(args.trees.max(if args.sequences > 0 { 1 } else { 0 }));
-    let mut sequences: Vec<Vec<usize>> = Vec::new();
-    for t in &listed {
-        if sequences.len() >= args.sequences {
-            break;
-        }
-        sequences.extend(t.linear_orders(args.sequences - sequences.len()));
-    }
-    let chosen = match args.choose {
-        None => None,
-        Some(Criterion::Parallel) => g.min_depth_tree().map(|(t, d)| {
-            let re = reorientations(&model, g, &t);
-            (t, d, re)
-        }),
-        Some(Criterion::Reorientations) => fewest_reorientations(&model, g).map(|(t, re)| {
-            let d = t.depth();
-            (t, d, re)
-        }),
-    };
-    let answer = AndorAnswer {
-        model: &model,
-        generated: &r,
-        trees,
+    let listing = Listing {
         count_only: args.count,
         prune: args.prune,
-        listed,
-        max_trees: args.trees,
-        sequences,
-        max_sequences: args.sequences,
-        chosen: chosen.map(|(tree, depth, reorientations)| andor::Chosen {
-            criterion: format!("{:?}", args.choose.expect("set")).to_lowercase(),
-            tree,
-            depth,
-            reorientations,
+        trees: args.trees,
+        sequences: args.sequences,
+        choose: args.choose.map(|c| match c {
+            Criterion::Parallel => andor::Criterion::Parallel,
+            Criterion::Reorientations => andor::Criterion::Reorientations,
         }),
     };
+    let answer = AndorAnswer::new(&model, &r, trees, &listing);
     super::print_out(&if args.json {
         pretty(&answer.json())
     } else {

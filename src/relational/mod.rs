@@ -50,5 +50,7 @@ pub use local::{LocalAnalysis, LocalGeometric, LocalMotion, local_motion, local_
 pub use mechanical::{MechanicalInspection, mechanical_obstacle};
 pub use model::*;
 pub use oracle::{OracleFile, OracleTable, ShapeOracle, StabilityTable, TreeShape};
-pub use spec::{FeasibilitySpec, GeometricSpec, MechanicalSpec, StabilitySpec, WholeSpec};
+pub use spec::{
+    FeasibilitySpec, GeometricSpec, ListedTablesWithPrune, MechanicalSpec, StabilitySpec, WholeSpec,
+};
 pub use stability::{MaxDof, degrees_of_freedom};

@@ -8,7 +8,8 @@ use super::local::local_predicate;
 use super::mechanical::MechanicalInspection;
 use super::model::Model;
 use super::oracle::{
-    OracleTable, ShapeOracle, StabilityTable, StabilityTablePredicate, TablePredicate, TreeShape,
+    OracleFile, OracleTable, ShapeOracle, StabilityTable, StabilityTablePredicate, TablePredicate,
+    TreeShape,
 };
 use super::stability::MaxDof;
 use std::sync::Arc;
@@ -57,6 +58,21 @@ pub enum WholeSpec {
     Shape(TreeShape),
 }
 
+/// An oracle file with a table listing individual decompositions, given with pruning: the
+/// inference of pruning (Sections 5, 6.5) carries verdicts over to larger or smaller sides,
+/// which holds for the geometric and mechanical predicates (monotone) and for a constant
+/// table, not for a table that lists individual decompositions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ListedTablesWithPrune;
+
+impl std::fmt::Display for ListedTablesWithPrune {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("--prune infers verdicts from decompositions already analysed, which assumes monotone predicates; a table listing individual decompositions need not be: drop --prune or the table's entries")
+    }
+}
+
+impl std::error::Error for ListedTablesWithPrune {}
+
 /// The settings of FEASIBILITY-TEST.
 #[derive(Clone)]
 pub struct FeasibilitySpec {
@@ -80,6 +96,37 @@ impl Default for FeasibilitySpec {
             mechanical: MechanicalSpec::Inspection,
             whole: None,
         }
+    }
+}
+
+impl FeasibilitySpec {
+    /// These settings with the predicates an oracle file has tables for replaced by them
+    /// (its `feasibility` table answers FEASIBILITY-TEST alone); with `prune`, a table listing
+    /// individual decompositions is refused ([`ListedTablesWithPrune`]).
+    pub fn with_oracle(
+        mut self,
+        file: OracleFile,
+        prune: bool,
+    ) -> Result<FeasibilitySpec, ListedTablesWithPrune> {
+        let listed = [&file.geometric, &file.mechanical, &file.feasibility]
+            .iter()
+            .any(|t| t.as_ref().is_some_and(|t| !t.entries.is_empty()));
+        if prune && listed {
+            return Err(ListedTablesWithPrune);
+        }
+        if let Some(t) = file.geometric {
+            self.geometric = GeometricSpec::Table(t);
+        }
+        if let Some(t) = file.mechanical {
+            self.mechanical = MechanicalSpec::Table(t);
+        }
+        if let Some(t) = file.stability {
+            self.stability = StabilitySpec::Table(t);
+        }
+        if let Some(t) = file.feasibility {
+            self.whole = Some(WholeSpec::Table(t));
+        }
+        Ok(self)
     }
 }
 

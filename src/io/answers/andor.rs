@@ -3,10 +3,46 @@
 
 use crate::io::cone::cone_json;
 use crate::plan::{AndOrGraph, AssemblyTree};
-use crate::relational::{Generated, LocalMotion, Model, Origin, hyperarc_motions};
+use crate::relational::{
+    Generated, LocalMotion, Model, Origin, fewest_reorientations, hyperarc_motions, reorientations,
+};
 use num_bigint::BigUint;
 use serde_json::{Value, json};
 use std::fmt::Write;
+
+/// How an assembly tree is chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Criterion {
+    /// Fewest operations in sequence (most parallelism): least tree depth.
+    Parallel,
+    /// Fewest reorientations of the base held in the fixture.
+    Reorientations,
+}
+
+impl Criterion {
+    /// The name printed (`parallel`, `reorientations`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Criterion::Parallel => "parallel",
+            Criterion::Reorientations => "reorientations",
+        }
+    }
+}
+
+/// What is asked of the graph beyond its counts (`apart andor`'s flags).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Listing {
+    /// Counts only (`--count`): no graph listing.
+    pub count_only: bool,
+    /// Whether decompositions were inferred (`--prune`).
+    pub prune: bool,
+    /// List up to this many assembly trees (`--trees`).
+    pub trees: usize,
+    /// List up to this many linear sequences of the first trees (`--sequences`).
+    pub sequences: usize,
+    /// Choose a tree by this criterion (`--choose`).
+    pub choose: Option<Criterion>,
+}
 
 /// A tree chosen by a criterion.
 pub struct Chosen {
@@ -49,6 +85,58 @@ fn motion_json(m: &LocalMotion<num_bigint::BigInt>) -> Value {
         LocalMotion::Translation(c) => json!({"kind": "translation", "cone": cone_json(c)}),
         LocalMotion::Screw(c) => json!({"kind": "screw", "cone": cone_json(c)}),
         LocalMotion::Jammed(why) => json!({"kind": "none", "reason": why}),
+    }
+}
+
+impl<'a> AndorAnswer<'a> {
+    /// The answer of `listing` on the graph generated from `model`, with `trees` its number of
+    /// assembly trees: the trees listed (one at least when sequences are asked for), the
+    /// first linear orders of those trees, and the tree chosen.
+    pub fn new(
+        model: &'a Model,
+        generated: &'a Generated,
+        trees: BigUint,
+        listing: &Listing,
+    ) -> AndorAnswer<'a> {
+        let g = &generated.graph;
+        let listed = g.trees(listing.trees.max(usize::from(listing.sequences > 0)));
+        let mut sequences: Vec<Vec<usize>> = Vec::new();
+        for t in &listed {
+            if sequences.len() >= listing.sequences {
+                break;
+            }
+            sequences.extend(t.linear_orders(listing.sequences - sequences.len()));
+        }
+        let chosen = listing.choose.and_then(|criterion| {
+            let (tree, depth, reorientations) = match criterion {
+                Criterion::Parallel => g.min_depth_tree().map(|(t, d)| {
+                    let re = reorientations(model, g, &t);
+                    (t, d, re)
+                })?,
+                Criterion::Reorientations => fewest_reorientations(model, g).map(|(t, re)| {
+                    let d = t.depth();
+                    (t, d, re)
+                })?,
+            };
+            Some(Chosen {
+                criterion: criterion.name().to_string(),
+                tree,
+                depth,
+                reorientations,
+            })
+        });
+        AndorAnswer {
+            model,
+            generated,
+            trees,
+            count_only: listing.count_only,
+            prune: listing.prune,
+            listed,
+            max_trees: listing.trees,
+            sequences,
+            max_sequences: listing.sequences,
+            chosen,
+        }
     }
 }
 
