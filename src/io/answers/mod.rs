@@ -1,12 +1,14 @@
 //! The answers of the planners as JSON and text: `partition` (translations and infinitesimal
 //! motions), `sequence`, `andor` and `arrangement`, each a function from a typed result to a
-//! JSON value or a `String`; the command line only prints them.
+//! JSON value or a `String`; the command line only prints them. `locally_free` runs the
+//! infinitesimal planners to the pieces of their answer.
 //!
 //! The JSON field names are a contract (the commands' module docs list them).
 
 pub mod andor;
 pub mod arrangement;
 pub mod infinitesimal;
+pub mod locally_free;
 pub mod partition;
 pub mod sequence;
 
