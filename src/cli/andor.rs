@@ -6,7 +6,6 @@
 
 use super::{Error, Outcome, read_input};
 use crate::io::answers::andor::{self, AndorAnswer, Listing};
-use crate::io::answers::pretty;
 use crate::io::relational::{parse_model, parse_oracle_file};
 use crate::relational::{
     FeasibilitySpec, GenerateOptions, GeometricSpec, MechanicalSpec, Model, StabilitySpec,
@@ -148,10 +147,6 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
         }),
     };
     let answer = AndorAnswer::new(&model, &r, trees, &listing);
-    super::print_out(&if args.json {
-        pretty(&answer.json())
-    } else {
-        answer.text()
-    })?;
+    super::print_answer(args.json, || answer.json(), || answer.text())?;
     Ok(outcome)
 }

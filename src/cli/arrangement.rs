@@ -17,7 +17,6 @@ use crate::arrangement::hyperplane::{Arrangement, Options};
 use crate::cli::{Error, KernelChoice, Outcome, read_input};
 use crate::exact::{Exact, NaiveF64, RobustF64, RowKernel, RowSet};
 use crate::io::answers::arrangement::{report_json, report_text};
-use crate::io::answers::pretty;
 use crate::io::rows::{MAX_DIMENSION, MAX_ROW_BITS, parse_rows_bounded};
 use std::path::{Path, PathBuf};
 
@@ -62,11 +61,11 @@ pub fn run(args: &ArrangementArgs) -> Result<Outcome, Error> {
         KernelChoice::Robust => build::<RobustF64>(&args.rows, &rows, args),
         KernelChoice::Naive => build::<NaiveF64>(&args.rows, &rows, args),
     }?;
-    super::print_out(&if args.json {
-        pretty(&report_json(&arrangement, args.faces))
-    } else {
-        report_text(&args.rows, &arrangement, args.faces)
-    })?;
+    super::print_answer(
+        args.json,
+        || report_json(&arrangement, args.faces),
+        || report_text(&args.rows, &arrangement, args.faces),
+    )?;
     Ok(Outcome::Yes)
 }
 

@@ -13,6 +13,15 @@ pub fn kernel_label(choice: KernelChoice, fits_i64: bool) -> &'static str {
     crate::exact::KernelChoice::from(choice).label(fits_i64)
 }
 
+/// Kernel `K` as an answer prints it, with `label` its text form ([`kernel_label`]).
+pub fn kernel<K: Kernel>(label: &str) -> crate::io::answers::Kernel<'_> {
+    crate::io::answers::Kernel {
+        label,
+        name: K::NAME,
+        exact: K::EXACT,
+    }
+}
+
 /// The planar NDBG of `asm` on kernel `K`, with a progress bar over the pairs of pieces.
 pub fn ndbg2<K: Kernel>(
     asm: &Assembly2,

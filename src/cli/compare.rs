@@ -161,11 +161,6 @@ pub fn run(args: &CompareArgs) -> Result<Outcome, Error> {
         save_to: args.save_failures.as_deref(),
     };
     let report = comparison.run(&mut hooks)?;
-    if args.json {
-        let text = serde_json::to_string_pretty(&report_json(&report)).expect("json") + "\n";
-        super::print_out(&text)?;
-    } else {
-        super::print_out(&report_text(&report))?;
-    }
+    super::print_answer(args.json, || report_json(&report), || report_text(&report))?;
     Ok(Outcome::Yes)
 }

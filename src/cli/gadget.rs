@@ -20,7 +20,7 @@
 //! [`FormulaLimits::VERIFY`]).
 
 use super::common::Bars;
-use super::{Error, Outcome, print_out, write_output};
+use super::{Error, Outcome, print_answer, print_out, write_output};
 use crate::experiments::Progress as _;
 use crate::experiments::gadget::experiment::{ExperimentSettings, experiment};
 use crate::experiments::gadget::sizes::{SizesSettings, sizes};
@@ -294,13 +294,11 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
         exhaustive_up_to: args.exhaustive_up_to,
         seconds: start.elapsed().as_secs_f64(),
     };
-    if args.json {
-        print_out(
-            &(serde_json::to_string_pretty(&verification_json(&report)).expect("json") + "\n"),
-        )?;
-    } else {
-        print_out(&verification_text(&report))?;
-    }
+    print_answer(
+        args.json,
+        || verification_json(&report),
+        || verification_text(&report),
+    )?;
     Ok(Outcome::from_bool(v.all_ok()))
 }
 
@@ -313,11 +311,7 @@ fn run_sizes(args: &SizesArgs) -> Result<Outcome, Error> {
         max_rectangles: args.max_rectangles,
     };
     let report = sizes(&settings).map_err(|e| Error::new(sizes_error(&e)))?;
-    if args.json {
-        print_out(&(serde_json::to_string_pretty(&sizes_json(&report)).expect("json") + "\n"))?;
-    } else {
-        print_out(&sizes_text(&report))?;
-    }
+    print_answer(args.json, || sizes_json(&report), || sizes_text(&report))?;
     Ok(Outcome::Yes)
 }
 
@@ -337,13 +331,11 @@ fn run_experiment(args: &ExperimentArgs) -> Result<Outcome, Error> {
     if let Some(path) = &args.svg {
         write_output(path, &crate::io::svg::plot::experiment_plot(&report))?;
     }
-    if args.json {
-        print_out(
-            &(serde_json::to_string_pretty(&experiment_json(&report)).expect("json") + "\n"),
-        )?;
-    } else {
-        print_out(&experiment_text(&report))?;
-    }
+    print_answer(
+        args.json,
+        || experiment_json(&report),
+        || experiment_text(&report),
+    )?;
     Ok(Outcome::from_bool(report.all_agree))
 }
 

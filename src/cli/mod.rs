@@ -249,6 +249,16 @@ pub fn print_out(text: &str) -> Result<(), Error> {
     }
 }
 
+/// Prints an answer as pretty JSON when `json`, as text otherwise
+/// ([`crate::io::answers::json_or_text`]).
+pub fn print_answer(
+    json: bool,
+    value: impl FnOnce() -> serde_json::Value,
+    text: impl FnOnce() -> String,
+) -> Result<(), Error> {
+    print_out(&crate::io::answers::json_or_text(json, value, text))
+}
+
 /// Writes `text` to `path`, or to stdout when `path` is `-`.
 pub fn write_output(path: &Path, text: &str) -> Result<(), Error> {
     if path == Path::new("-") {

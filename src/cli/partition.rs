@@ -2,16 +2,14 @@
 //! (planar or polyhedral) by a single translation; with `--motion infinitesimal` (also on a
 //! contact model) the locally free splits, see [`super::partition_infinitesimal`].
 
-use super::common::{Progress, kernel_label, ndbg2, ndbg3};
+use super::common::{Bars, kernel, kernel_label, ndbg2, ndbg3};
 use super::{Error, KernelChoice, Outcome};
-use crate::blocking::PartSet;
-use crate::exact::{Kernel, Kernel3};
+use crate::exact::Kernel3;
 use crate::geom2::Assembly2;
 use crate::geom3::Assembly3;
-use crate::io::answers::partition::{AllStats, PartitionAnswer};
-use crate::io::answers::{Describe, pretty};
+use crate::io::answers::partition::PartitionAnswer;
+use crate::io::answers::{Describe, Kernel, json_or_text};
 use crate::io::load::{Loader, Model};
-use crate::plan::{partition_all, partition_one};
 use std::path::PathBuf;
 
 /// Arguments of `apart partition`.
@@ -69,67 +67,29 @@ fn answer<N: Describe>(
     ndbg: &N,
     names: &[String],
     args: &PartitionArgs,
-    label: &str,
-    kernel: (&str, bool),
+    kernel: Kernel,
 ) -> Result<(String, bool), Error> {
-    let whole = PartSet::full(names.len());
-    let failed = |e| Error::file(&args.file, e);
-    let (splits, all) = if args.all {
-        let r = partition_all(ndbg, &whole, args.cap).map_err(failed)?;
-        let all = AllStats {
-            truncated: r.truncated,
-            cells_visited: r.cells_visited,
-            count_at_cap: r.count_at_cap,
-            cap: args.cap,
-        };
-        (r.splits, Some(all))
-    } else {
-        let one = partition_one(ndbg, &whole).map_err(failed)?;
-        (one.into_iter().collect(), None)
-    };
-    // each split's free directions are an arrangement of its own (in 3D, the blocked
-    // regions between its two sides): with --all, many of them
-    let progress = Progress::new(
-        args.quiet || splits.len() < 2,
-        "free directions of each split",
-    );
-    let total = splits.len();
-    let splits = (splits.into_iter().enumerate())
-        .map(|(k, s)| {
-            progress.update(k, total);
-            let free = ndbg.free_set(&s.moving, &s.rest);
-            (s, free)
-        })
-        .collect();
-    progress.finish();
-    let answer = PartitionAnswer {
-        ndbg,
-        names,
-        splits,
-        all,
-        label,
-        kernel: kernel.0,
-        exact: kernel.1,
-    };
-    let printed = if args.json {
-        pretty(&answer.json())
-    } else {
-        answer.text()
-    };
+    let all = args.all.then_some(args.cap);
+    let answer = PartitionAnswer::find(ndbg, names, all, kernel, &mut Bars::new(args.quiet))
+        .map_err(|e| Error::file(&args.file, e))?;
+    let printed = json_or_text(args.json, || answer.json(), || answer.text());
     Ok((printed, answer.yes()))
 }
 
-fn solve2<K: Kernel>(asm: &Assembly2, args: &PartitionArgs) -> Result<(String, bool), Error> {
+fn solve2<K: crate::exact::Kernel>(
+    asm: &Assembly2,
+    args: &PartitionArgs,
+) -> Result<(String, bool), Error> {
     let ndbg = ndbg2::<K>(asm, args.quiet, &args.file)?;
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
+    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
 }
 
 fn solve3<K: Kernel3>(asm: &Assembly3, args: &PartitionArgs) -> Result<(String, bool), Error> {
     let phase = Some("arrangement on S² of the blocked regions");
     let ndbg = ndbg3::<K>(asm, args.quiet, &args.file, phase)?;
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
+    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
 }
 
 /// Runs `apart partition`.

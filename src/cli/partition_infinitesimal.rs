@@ -14,8 +14,8 @@ use super::{Error, KernelChoice, Outcome};
 use crate::contact::simplify;
 use crate::exact::{Exact, Kernel, NaiveF64, RobustF64};
 use crate::io::answers::infinitesimal::{Header, InfinitesimalAnswer};
+use crate::io::answers::json_or_text;
 use crate::io::answers::locally_free::{MotionSettings, rays, search};
-use crate::io::answers::pretty;
 use crate::io::load::{Loader, Source};
 
 /// How the locally free splits are found.
@@ -76,6 +76,6 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
         summary,
     };
     let (json, text) = answer.render();
-    super::print_out(&if args.json { pretty(&json) } else { text })?;
+    super::print_out(&json_or_text(args.json, || json, || text))?;
     Ok(Outcome::from_bool(answer.yes()))
 }

@@ -3,7 +3,7 @@
 //! Tables 2 and 3; Appendix I.5 Figure 22): [`crate::experiments::reproduce`], printed by
 //! [`crate::io::experiments::reproduce`].
 
-use super::{Error, Outcome, print_out};
+use super::{Error, Outcome, print_answer};
 use crate::experiments::reproduce::{TableSettings, fig22, table};
 use crate::io::experiments::reproduce::{fig22_json, fig22_text, table_json, table_text};
 use crate::relational::complexity::Connectivity;
@@ -41,20 +41,12 @@ pub struct ReproduceArgs {
     pub quiet: bool,
 }
 
-fn pretty(v: &serde_json::Value) -> String {
-    serde_json::to_string_pretty(v).expect("JSON") + "\n"
-}
-
 /// Runs `apart reproduce`.
 pub fn run(args: ReproduceArgs) -> Result<Outcome, Error> {
     let connectivity = match args.what {
         Claim::Fig22 => {
             let r = fig22();
-            print_out(&if args.json {
-                pretty(&fig22_json(&r))
-            } else {
-                fig22_text(&r)
-            })?;
+            print_answer(args.json, || fig22_json(&r), || fig22_text(&r))?;
             return Ok(Outcome::from_bool(r.all_match));
         }
         Claim::Table2 => Connectivity::Chain,
@@ -71,10 +63,6 @@ pub fn run(args: ReproduceArgs) -> Result<Outcome, Error> {
             eprintln!("running N = {n}, {} …", shape.key());
         }
     });
-    print_out(&if args.json {
-        pretty(&table_json(&r))
-    } else {
-        table_text(&r)
-    })?;
+    print_answer(args.json, || table_json(&r), || table_text(&r))?;
     Ok(Outcome::from_bool(r.all_match))
 }

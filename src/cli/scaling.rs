@@ -95,10 +95,6 @@ impl From<ScalingError> for Error {
 /// Runs `apart scaling`.
 pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
     let report = measure(&args.settings()?)?;
-    let text = if args.json {
-        serde_json::to_string_pretty(&report_json(&report)).expect("json") + "\n"
-    } else {
-        report_text(&report)
-    };
-    super::print_out(&text).map(|_| Outcome::Yes)
+    super::print_answer(args.json, || report_json(&report), || report_text(&report))?;
+    Ok(Outcome::Yes)
 }

@@ -1,16 +1,15 @@
 //! `apart sequence FILE [--count] [--kernel K] [--json] [--dot]`: a full disassembly, and the
 //! number of assembly trees.
 
-use super::common::{Progress, kernel_label, ndbg2, ndbg3};
+use super::common::{Bars, kernel, kernel_label, ndbg2, ndbg3};
 use super::{Error, KernelChoice, Outcome};
-use crate::blocking::PartSet;
-use crate::exact::{Kernel, Kernel3};
+use crate::exact::Kernel3;
 use crate::geom2::Assembly2;
 use crate::geom3::Assembly3;
 use crate::io::answers::sequence::SequenceAnswer;
-use crate::io::answers::{Describe, pretty};
+use crate::io::answers::{Describe, Kernel, json_or_text};
 use crate::io::load::{Loader, Model};
-use crate::plan::{AndOrLimits, and_or_graph, disassemble};
+use crate::plan::AndOrLimits;
 use std::path::PathBuf;
 
 /// Arguments of `apart sequence`.
@@ -41,69 +40,37 @@ pub struct SequenceArgs {
     pub quiet: bool,
 }
 
-fn solve2<K: Kernel>(asm: &Assembly2, args: &SequenceArgs) -> Result<(String, bool), Error> {
+fn solve2<K: crate::exact::Kernel>(
+    asm: &Assembly2,
+    args: &SequenceArgs,
+) -> Result<(String, bool), Error> {
     let ndbg = ndbg2::<K>(asm, args.quiet, &args.file)?;
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
+    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
 }
 
 fn solve3<K: Kernel3>(asm: &Assembly3, args: &SequenceArgs) -> Result<(String, bool), Error> {
     let ndbg = ndbg3::<K>(asm, args.quiet, &args.file, None)?;
     let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, label, (K::NAME, K::EXACT))
+    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
 }
 
 fn answer<N: Describe>(
     ndbg: &N,
     names: &[String],
     args: &SequenceArgs,
-    label: &str,
-    kernel: (&str, bool),
+    kernel: Kernel,
 ) -> Result<(String, bool), Error> {
-    let root = PartSet::full(names.len());
-    let result = disassemble(ndbg, &root).map_err(|e| Error::file(&args.file, e))?;
-    let (steps, stuck) = match result {
-        Ok(s) => (s, None),
-        Err(e) => (e.steps, Some(e.subassembly)),
-    };
-    let steps = (steps.into_iter())
-        .map(|st| {
-            let s = st.split;
-            let free = ndbg.free_set(&s.moving, &s.rest);
-            let d =
-                (ndbg.pick_motion(&free)).unwrap_or_else(|| ndbg.cell_motion(s.cell, s.reversed));
-            (s, d)
-        })
-        .collect();
-    let mut graph = None;
-    if args.count {
-        let progress = Progress::new(args.quiet, "AND/OR graph");
-        let limits = AndOrLimits {
-            max_nodes: args.max_nodes,
-            max_splits_per_node: args.max_splits,
-        };
-        let g = and_or_graph(ndbg, &root, limits, &mut |d, t| progress.update(d, t))
-            .map_err(|e| Error::file(&args.file, e))?;
-        progress.finish();
-        graph = Some(g);
-    }
-    let answer = SequenceAnswer {
-        ndbg,
-        names,
-        root,
-        steps,
-        stuck,
-        graph,
-        label,
-        kernel: kernel.0,
-        exact: kernel.1,
-    };
+    let count = args.count.then_some(AndOrLimits {
+        max_nodes: args.max_nodes,
+        max_splits_per_node: args.max_splits,
+    });
+    let answer = SequenceAnswer::find(ndbg, names, count, kernel, &mut Bars::new(args.quiet))
+        .map_err(|e| Error::file(&args.file, e))?;
     let printed = if args.dot {
         answer.dot()
-    } else if args.json {
-        pretty(&answer.json())
     } else {
-        answer.text()
+        json_or_text(args.json, || answer.json(), || answer.text())
     };
     Ok((printed, answer.yes()))
 }

@@ -17,6 +17,17 @@ use crate::plan::{FreeCell3, FreeDirections};
 use num_bigint::BigInt;
 use serde_json::{Value, json};
 
+/// The kernel an answer was computed on, as printed.
+#[derive(Clone, Copy, Debug)]
+pub struct Kernel<'a> {
+    /// As printed in text (`exact (i64)`, …).
+    pub label: &'a str,
+    /// The kernel's name.
+    pub name: &'a str,
+    /// Whether the kernel is exact.
+    pub exact: bool,
+}
+
 /// Part names of a set.
 pub fn names_of(names: &[String], set: &PartSet) -> Vec<String> {
     set.iter().map(|i| names[i].clone()).collect()
@@ -159,4 +170,14 @@ impl<K: crate::exact::Kernel3> Describe for crate::plan::TranslationNdbg3<K> {
 /// A JSON value pretty-printed, with a final newline (how every command prints JSON).
 pub fn pretty(v: &Value) -> String {
     serde_json::to_string_pretty(v).expect("a JSON value serialises") + "\n"
+}
+
+/// An answer as pretty JSON ([`pretty`]) when `json`, as text otherwise; only the form asked
+/// for is built.
+pub fn json_or_text(
+    json: bool,
+    value: impl FnOnce() -> Value,
+    text: impl FnOnce() -> String,
+) -> String {
+    if json { pretty(&value()) } else { text() }
 }

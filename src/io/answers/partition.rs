@@ -3,8 +3,10 @@
 //! `kernel`, `exact`, the arrangement's statistics, and with `--all` `truncated`,
 //! `cells_visited`, `free_subassemblies_at_cap`) and as text.
 
-use super::{Describe, names_of, names_text};
-use crate::plan::CellSplit;
+use super::{Describe, Kernel, names_of, names_text};
+use crate::blocking::PartSet;
+use crate::experiments::Progress;
+use crate::plan::{CellSplit, partition_all, partition_one};
 use num_bigint::BigUint;
 use serde_json::{Value, json};
 
@@ -36,6 +38,56 @@ pub struct PartitionAnswer<'a, N: Describe> {
     pub kernel: &'a str,
     /// Whether the kernel is exact.
     pub exact: bool,
+}
+
+impl<'a, N: Describe> PartitionAnswer<'a, N> {
+    /// One split of the whole assembly, or with `all = Some(cap)` every split up to `cap`
+    /// ([`partition_one`], [`partition_all`]), each with its free set: with two splits or
+    /// more, `progress` follows their free sets (each an arrangement of its own: in 3D, the
+    /// blocked regions between its two sides).
+    pub fn find(
+        ndbg: &'a N,
+        names: &'a [String],
+        all: Option<usize>,
+        kernel: Kernel<'a>,
+        progress: &mut dyn Progress,
+    ) -> Result<PartitionAnswer<'a, N>, N::Error> {
+        let whole = PartSet::full(names.len());
+        let (splits, all) = match all {
+            Some(cap) => {
+                let r = partition_all(ndbg, &whole, cap)?;
+                let all = AllStats {
+                    truncated: r.truncated,
+                    cells_visited: r.cells_visited,
+                    count_at_cap: r.count_at_cap,
+                    cap,
+                };
+                (r.splits, Some(all))
+            }
+            None => (partition_one(ndbg, &whole)?.into_iter().collect(), None),
+        };
+        let total = splits.len();
+        if total >= 2 {
+            progress.stage("free directions of each split");
+        }
+        let splits = (splits.into_iter().enumerate())
+            .map(|(k, s)| {
+                progress.update(k, total);
+                let free = ndbg.free_set(&s.moving, &s.rest);
+                (s, free)
+            })
+            .collect();
+        progress.finish();
+        Ok(PartitionAnswer {
+            ndbg,
+            names,
+            splits,
+            all,
+            label: kernel.label,
+            kernel: kernel.name,
+            exact: kernel.exact,
+        })
+    }
 }
 
 impl<N: Describe> PartitionAnswer<'_, N> {

@@ -3,9 +3,10 @@
 //! `steps` with `moving`, `rest`, `direction`, `kernel`, `exact`, `stuck`, `assembly_trees`,
 //! `and_or_graph`), as text, and as DOT (the disassembly tree, or the AND/OR graph).
 
-use super::{Describe, names_of, names_text};
+use super::{Describe, Kernel, names_of, names_text};
 use crate::blocking::PartSet;
-use crate::plan::{AndOrGraph, CellSplit};
+use crate::experiments::Progress;
+use crate::plan::{AndOrError, AndOrGraph, AndOrLimits, CellSplit, and_or_graph, disassemble};
 use serde_json::{Value, json};
 use std::fmt::Write;
 
@@ -29,6 +30,52 @@ pub struct SequenceAnswer<'a, N: Describe> {
     pub kernel: &'a str,
     /// Whether the kernel is exact.
     pub exact: bool,
+}
+
+impl<'a, N: Describe> SequenceAnswer<'a, N> {
+    /// A disassembly of the whole assembly ([`disassemble`]), each step with the motion it is
+    /// printed with, and with `count = Some(limits)` the AND/OR graph of all disassemblies
+    /// ([`and_or_graph`], followed by `progress`).
+    pub fn find(
+        ndbg: &'a N,
+        names: &'a [String],
+        count: Option<AndOrLimits>,
+        kernel: Kernel<'a>,
+        progress: &mut dyn Progress,
+    ) -> Result<SequenceAnswer<'a, N>, AndOrError<N::Error>> {
+        let root = PartSet::full(names.len());
+        let (steps, stuck) = match disassemble(ndbg, &root).map_err(AndOrError::Ndbg)? {
+            Ok(s) => (s, None),
+            Err(e) => (e.steps, Some(e.subassembly)),
+        };
+        let steps = (steps.into_iter())
+            .map(|st| {
+                let s = st.split;
+                let free = ndbg.free_set(&s.moving, &s.rest);
+                let d = (ndbg.pick_motion(&free))
+                    .unwrap_or_else(|| ndbg.cell_motion(s.cell, s.reversed));
+                (s, d)
+            })
+            .collect();
+        let mut graph = None;
+        if let Some(limits) = count {
+            progress.stage("AND/OR graph");
+            let g = and_or_graph(ndbg, &root, limits, &mut |d, t| progress.update(d, t))?;
+            progress.finish();
+            graph = Some(g);
+        }
+        Ok(SequenceAnswer {
+            ndbg,
+            names,
+            root,
+            steps,
+            stuck,
+            graph,
+            label: kernel.label,
+            kernel: kernel.name,
+            exact: kernel.exact,
+        })
+    }
 }
 
 impl<N: Describe> SequenceAnswer<'_, N> {
