@@ -4,15 +4,8 @@
 //! and the answer is printed. Exit codes: 0 answered yes, 1 answered no,
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
-/// `println!` through [`print_out`] (a closed pipe ends the output quietly instead of
+/// `print!` through [`print_out`] (a closed pipe ends the output quietly instead of
 /// panicking); for functions returning `Result<_, Error>`.
-macro_rules! outln {
-    ($($t:tt)*) => {
-        $crate::cli::print_out(&format!("{}\n", format_args!($($t)*)))?
-    };
-}
-
-/// `print!` through [`print_out`], as [`outln!`].
 macro_rules! out {
     ($($t:tt)*) => {
         $crate::cli::print_out(&format!($($t)*))?
