@@ -9,7 +9,7 @@ use crate::experiments::compare::{
 };
 use crate::families::Family;
 use crate::geom2::Assembly2;
-use crate::io::experiments::compare::{report_json, report_text};
+use crate::io::experiments::compare::{compare_error, report_json, report_text};
 use std::path::{Path, PathBuf};
 
 /// The generator families, as a flag.
@@ -106,14 +106,7 @@ impl CompareArgs {
 
 impl From<CompareError> for Error {
     fn from(e: CompareError) -> Error {
-        Error::new(match e {
-            CompareError::Size { size } => {
-                format!("--size {size} is out of range (2 to 2000 parts)")
-            }
-            CompareError::NoInputs => "--count 0: nothing to compare".into(),
-            CompareError::Offset(e) => format!("--offset: {e}"),
-            e => e.to_string(),
-        })
+        Error::new(compare_error(&e))
     }
 }
 

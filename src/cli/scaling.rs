@@ -3,11 +3,8 @@
 //! [`crate::io::experiments::scaling`]).
 
 use super::{Error, Outcome};
-use crate::exact::text::quote_with;
-use crate::experiments::scaling::{
-    ScalingError, ScalingSettings, Space, infinitesimal, run as measure,
-};
-use crate::io::experiments::scaling::{report_json, report_text};
+use crate::experiments::scaling::{ScalingSettings, run as measure};
+use crate::io::experiments::scaling::{report_json, report_text, scaling_error, space};
 
 /// Arguments of `apart scaling`.
 #[derive(clap::Args, Debug)]
@@ -43,23 +40,8 @@ pub struct ScalingArgs {
 
 impl ScalingArgs {
     fn settings(&self) -> Result<ScalingSettings, Error> {
-        let space = match (self.motion.as_str(), self.dim) {
-            ("infinitesimal", _) => Space::Infinitesimal,
-            ("translation", 2) => Space::Planar,
-            ("translation", 3) => Space::Spatial,
-            ("translation", d) => {
-                return Err(Error::new(format!(
-                    "scaling: --dim must be 2 or 3, not {d}"
-                )));
-            }
-            (m, _) => {
-                return Err(Error::new(format!(
-                    "scaling: --motion must be translation or infinitesimal, not {m}"
-                )));
-            }
-        };
         Ok(ScalingSettings {
-            space,
+            space: space(&self.motion, self.dim).map_err(|e| Error::new(e.to_string()))?,
             family: self.family.clone(),
             max_parts: self.max_parts,
             repeat: self.repeat,
@@ -69,32 +51,9 @@ impl ScalingArgs {
     }
 }
 
-impl From<ScalingError> for Error {
-    fn from(e: ScalingError) -> Error {
-        Error::new(match e {
-            ScalingError::UnknownFamily { space, family } => {
-                let q = quote_with(&family, '\'');
-                match space {
-                    Space::Planar => format!("scaling: unknown family {q}"),
-                    Space::Spatial => format!(
-                        "scaling --dim 3: unknown family {q} ({})",
-                        crate::experiments::scaling::spatial::FAMILIES.join(", ")
-                    ),
-                    Space::Infinitesimal => format!(
-                        "scaling --motion infinitesimal: unknown family {q} ({})",
-                        infinitesimal::FAMILIES.join(", ")
-                    ),
-                }
-            }
-            ScalingError::Kernel(e) => e.to_string(),
-            e => format!("scaling: {e}"),
-        })
-    }
-}
-
 /// Runs `apart scaling`.
 pub fn run(args: &ScalingArgs) -> Result<Outcome, Error> {
-    let report = measure(&args.settings()?)?;
+    let report = measure(&args.settings()?).map_err(|e| Error::new(scaling_error(&e)))?;
     super::print_answer(args.json, || report_json(&report), || report_text(&report))?;
     Ok(Outcome::Yes)
 }

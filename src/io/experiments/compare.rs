@@ -1,9 +1,20 @@
-//! The answer of `apart compare` ([`crate::experiments::compare`]) as JSON and as text.
+//! The answer of `apart compare` ([`crate::experiments::compare`]) as JSON and as text, and
+//! its refusals ([`compare_error`]).
 
 use crate::exact::format_rational;
-use crate::experiments::compare::{CompareReport, FLOAT_KERNELS, Inputs, Tally};
+use crate::experiments::compare::{CompareError, CompareReport, FLOAT_KERNELS, Inputs, Tally};
 use serde_json::{Value, json};
 use std::fmt::Write;
+
+/// Why `apart compare` refused or failed, naming the flag to change.
+pub fn compare_error(e: &CompareError) -> String {
+    match e {
+        CompareError::Size { size } => format!("--size {size} is out of range (2 to 2000 parts)"),
+        CompareError::NoInputs => "--count 0: nothing to compare".into(),
+        CompareError::Offset(e) => format!("--offset: {e}"),
+        e => e.to_string(),
+    }
+}
 
 /// `x / n` as a percentage with one decimal, computed exactly and rounded half up (`–`
 /// when `n` is 0).

@@ -1,10 +1,70 @@
 //! The answer of `apart scaling` ([`crate::experiments::scaling`]) as JSON and as a text
-//! table.
+//! table, the space its flags choose ([`space`]) and its refusals ([`scaling_error`]).
 
+use crate::exact::text::quote_with;
 use crate::experiments::scaling::{
-    InfinitesimalRow, PlanarRow, Rows, ScalingReport, Space, SpatialRow,
+    InfinitesimalRow, PlanarRow, Rows, ScalingError, ScalingReport, Space, SpatialRow,
+    infinitesimal, spatial,
 };
 use serde_json::{Map, Value, json};
+use std::fmt;
+
+/// Flags that choose no space.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SpaceError {
+    /// `--motion translation` with a dimension other than 2 or 3.
+    Dimension(u8),
+    /// A motion other than `translation` or `infinitesimal`.
+    Motion(String),
+}
+
+impl fmt::Display for SpaceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SpaceError::Dimension(d) => write!(f, "scaling: --dim must be 2 or 3, not {d}"),
+            SpaceError::Motion(m) => write!(
+                f,
+                "scaling: --motion must be translation or infinitesimal, not {m}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SpaceError {}
+
+/// The space of `--motion` (`translation` or `infinitesimal`) and `--dim` (2 or 3, for
+/// translations).
+pub fn space(motion: &str, dim: u8) -> Result<Space, SpaceError> {
+    match (motion, dim) {
+        ("infinitesimal", _) => Ok(Space::Infinitesimal),
+        ("translation", 2) => Ok(Space::Planar),
+        ("translation", 3) => Ok(Space::Spatial),
+        ("translation", d) => Err(SpaceError::Dimension(d)),
+        (m, _) => Err(SpaceError::Motion(m.to_string())),
+    }
+}
+
+/// Why `apart scaling` refused or failed, naming the flags of an unknown family's space.
+pub fn scaling_error(e: &ScalingError) -> String {
+    match e {
+        ScalingError::UnknownFamily { space, family } => {
+            let q = quote_with(family, '\'');
+            match space {
+                Space::Planar => format!("scaling: unknown family {q}"),
+                Space::Spatial => format!(
+                    "scaling --dim 3: unknown family {q} ({})",
+                    spatial::FAMILIES.join(", ")
+                ),
+                Space::Infinitesimal => format!(
+                    "scaling --motion infinitesimal: unknown family {q} ({})",
+                    infinitesimal::FAMILIES.join(", ")
+                ),
+            }
+        }
+        ScalingError::Kernel(e) => e.to_string(),
+        e => format!("scaling: {e}"),
+    }
+}
 
 fn planar_json(r: &PlanarRow) -> Value {
     json!({"parts": r.parts, "vertices": r.vertices, "piece_pairs": r.piece_pairs, "arcs": r.arcs, "cells": r.cells, "partitionable": r.partitionable, "ms": r.ms})
@@ -158,4 +218,23 @@ pub fn report_text(r: &ScalingReport) -> String {
     }
     s.push_str(&format!("bound: {}\n", r.space.bound()));
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spaces() {
+        assert_eq!(space("translation", 2), Ok(Space::Planar));
+        assert_eq!(space("translation", 3), Ok(Space::Spatial));
+        assert_eq!(space("infinitesimal", 7), Ok(Space::Infinitesimal));
+        let e = space("translation", 4).unwrap_err();
+        assert_eq!(e.to_string(), "scaling: --dim must be 2 or 3, not 4");
+        let e = space("rotation", 2).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "scaling: --motion must be translation or infinitesimal, not rotation"
+        );
+    }
 }
