@@ -2,7 +2,7 @@
 //! written in the planar JSON format (exact coordinates).
 
 use super::{Error, Outcome, write_output};
-use crate::families::{Family, Generated, Placement, SplitMix64, random_assembly, wall};
+use crate::families::{bounded_random, bounded_wall};
 use crate::io::assembly2_to_json;
 use std::path::PathBuf;
 
@@ -49,36 +49,17 @@ enum What {
 
 /// Runs `apart generate`.
 pub fn run(args: &GenerateArgs) -> Result<Outcome, Error> {
-    let g: Generated = match &args.what {
-        What::Wall { rows, cols } => {
-            if *rows == 0 || *cols == 0 || rows.checked_mul(*cols).is_none_or(|x| x > 1_000_000) {
-                return Err(Error::new(format!(
-                    "generate wall: --rows and --cols must be positive, with at most 10^6 bricks (got {rows} × {cols})"
-                )));
-            }
-            wall(*rows, *cols)
-        }
+    let g = match &args.what {
+        What::Wall { rows, cols } => bounded_wall(*rows, *cols),
         What::Random {
             family,
             parts,
             seed,
             rotate,
             decimal,
-        } => {
-            let fam = Family::ALL
-                .into_iter()
-                .find(|f| f.name() == family)
-                .ok_or_else(|| Error::new(format!("generate random: unknown family {} (rectangles, polyominoes, triangles, mixed)", crate::exact::text::quote_with(family, '\''))))?;
-            if *parts < 2 || *parts > 100_000 {
-                return Err(Error::new(format!(
-                    "generate random: --parts must be between 2 and 100000 (got {parts})"
-                )));
-            }
-            let g = random_assembly(fam, *parts, *seed);
-            let mut rng = SplitMix64::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ 0xA5A5);
-            g.placed(&Placement::random(&mut rng, *rotate, *decimal))
-        }
-    };
+        } => bounded_random(family, *parts, *seed, *rotate, *decimal),
+    }
+    .map_err(|e| Error::new(e.to_string()))?;
     let asm = g
         .assembly()
         .map_err(|e| Error::new(format!("generate: {e}")))?;

@@ -11,10 +11,12 @@
 //! - `contacts.rs`: random contact models (degenerate on purpose), cube grids, boxes with
 //!   holes, exact rigid motions of a model; `engine.rs`: the 40-part engine, as boxes and as
 //!   a contact model (both committed as fixtures and checked against these generators);
-//! - `cnf.rs`: seeded random k-SAT formulas.
+//! - `cnf.rs`: seeded random k-SAT formulas;
+//! - `bounded.rs`: the planar generators of `apart generate` within their bounds.
 //!
 //! May depend on `exact`, `geom2`, `geom3`, `contact`, `hardness::cnf`; nothing here prints.
 
+mod bounded;
 mod cnf;
 mod contacts;
 mod engine;
@@ -23,6 +25,7 @@ mod planar;
 mod rng;
 mod spatial;
 
+pub use bounded::{BoundsError, MAX_RANDOM_PARTS, MAX_WALL_BRICKS, bounded_random, bounded_wall};
 pub use cnf::random_ksat;
 pub use contacts::{
     box_piece, box_with_holes, cube_grid, moved, random_contact_model, random_point_contacts,
