@@ -1,5 +1,5 @@
 //! Helpers shared by the subcommands: kernel labels, the translation NDBGs with progress
-//! bars, progress bars, flag values.
+//! bars, progress bars; the flag values' readers are [`crate::io::flags`].
 
 use super::{Error, KernelChoice};
 use crate::exact::{Kernel, Kernel3};
@@ -142,73 +142,5 @@ impl crate::experiments::Progress for Bars {
         if let Some((_, b)) = &self.bar {
             b.finish();
         }
-    }
-}
-
-/// Why a flag value was refused (clap prints it after the flag and the value).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum FlagError {
-    /// Zero where a positive integer is needed.
-    Zero,
-    /// Not an integer of the flag's type.
-    NotAnInteger(std::num::ParseIntError),
-    /// Not an exact number of seconds.
-    NotSeconds {
-        /// The value as given.
-        text: String,
-    },
-    /// Seconds below 1 ns or beyond a year.
-    SecondsOutOfRange,
-}
-
-impl std::fmt::Display for FlagError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            FlagError::Zero => f.write_str("must be at least 1"),
-            FlagError::NotAnInteger(e) => e.fmt(f),
-            FlagError::NotSeconds { text } => write!(
-                f,
-                "{} is not a number of seconds",
-                crate::exact::text::quote(text)
-            ),
-            FlagError::SecondsOutOfRange => {
-                f.write_str("must be at least 1 ns and at most a year (31622400 s)")
-            }
-        }
-    }
-}
-
-impl std::error::Error for FlagError {}
-
-/// A flag value that must be a positive integer (a cap of 0 would report "none found").
-pub fn positive_usize(s: &str) -> Result<usize, FlagError> {
-    match s.parse::<usize>() {
-        Ok(0) => Err(FlagError::Zero),
-        Ok(n) => Ok(n),
-        Err(e) => Err(FlagError::NotAnInteger(e)),
-    }
-}
-
-/// A duration in seconds, a positive exact decimal or fraction (`--time-limit 2.5`), at most
-/// a year; read exactly (no float) and rounded down to whole nanoseconds.
-pub fn positive_seconds(s: &str) -> Result<std::time::Duration, FlagError> {
-    use num_traits::{Signed, ToPrimitive};
-    let x = crate::exact::parse_rational(s.trim()).map_err(|_| FlagError::NotSeconds {
-        text: s.to_string(),
-    })?;
-    let nanos = (x * num_bigint::BigInt::from(1_000_000_000u32)).floor();
-    let year = 366u64 * 86_400 * 1_000_000_000;
-    match nanos.to_integer().to_u64() {
-        Some(n) if nanos.is_positive() && n <= year => Ok(std::time::Duration::from_nanos(n)),
-        _ => Err(FlagError::SecondsOutOfRange),
-    }
-}
-
-/// A flag value that must be a positive integer (a budget of 0 would decide nothing).
-pub fn positive_u64(s: &str) -> Result<u64, FlagError> {
-    match s.parse::<u64>() {
-        Ok(0) => Err(FlagError::Zero),
-        Ok(n) => Ok(n),
-        Err(e) => Err(FlagError::NotAnInteger(e)),
     }
 }

@@ -67,7 +67,7 @@ pub struct CompareArgs {
     pub family: Vec<FamilyChoice>,
     /// Stop listing splits of one input after this many (inputs that reach it in any kernel
     /// are reported as truncated and left out of the rates).
-    #[arg(long, default_value_t = 10_000, value_parser = super::common::positive_usize)]
+    #[arg(long, default_value_t = 10_000, value_parser = crate::io::flags::positive_usize)]
     pub cap: usize,
     /// Write every generated input on which a float kernel is wrong into this directory
     /// (`compare-<index>.json`), to rerun with `apart partition`.

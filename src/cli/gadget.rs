@@ -129,7 +129,7 @@ pub struct VerifyArgs {
     #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(0..=30))]
     pub exhaustive_up_to: usize,
     /// Branching decisions allowed to the SAT solver before giving up (exit 2).
-    #[arg(long, default_value_t = crate::hardness::gadget::DEFAULT_SOLVE_BUDGET, value_parser = super::common::positive_u64)]
+    #[arg(long, default_value_t = crate::hardness::gadget::DEFAULT_SOLVE_BUDGET, value_parser = crate::io::flags::positive_u64)]
     pub max_decisions: u64,
     /// Print JSON.
     #[arg(long)]

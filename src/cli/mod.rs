@@ -135,7 +135,7 @@ struct InputLimits {
     max_input_bytes: u64,
     /// Refuse exact numbers with more decimal digits than this (in a numerator, a
     /// denominator or a decimal's digits).
-    #[arg(long, global = true, value_name = "DIGITS", default_value_t = crate::exact::DEFAULT_MAX_DIGITS, value_parser = common::positive_usize)]
+    #[arg(long, global = true, value_name = "DIGITS", default_value_t = crate::exact::DEFAULT_MAX_DIGITS, value_parser = crate::io::flags::positive_usize)]
     max_digits: usize,
     /// Refuse models whose common grid (the lcm of the coordinates' denominators, and each
     /// coordinate times it) needs more bits than this.
@@ -148,7 +148,7 @@ struct InputLimits {
     /// Stop after this many seconds of wall-clock time without an answer: one line naming
     /// the input file and this flag on stderr, exit 2 (default: no limit). Bounds every
     /// subcommand, whatever it is computing.
-    #[arg(long, global = true, value_name = "SECONDS", value_parser = common::positive_seconds)]
+    #[arg(long, global = true, value_name = "SECONDS", value_parser = crate::io::flags::positive_seconds)]
     time_limit: Option<std::time::Duration>,
 }
 
@@ -295,22 +295,11 @@ fn start_watchdog(limit: std::time::Duration) {
                 .unwrap_or_default();
             let line = crate::exact::text::one_line(&format!(
                 "{first}no answer within the time limit of {} s (stopped; raise --time-limit)",
-                seconds_text(limit)
+                crate::io::flags::seconds_text(limit)
             ));
             eprintln!("apart: {line}");
             std::process::exit(2);
         });
-}
-
-/// A duration as exact decimal seconds (`0.5`, `2`, `0.000000001`).
-fn seconds_text(d: std::time::Duration) -> String {
-    match d.subsec_nanos() {
-        0 => d.as_secs().to_string(),
-        n => {
-            let frac = format!("{n:09}");
-            format!("{}.{}", d.as_secs(), frac.trim_end_matches('0'))
-        }
-    }
 }
 
 /// Loads `path` with `read` ([`Loader::text`], [`Loader::model`], …) within the limits of

@@ -27,7 +27,7 @@ pub struct PartitionArgs {
     #[arg(long)]
     pub json: bool,
     /// With --all: stop after this many splits (the output then says "truncated": true).
-    #[arg(long, default_value_t = 10_000, value_parser = super::common::positive_usize)]
+    #[arg(long, default_value_t = 10_000, value_parser = crate::io::flags::positive_usize)]
     pub cap: usize,
     /// No progress bar.
     #[arg(long, short)]

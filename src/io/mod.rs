@@ -1,6 +1,6 @@
 //! Input and output formats: loading input files once (`load`), JSON and OBJ models, rows,
-//! exact numbers in JSON, cones, the 3-SAT gadget and its formula, the planners' answers (`answers`), the
-//! experiments' reports, SVG and DOT.
+//! exact numbers in JSON, cones, the 3-SAT gadget and its formula, the planners' answers
+//! (`answers`), the experiments' reports, SVG and DOT, and flag values as numbers (`flags`).
 //!
 //! May depend on every module below it; nothing here prints.
 
@@ -13,6 +13,7 @@ pub mod dimacs;
 pub mod dot;
 mod error;
 pub mod experiments;
+pub mod flags;
 pub mod formula;
 pub mod gadget;
 pub mod json;
