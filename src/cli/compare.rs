@@ -135,8 +135,7 @@ impl Hooks for CliHooks<'_> {
             return Ok(None);
         };
         let path = dir.join(format!("compare-{index:04}.json"));
-        let text = serde_json::to_string(&crate::io::assembly2_to_json(asm)).expect("json") + "\n";
-        std::fs::write(&path, text)
+        std::fs::write(&path, crate::io::assembly2_text(asm))
             .map_err(|e| Error::file(&path, format!("cannot write: {e}")))?;
         Ok(Some(path.display().to_string()))
     }

@@ -3,7 +3,7 @@
 
 use super::{Error, Outcome, write_output};
 use crate::families::{bounded_random, bounded_wall};
-use crate::io::assembly2_to_json;
+use crate::io::assembly2_text;
 use std::path::PathBuf;
 
 /// Arguments of `apart generate`.
@@ -63,7 +63,6 @@ pub fn run(args: &GenerateArgs) -> Result<Outcome, Error> {
     let asm = g
         .assembly()
         .map_err(|e| Error::new(format!("generate: {e}")))?;
-    let text = serde_json::to_string(&assembly2_to_json(&asm)).expect("json") + "\n";
-    write_output(&args.output, &text)?;
+    write_output(&args.output, &assembly2_text(&asm))?;
     Ok(Outcome::Yes)
 }

@@ -157,6 +157,12 @@ pub fn assembly2_from_json(doc: &Value) -> Result<Assembly2, InputError> {
     Ok(Assembly2::new(name, parts)?)
 }
 
+/// An assembly as a file of the planar format: one line of JSON ([`assembly2_to_json`]) and
+/// a newline, as `apart generate` and `apart compare --save-failures` write it.
+pub fn assembly2_text(asm: &Assembly2) -> String {
+    serde_json::to_string(&assembly2_to_json(asm)).expect("a JSON value serialises") + "\n"
+}
+
 /// The planar assembly format of an assembly (exact coordinates), for writing generated assemblies.
 pub fn assembly2_to_json(asm: &Assembly2) -> Value {
     use super::json::rational_json;

@@ -23,7 +23,8 @@ pub mod rows;
 pub mod svg;
 
 pub use assembly2::{
-    assembly2_from_json, assembly2_to_json, parse_json, parts_from_json, read_assembly2,
+    assembly2_from_json, assembly2_text, assembly2_to_json, parse_json, parts_from_json,
+    read_assembly2,
 };
 pub use assembly3::{
     OBJ_FREE_FORM, OBJ_IGNORED, assembly3_from_json, is_assembly3_json, parts3_from_json,
