@@ -13,12 +13,11 @@
 //! faces (`--max-faces`, checked inside the flat search: the flats visited prove a lower
 //! bound on the faces, so the refusal comes after `O(max_faces · m · d)` work).
 
-use crate::arrangement::hyperplane::{Arrangement, Options};
 use crate::cli::{Error, KernelChoice, Outcome, read_input};
-use crate::exact::{Exact, NaiveF64, RobustF64, RowKernel, RowSet};
-use crate::io::answers::arrangement::{report_json, report_text};
+use crate::exact::{Exact, NaiveF64, RobustF64};
+use crate::io::answers::arrangement::{arrangement_error, build, report_json, report_text};
 use crate::io::rows::{MAX_DIMENSION, MAX_ROW_BITS, parse_rows_bounded};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Default of `--max-faces`: about a million faces enumerate in seconds and a few hundred
 /// megabytes (3^12 = 531,441 faces of the coordinate hyperplanes of R^12: 2.4 s, 90 MB).
@@ -56,34 +55,17 @@ pub fn run(args: &ArrangementArgs) -> Result<Outcome, Error> {
     let text = read_input(&args.rows)?;
     let rows = parse_rows_bounded(&args.rows, &text, args.max_dimension, args.max_row_bits)
         .map_err(|e| Error::new(e.to_string()))?;
+    let (faces, max_faces) = (args.faces, args.max_faces);
     let arrangement = match args.kernel {
-        KernelChoice::Exact => build::<Exact>(&args.rows, &rows, args),
-        KernelChoice::Robust => build::<RobustF64>(&args.rows, &rows, args),
-        KernelChoice::Naive => build::<NaiveF64>(&args.rows, &rows, args),
-    }?;
+        KernelChoice::Exact => build::<Exact>(&rows, faces, max_faces),
+        KernelChoice::Robust => build::<RobustF64>(&rows, faces, max_faces),
+        KernelChoice::Naive => build::<NaiveF64>(&rows, faces, max_faces),
+    }
+    .map_err(|e| Error::file(&args.rows, arrangement_error(&e)))?;
     super::print_answer(
         args.json,
         || report_json(&arrangement, args.faces),
         || report_text(&args.rows, &arrangement, args.faces),
     )?;
     Ok(Outcome::Yes)
-}
-
-fn build<K: RowKernel>(
-    path: &Path,
-    rows: &RowSet,
-    args: &ArrangementArgs,
-) -> Result<Arrangement, Error> {
-    let mut options = Options::faces();
-    options.max_faces = args.max_faces;
-    if args.faces {
-        options = options.with_directions();
-    }
-    Arrangement::build::<K>(rows, &options).map_err(|e| match e {
-        crate::arrangement::hyperplane::ArrangementError::TooManyFaces { limit } => Error::file(
-            path,
-            format!("the arrangement has more than {limit} faces (raise --max-faces)"),
-        ),
-        other => Error::file(path, other),
-    })
 }

@@ -2,8 +2,8 @@
 //! (at least `dimension`, `f_vector`, `rays`, the number of one-dimensional faces in R^d,
 //! and `cells`, the full-dimensional faces; these names are a contract) and as text.
 
-use crate::arrangement::hyperplane::{Arrangement, SignVector};
-use crate::exact::format_rational;
+use crate::arrangement::hyperplane::{Arrangement, ArrangementError, Options, SignVector};
+use crate::exact::{RowKernel, RowSet, format_rational};
 use crate::io::json::rational_json;
 use serde_json::{Map, Value, json};
 use std::collections::HashMap;
@@ -71,6 +71,31 @@ pub fn report_json(a: &Arrangement, with_faces: bool) -> Value {
 fn vector(v: &[num_rational::BigRational]) -> String {
     let parts: Vec<String> = v.iter().map(format_rational).collect();
     format!("({})", parts.join(", "))
+}
+
+/// The arrangement of `rows` on kernel `K` with its faces (and a direction for each ray when
+/// `faces`), refusing more than `max_faces` faces during the search.
+pub fn build<K: RowKernel>(
+    rows: &RowSet,
+    faces: bool,
+    max_faces: usize,
+) -> Result<Arrangement, ArrangementError> {
+    let mut options = Options::faces();
+    options.max_faces = max_faces;
+    if faces {
+        options = options.with_directions();
+    }
+    Arrangement::build::<K>(rows, &options)
+}
+
+/// Why an arrangement was refused, naming `--max-faces` for its limit.
+pub fn arrangement_error(e: &ArrangementError) -> String {
+    match e {
+        ArrangementError::TooManyFaces { limit } => {
+            format!("the arrangement has more than {limit} faces (raise --max-faces)")
+        }
+        other => other.to_string(),
+    }
 }
 
 /// The readable answer.
