@@ -32,12 +32,8 @@ pub struct PartitionAnswer<'a, N: Describe> {
     pub splits: Vec<(CellSplit<N::Cell>, N::FreeSet)>,
     /// With `--all`: how the enumeration ended.
     pub all: Option<AllStats>,
-    /// The kernel as printed in text (`exact (i64)`, …).
-    pub label: &'a str,
-    /// The kernel's name.
-    pub kernel: &'a str,
-    /// Whether the kernel is exact.
-    pub exact: bool,
+    /// The kernel the answer was computed on.
+    pub kernel: Kernel<'a>,
 }
 
 impl<'a, N: Describe> PartitionAnswer<'a, N> {
@@ -83,9 +79,7 @@ impl<'a, N: Describe> PartitionAnswer<'a, N> {
             names,
             splits,
             all,
-            label: kernel.label,
-            kernel: kernel.name,
-            exact: kernel.exact,
+            kernel,
         })
     }
 }
@@ -110,8 +104,8 @@ impl<N: Describe> PartitionAnswer<'_, N> {
             "partitionable": self.yes(),
             "splits": js,
             "cells": self.ndbg.cell_count(),
-            "kernel": self.kernel,
-            "exact": self.exact,
+            "kernel": self.kernel.name,
+            "exact": self.kernel.exact,
         });
         for (k, v) in self.ndbg.stats() {
             out[k] = v;
@@ -129,7 +123,7 @@ impl<N: Describe> PartitionAnswer<'_, N> {
 
     /// The answer as text.
     pub fn text(&self) -> String {
-        let (names, label) = (self.names, self.label);
+        let (names, label) = (self.names, self.kernel.label);
         let cells = self.ndbg.cell_count();
         let n = self.splits.len();
         let truncated = self.all.as_ref().is_some_and(|a| a.truncated);

@@ -24,12 +24,8 @@ pub struct SequenceAnswer<'a, N: Describe> {
     pub stuck: Option<PartSet>,
     /// With `--count`: the AND/OR graph.
     pub graph: Option<AndOrGraph<CellSplit<N::Cell>>>,
-    /// The kernel as printed in text.
-    pub label: &'a str,
-    /// The kernel's name.
-    pub kernel: &'a str,
-    /// Whether the kernel is exact.
-    pub exact: bool,
+    /// The kernel the answer was computed on.
+    pub kernel: Kernel<'a>,
 }
 
 impl<'a, N: Describe> SequenceAnswer<'a, N> {
@@ -71,9 +67,7 @@ impl<'a, N: Describe> SequenceAnswer<'a, N> {
             steps,
             stuck,
             graph,
-            label: kernel.label,
-            kernel: kernel.name,
-            exact: kernel.exact,
+            kernel,
         })
     }
 }
@@ -94,7 +88,7 @@ impl<N: Describe> SequenceAnswer<'_, N> {
                 json!({"moving": names_of(names, &s.moving), "rest": names_of(names, &s.rest), "direction": self.ndbg.motion_json(d)})
             })
             .collect();
-        let mut out = json!({"sequence": self.yes(), "steps": steps, "kernel": self.kernel, "exact": self.exact});
+        let mut out = json!({"sequence": self.yes(), "steps": steps, "kernel": self.kernel.name, "exact": self.kernel.exact});
         if let Some(s) = &self.stuck {
             out["stuck"] = json!(names_of(names, s));
         }
@@ -107,7 +101,7 @@ impl<N: Describe> SequenceAnswer<'_, N> {
 
     /// The answer as text.
     pub fn text(&self) -> String {
-        let (names, label) = (self.names, self.label);
+        let (names, label) = (self.names, self.kernel.label);
         let mut text = String::new();
         for (k, (s, d)) in self.steps.iter().enumerate() {
             let _ = writeln!(
