@@ -9,7 +9,7 @@
 //!   (|a| ≤ 1000) entries; `chain` picks the width from the Hadamard bound;
 //! - `lp/{exact,naive}/d6/{m}`: one feasibility LP with certificate on contact rows;
 //! - `gcd/{lehmer,stein}/{bits}`: the gcd of two random numbers of the same size with a
-//!   common factor, `exact::wide::gcd_big` (Lehmer) beside num-bigint's (Stein's binary
+//!   common factor, `exact::num::gcd_big` (Lehmer) beside num-bigint's (Stein's binary
 //!   algorithm); the numbers of a 1,400-bit grid made Stein's 72% of a rays search.
 //!
 //! Figures are recorded in `proofs/hyperplane_arrangement_counts.md`.
@@ -17,7 +17,7 @@
 use apart::arrangement::hyperplane::{Arrangement, Options};
 use apart::exact::linalg::{det, det_chain, det_chain_sign};
 use apart::exact::lp::{Constraint, feasible};
-use apart::exact::wide::{I256, Int};
+use apart::exact::num::{I256, Int};
 use apart::exact::{Exact, NaiveF64, RobustF64, RowKernel, RowSet};
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};
 use num_bigint::BigInt;
@@ -206,7 +206,7 @@ fn gcd(c: &mut Criterion) {
         let common = number(bits / 4);
         let (a, b) = (number(bits) * &common, number(bits) * &common);
         g.bench_function(BenchmarkId::new("lehmer", bits), |bn| {
-            bn.iter(|| apart::exact::wide::gcd_big(black_box(&a), black_box(&b)))
+            bn.iter(|| apart::exact::num::gcd_big(black_box(&a), black_box(&b)))
         });
         g.bench_function(BenchmarkId::new("stein", bits), |bn| {
             bn.iter(|| Integer::gcd(black_box(&a), black_box(&b)))

@@ -5,15 +5,16 @@
 //! and HALFSPACE and states that the others "are not difficult to infer"; this
 //! file infers them, exactly, following the state diagram of Figure 20.
 
-use super::scalar::{
-    Scalar, V3, cross, dot_sign, is_zero, neg, orient, parallel, primitive, triple_sign,
-};
 use super::shape::Cone;
 use crate::exact::Sign;
+use crate::exact::num::Int;
+use crate::exact::num::vec::{
+    V3, cross, dot_sign, is_zero, neg, orient, parallel, primitive, triple_sign,
+};
 
 /// The sign of the coefficient `c` in `c·ℓ = w` for `w` known to be parallel to
 /// the nonzero `ℓ`: read on a coordinate where `ℓ` is nonzero (degree of `w`, no product).
-fn ratio_sign<T: Scalar>(w: &V3<T>, l: &V3<T>) -> Sign {
+fn ratio_sign<T: Int>(w: &V3<T>, l: &V3<T>) -> Sign {
     let k = (0..3)
         .find(|&k| !l[k].sign().is_zero())
         .expect("ratio_sign: ℓ is nonzero");
@@ -25,7 +26,7 @@ fn ratio_sign<T: Scalar>(w: &V3<T>, l: &V3<T>) -> Sign {
 /// Arguments: a cone `c` and a primitive integer vector `v` (a zero `v` is no
 /// constraint and returns `c`). Returns the intersection in its shape's
 /// representation; every new ray is a cross product of two input vectors, so
-/// the degree bound of `scalar.rs` holds through any number of calls.
+/// the degree bound of [`CONE_I128_BITS`](crate::exact::num::bounds::CONE_I128_BITS) holds through any number of calls.
 ///
 /// Complexity: O(1) for every shape but POLYGONAL, O(k) for a polygonal cone
 /// with `k` facets.
@@ -37,7 +38,7 @@ fn ratio_sign<T: Scalar>(w: &V3<T>, l: &V3<T>) -> Sign {
 /// assert_eq!(c.shape(), Shape::Quadrant);
 /// assert_eq!(inter(&c, &[-1, 0, 0]).shape(), Shape::Halfplane);
 /// ```
-pub fn inter<T: Scalar>(c: &Cone<T>, v: &V3<T>) -> Cone<T> {
+pub fn inter<T: Int>(c: &Cone<T>, v: &V3<T>) -> Cone<T> {
     if is_zero(v) {
         return c.clone();
     }
@@ -132,7 +133,7 @@ pub fn inter<T: Scalar>(c: &Cone<T>, v: &V3<T>) -> Cone<T> {
 }
 
 /// QUADRANT ∩ halfspace.
-fn inter_quadrant<T: Scalar>(n0: &V3<T>, n1: &V3<T>, v: &V3<T>, c: &Cone<T>) -> Cone<T> {
+fn inter_quadrant<T: Int>(n0: &V3<T>, n1: &V3<T>, v: &V3<T>, c: &Cone<T>) -> Cone<T> {
     let l = cross(n0, n1);
     if !dot_sign(&l, v).is_zero() {
         // n0, n1, v independent: a triangular cone, edges in the cyclic order of Section I.5.
@@ -171,7 +172,7 @@ fn inter_quadrant<T: Scalar>(n0: &V3<T>, n1: &V3<T>, v: &V3<T>, c: &Cone<T>) -> 
 }
 
 /// POLYGONAL ∩ halfspace: clip the cyclic sequence of extreme rays.
-fn inter_polygonal<T: Scalar>(faces: &[V3<T>], edges: &[V3<T>], v: &V3<T>, c: &Cone<T>) -> Cone<T> {
+fn inter_polygonal<T: Int>(faces: &[V3<T>], edges: &[V3<T>], v: &V3<T>, c: &Cone<T>) -> Cone<T> {
     let k = edges.len();
     let s: Vec<Sign> = edges.iter().map(|e| dot_sign(e, v)).collect();
     if s.iter().all(|x| !x.is_negative()) {
@@ -243,7 +244,7 @@ fn inter_polygonal<T: Scalar>(faces: &[V3<T>], edges: &[V3<T>], v: &V3<T>, c: &C
 }
 
 /// `edges[i]` lies on `faces[i]` and `faces[i+1]` and strictly inside every other facet.
-pub(crate) fn polygonal_invariant<T: Scalar>(c: &Cone<T>) -> bool {
+pub(crate) fn polygonal_invariant<T: Int>(c: &Cone<T>) -> bool {
     let Cone::Polygonal { faces, edges } = c else {
         return true;
     };

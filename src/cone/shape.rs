@@ -5,7 +5,10 @@
 //! tangent and point representations (Definitions 5–9) and the paper's
 //! computer representation (Figure 18) are derived from it on demand.
 
-use super::scalar::{Scalar, V3, cross, dot_sign, neg, orient, perp_basis, primitive, to_big};
+use crate::exact::num::Int;
+use crate::exact::num::vec::{
+    V3, cross, dot_sign, is_zero, neg, orient, perp_basis, primitive, to_big,
+};
 use num_bigint::BigInt;
 use std::fmt;
 
@@ -194,7 +197,7 @@ fn spanning_plane(n: &V3<BigInt>) -> Vec<V3<BigInt>> {
     vec![a, b, c]
 }
 
-impl<T: Scalar> Cone<T> {
+impl<T: Int> Cone<T> {
     /// The shape.
     pub fn shape(&self) -> Shape {
         match self {
@@ -261,11 +264,9 @@ impl<T: Scalar> Cone<T> {
             Cone::Plane { n } => on(n),
             Cone::Halfplane { n, m } => on(n) && nonneg(m),
             Cone::Sector { n, m, .. } => on(n) && nonneg(&m[0]) && nonneg(&m[1]),
-            Cone::Line { d } => super::scalar::is_zero(&cross(d, x)),
-            Cone::Halfline { d } => {
-                super::scalar::is_zero(&cross(d, x)) && !dot_sign(d, x).is_negative()
-            }
-            Cone::Point => super::scalar::is_zero(x),
+            Cone::Line { d } => is_zero(&cross(d, x)),
+            Cone::Halfline { d } => is_zero(&cross(d, x)) && !dot_sign(d, x).is_negative(),
+            Cone::Point => is_zero(x),
         }
     }
 }

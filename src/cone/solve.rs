@@ -5,22 +5,23 @@
 //! are exact: integer vectors are made primitive; rational vectors are first
 //! scaled by the positive lcm of their denominators. The whole run is on
 //! `i128` when every input coordinate has at most
-//! [`super::scalar::MAX_I128_BITS`] bits, on big integers otherwise.
+//! [`CONE_I128_BITS`] bits (the bound of the table, [`crate::exact::num::bounds`]), on
+//! big integers otherwise.
 
 use super::inter::inter;
-use super::scalar::{Scalar, V3, convert, fits_small, primitive};
 use super::shape::Cone;
+use crate::exact::num::Int;
+use crate::exact::num::bounds::CONE_I128_BITS;
+use crate::exact::num::vec::{V3, convert, primitive};
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::One;
 
 /// SOLVE on one scalar type: `C₀ = SPACE`, `Cᵢ = INTER(Cᵢ₋₁, nᵢ)`, stopping at POINT.
 ///
 /// Arguments: the tangential representation (need not be minimal; zero vectors
 /// are no constraint). The vectors must already be primitive integer vectors
 /// (see [`primitive`]); on `i128` each coordinate must have at most
-/// [`super::scalar::MAX_I128_BITS`] bits. Returns the cone.
+/// [`CONE_I128_BITS`] bits. Returns the cone.
 ///
 /// Complexity: O(N·k) for N normals and a final cone with k facets (k ≤ N).
 ///
@@ -29,7 +30,7 @@ use num_traits::One;
 /// let c = solve_in::<i128>(&[[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]]);
 /// assert_eq!(c.shape(), Shape::Line);
 /// ```
-pub fn solve_in<T: Scalar>(normals: &[V3<T>]) -> Cone<T> {
+pub fn solve_in<T: Int>(normals: &[V3<T>]) -> Cone<T> {
     let mut c = Cone::Space;
     for n in normals {
         if matches!(c, Cone::Point) {
@@ -41,7 +42,7 @@ pub fn solve_in<T: Scalar>(normals: &[V3<T>]) -> Cone<T> {
 }
 
 /// SOLVE recording every intermediate cone `C₁ … C_M` (M ≤ N: the run stops at POINT).
-pub fn solve_steps_in<T: Scalar>(normals: &[V3<T>]) -> Vec<Cone<T>> {
+pub fn solve_steps_in<T: Int>(normals: &[V3<T>]) -> Vec<Cone<T>> {
     let mut steps = Vec::with_capacity(normals.len());
     let mut c = Cone::Space;
     for n in normals {
@@ -57,15 +58,13 @@ pub fn solve_steps_in<T: Scalar>(normals: &[V3<T>]) -> Vec<Cone<T>> {
 /// The primitive integer vector with the direction of a rational vector
 /// (scaled by the positive lcm of the denominators, divided by the gcd; zero stays zero).
 pub fn primitive_rational(v: &[BigRational; 3]) -> V3<BigInt> {
-    let mut d = BigInt::one();
-    for x in v {
-        d = d.lcm(x.denom());
-    }
-    primitive([
-        v[0].numer() * (&d / v[0].denom()),
-        v[1].numer() * (&d / v[1].denom()),
-        v[2].numer() * (&d / v[2].denom()),
-    ])
+    crate::exact::num::vec::primitive_rational(v)
+}
+
+/// Whether every coordinate of `v` has at most [`CONE_I128_BITS`] bits: whether a cone with
+/// this normal runs on `i128`.
+pub fn fits_small(v: &V3<BigInt>) -> bool {
+    v.iter().all(|x| x.bits() <= CONE_I128_BITS)
 }
 
 /// The result of [`solve`]: the final cone and every intermediate one, on big integers.

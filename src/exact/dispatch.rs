@@ -12,7 +12,7 @@
 //! | naive | either | [`NaiveF64`](super::NaiveF64) | `naive` |
 //!
 //! Rows (the infinitesimal planner, hyperplane arrangements) need no such choice: the exact
-//! kernels widen by themselves there, from a bound proven on the input ([`super::wide`]).
+//! kernels widen by themselves there, from a bound proven on the input ([`super::num`]).
 
 /// The kernel asked for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

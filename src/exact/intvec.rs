@@ -1,22 +1,23 @@
-//! Exact integer directions in R³ with a widening chain.
+//! Exact integer directions in R³, built on the number layer ([`super::num`]).
 //!
 //! Directions and plane normals on S² are built by cross products of
 //! cross products of grid vectors: their bit size grows with the degree. An
-//! [`IntVec3`] is kept primitive (divided by the gcd of its components: a
-//! positive scaling, which keeps every sign) and stored in `i64` when every
-//! component is below 2^62, in big integers otherwise. Predicates take the
-//! fastest path their operands allow:
+//! [`IntVec3`] is kept primitive ([`vec::primitive`]) and stored in `i64` when every
+//! component is below `2^`[`DIR_I64_BITS`], in big integers otherwise: the width is chosen
+//! once per vector, by the bound of the table ([`super::num::bounds`]); the arithmetic is
+//! the number layer's ([`vec::dot`], [`vec::cross`], [`vec::det3`]) on the width the bound
+//! proves:
 //!
 //! | operation | `i64` operands (`< 2^62`) | otherwise |
 //! |---|---|---|
 //! | `a · b` sign | `i128`: three products `< 2^124`, sum `< 2^126` | `BigInt` |
 //! | `a × b` | `i128` components `< 2^125`, reduced by gcd, back to `i64` if they fit | `BigInt` |
-//! | `det(a, b, c)` sign | `i128` when all components `< 2^40` (`3·2^40·2^81 < 2^123`), else an `f64` filter with a proven bound, else `BigInt` | `BigInt` |
+//! | `det(a, b, c)` sign | `i128` when all components `< 2^`[`DET3_I128_BITS`], else the `f64` filter ([`filter::det3_f64`]), else `I256` | `BigInt` |
 
 use super::Sign;
-use super::wide::gcd_big;
+use super::num::bounds::{DET3_I128_BITS, DIR_I64_BITS};
+use super::num::{I256, Int, filter, vec};
 use num_bigint::BigInt;
-use num_traits::{Signed, ToPrimitive, Zero};
 
 /// A primitive integer vector of R³ (gcd 1, or the zero vector), exact.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -27,121 +28,49 @@ pub enum IntVec3 {
     Big(Box<[BigInt; 3]>),
 }
 
-const SMALL: i128 = 1 << 62;
-
 /// The sign of `det(a, b, c)` for components below `2^62` in absolute value, exactly in
 /// machine integers: `i128` when every component is below `2^40` (each product of three
-/// below `2^120`, the six-term sum below `2^123`), otherwise an `f64` filter with a proven
+/// below `2^120`, the six-term sum below `2^123`), otherwise the `f64` filter with a proven
 /// error bound and, when it cannot decide, 256-bit integers (each product below `2^186`,
 /// the sum below `2^189`); never a big integer.
+#[inline]
 pub(crate) fn det3_sign_i64(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3]) -> Sign {
-    const B40: i64 = 1 << 40;
-    if a.iter().chain(b).chain(c).all(|x| x.abs() < B40) {
-        let m = |x: i64| x as i128;
-        let d = m(a[0]) * (m(b[1]) * m(c[2]) - m(b[2]) * m(c[1]))
-            - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
-            + m(a[2]) * (m(b[0]) * m(c[1]) - m(b[1]) * m(c[0]));
-        return Sign::of_i128(d);
+    const B: i64 = 1 << DET3_I128_BITS;
+    if a.iter().chain(b).chain(c).all(|x| x.abs() < B) {
+        let m = |v: &[i64; 3]| v.map(|x| x as i128);
+        return Sign::of(&vec::det3(&m(a), &m(b), &m(c)));
     }
-    // f64 filter: components below 2^62 convert with relative error ≤ 2^-53 each; with
-    // Shewchuk's orient3d error bound (about 7.8·10^-16 of the permanent) widened for the
-    // input rounding, 10^-14 of the permanent is a safe bound on the error of `d`
-    let f = |x: i64| x as f64;
-    let (p, q, r) = (a.map(f), b.map(f), c.map(f));
-    let d = p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0])
-        + p[2] * (q[0] * r[1] - q[1] * r[0]);
-    let perm = p[0].abs() * (q[1].abs() * r[2].abs() + q[2].abs() * r[1].abs())
-        + p[1].abs() * (q[0].abs() * r[2].abs() + q[2].abs() * r[0].abs())
-        + p[2].abs() * (q[0].abs() * r[1].abs() + q[1].abs() * r[0].abs());
-    let bound = 1e-14 * perm;
-    if d > bound {
-        return Sign::Positive;
-    }
-    if d < -bound {
-        return Sign::Negative;
-    }
-    use super::wide::I256;
-    let m = |x: i64| I256::from(x);
-    let d = m(a[0]) * (m(b[1]) * m(c[2]) - m(b[2]) * m(c[1]))
-        - m(a[1]) * (m(b[0]) * m(c[2]) - m(b[2]) * m(c[0]))
-        + m(a[2]) * (m(b[0]) * m(c[1]) - m(b[1]) * m(c[0]));
-    match d.signum().as_i64() {
-        1 => Sign::Positive,
-        -1 => Sign::Negative,
-        _ => Sign::Zero,
-    }
+    filter::filtered(
+        || filter::det3_f64(a, b, c),
+        || {
+            let m = |v: &[i64; 3]| v.map(I256::from);
+            Sign::of(&vec::det3(&m(a), &m(b), &m(c)))
+        },
+    )
 }
 
-/// Binary (Stein) gcd on `u64`: no division.
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
-}
-
-fn gcd_i128(a: i128, b: i128) -> i128 {
-    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
-    if a <= u64::MAX as u128 && b <= u64::MAX as u128 {
-        return gcd_u64(a as u64, b as u64) as i128;
-    }
-    while b != 0 {
-        let t = a % b;
-        a = b;
-        b = t;
-    }
-    a as i128
+/// Whether a value of the `i64` width is a small component (below `2^62`).
+#[inline]
+fn small(x: i128) -> bool {
+    x.unsigned_abs() < 1u128 << DIR_I64_BITS
 }
 
 impl IntVec3 {
     /// The primitive vector with the direction of `v` (zero stays zero).
     pub fn from_i128(v: [i128; 3]) -> IntVec3 {
-        let g = gcd_i128(gcd_i128(v[0], v[1]), v[2]);
-        debug_assert!(g >= 0);
-        let v = if g <= 1 {
-            v
-        } else if v.iter().all(|c| i64::try_from(*c).is_ok()) {
-            // a 64-bit division where it suffices (the 128-bit one is a library call)
-            let g = g as i64;
-            v.map(|c| (c as i64 / g) as i128)
+        let v = vec::primitive(v);
+        if v.iter().all(|&c| small(c)) {
+            IntVec3::Small(v.map(|c| c as i64))
         } else {
-            [v[0] / g, v[1] / g, v[2] / g]
-        };
-        if v.iter().all(|c| c.abs() < SMALL) {
-            IntVec3::Small([v[0] as i64, v[1] as i64, v[2] as i64])
-        } else {
-            IntVec3::from_big([v[0].into(), v[1].into(), v[2].into()])
+            IntVec3::Big(Box::new(vec::to_big(&v)))
         }
     }
 
     /// The primitive vector with the direction of `v`.
     pub fn from_big(v: [BigInt; 3]) -> IntVec3 {
-        let g = gcd_big(&gcd_big(&v[0], &v[1]), &v[2]);
-        let v = if g > BigInt::from(1) {
-            [&v[0] / &g, &v[1] / &g, &v[2] / &g]
-        } else {
-            v
-        };
-        match (v[0].to_i64(), v[1].to_i64(), v[2].to_i64()) {
-            (Some(a), Some(b), Some(c))
-                if [a, b, c].iter().all(|x| (x.unsigned_abs() as i128) < SMALL) =>
-            {
-                IntVec3::Small([a, b, c])
-            }
+        let v = vec::primitive(v);
+        match vec::convert::<BigInt, i64>(&v) {
+            Some(s) if s.iter().all(|&c| small(c as i128)) => IntVec3::Small(s),
             _ => IntVec3::Big(Box::new(v)),
         }
     }
@@ -149,7 +78,7 @@ impl IntVec3 {
     /// The components as big integers.
     pub fn to_big(&self) -> [BigInt; 3] {
         match self {
-            IntVec3::Small(v) => [v[0].into(), v[1].into(), v[2].into()],
+            IntVec3::Small(v) => vec::to_big(v),
             IntVec3::Big(b) => (**b).clone(),
         }
     }
@@ -157,31 +86,24 @@ impl IntVec3 {
     /// Whether this is the zero vector.
     pub fn is_zero(&self) -> bool {
         match self {
-            IntVec3::Small(v) => v.iter().all(|&c| c == 0),
-            IntVec3::Big(b) => b.iter().all(|c| c.is_zero()),
+            IntVec3::Small(v) => vec::is_zero(v),
+            IntVec3::Big(b) => vec::is_zero(b),
         }
     }
 
     /// `−self`.
     pub fn neg(&self) -> IntVec3 {
         match self {
-            IntVec3::Small(v) => IntVec3::Small([-v[0], -v[1], -v[2]]),
-            IntVec3::Big(b) => IntVec3::Big(Box::new([-&b[0], -&b[1], -&b[2]])),
+            IntVec3::Small(v) => IntVec3::Small(vec::neg(v)),
+            IntVec3::Big(b) => IntVec3::Big(Box::new(vec::neg(b))),
         }
     }
 
     /// Sign of `self · other`.
     pub fn dot_sign(&self, other: &IntVec3) -> Sign {
         match (self, other) {
-            (IntVec3::Small(a), IntVec3::Small(b)) => Sign::of_i128(
-                a[0] as i128 * b[0] as i128
-                    + a[1] as i128 * b[1] as i128
-                    + a[2] as i128 * b[2] as i128,
-            ),
-            _ => {
-                let (a, b) = (self.to_big(), other.to_big());
-                Sign::of(&(&a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]))
-            }
+            (IntVec3::Small(a), IntVec3::Small(b)) => vec::dot_sign(&wide(a), &wide(b)),
+            _ => vec::dot_sign(&self.to_big(), &other.to_big()),
         }
     }
 
@@ -189,18 +111,9 @@ impl IntVec3 {
     pub fn cross(&self, other: &IntVec3) -> IntVec3 {
         match (self, other) {
             (IntVec3::Small(a), IntVec3::Small(b)) => {
-                let (a0, a1, a2) = (a[0] as i128, a[1] as i128, a[2] as i128);
-                let (b0, b1, b2) = (b[0] as i128, b[1] as i128, b[2] as i128);
-                IntVec3::from_i128([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+                IntVec3::from_i128(vec::cross(&wide(a), &wide(b)))
             }
-            _ => {
-                let (a, b) = (self.to_big(), other.to_big());
-                IntVec3::from_big([
-                    &a[1] * &b[2] - &a[2] * &b[1],
-                    &a[2] * &b[0] - &a[0] * &b[2],
-                    &a[0] * &b[1] - &a[1] * &b[0],
-                ])
-            }
+            _ => IntVec3::from_big(vec::cross(&self.to_big(), &other.to_big())),
         }
     }
 
@@ -208,15 +121,10 @@ impl IntVec3 {
     /// a direction strictly between them when they are not opposite.
     pub fn add(&self, other: &IntVec3) -> IntVec3 {
         match (self, other) {
-            (IntVec3::Small(a), IntVec3::Small(b)) => IntVec3::from_i128([
-                a[0] as i128 + b[0] as i128,
-                a[1] as i128 + b[1] as i128,
-                a[2] as i128 + b[2] as i128,
-            ]),
-            _ => {
-                let (a, b) = (self.to_big(), other.to_big());
-                IntVec3::from_big([&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2]])
+            (IntVec3::Small(a), IntVec3::Small(b)) => {
+                IntVec3::from_i128(vec::add(&wide(a), &wide(b)))
             }
+            _ => IntVec3::from_big(vec::add(&self.to_big(), &other.to_big())),
         }
     }
 
@@ -225,23 +133,22 @@ impl IntVec3 {
         if let (IntVec3::Small(a), IntVec3::Small(b), IntVec3::Small(c)) = (a, b, c) {
             return det3_sign_i64(a, b, c);
         }
-        let (a, b, c) = (a.to_big(), b.to_big(), c.to_big());
-        let d = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-            + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
-        Sign::of(&d)
+        vec::triple_sign(&a.to_big(), &b.to_big(), &c.to_big())
     }
 
     /// Bits of the largest component.
     pub fn bits(&self) -> u64 {
         match self {
-            IntVec3::Small(v) => v
-                .iter()
-                .map(|c| 64 - c.unsigned_abs().leading_zeros() as u64)
-                .max()
-                .unwrap_or(0),
-            IntVec3::Big(b) => b.iter().map(|c| c.abs().bits()).max().unwrap_or(0),
+            IntVec3::Small(v) => v.iter().map(Int::bits).max().unwrap_or(0),
+            IntVec3::Big(b) => b.iter().map(Int::bits).max().unwrap_or(0),
         }
     }
+}
+
+/// The components of a small vector in `i128`, where its products are proven to fit.
+#[inline]
+fn wide(v: &[i64; 3]) -> [i128; 3] {
+    v.map(|x| x as i128)
 }
 
 #[cfg(test)]
@@ -286,26 +193,6 @@ mod tests {
             det3_sign_i64(&[m, m, 0], &[m, m - 1, 0], &[0, 0, -m]),
             Sign::Positive
         );
-    }
-
-    #[test]
-    fn binary_gcd() {
-        for (a, b) in [
-            (0u64, 5u64),
-            (12, 18),
-            (1 << 40, 3 << 20),
-            (u64::MAX, 3),
-            (17, 17),
-        ] {
-            let mut x = a as u128;
-            let mut y = b as u128;
-            while y != 0 {
-                let t = x % y;
-                x = y;
-                y = t;
-            }
-            assert_eq!(gcd_u64(a, b) as u128, x);
-        }
     }
 
     #[test]

@@ -20,15 +20,12 @@
 //! Epsilons exist only inside [`NaiveF64`].
 
 use crate::exact::Sign;
+use crate::exact::num::bounds::EXACT_I64_BITS;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{FromPrimitive, Signed, ToPrimitive, Zero};
 use std::cmp::Ordering;
 use std::fmt::Debug;
-
-/// Grid coordinates of models run on [`Exact`] must be below `2^EXACT_I64_BITS` in absolute value.
-pub const EXACT_I64_BITS: u64 = 60;
 
 /// Largest magnitude accepted by the `f64` kernels (`2^500`): products of two
 /// coordinates stay finite, so no planar predicate sees an infinity. The polyhedral
@@ -246,27 +243,11 @@ pub trait Kernel: Copy + Default + Debug + Send + Sync + 'static {
 
     /// The direction of a nonzero vector as a primitive integer vector (exact).
     fn primitive_direction(u: &[Self::Coord; 2]) -> [BigInt; 2] {
-        primitive(&Self::to_rational(&u[0]), &Self::to_rational(&u[1]))
+        crate::exact::num::vec::primitive_rational(&[
+            Self::to_rational(&u[0]),
+            Self::to_rational(&u[1]),
+        ])
     }
-}
-
-/// The primitive integer vector (gcd 1) with the direction of `(x, y)`, for `(x, y) ≠ 0`.
-pub fn primitive(x: &BigRational, y: &BigRational) -> [BigInt; 2] {
-    let d = x.denom().lcm(y.denom());
-    let xi = x.numer() * (&d / x.denom());
-    let yi = y.numer() * (&d / y.denom());
-    let g = crate::exact::wide::gcd_big(&xi, &yi);
-    if g.is_zero() {
-        return [BigInt::zero(), BigInt::zero()];
-    }
-    [xi / &g, yi / &g]
-}
-
-/// Rationals scaled to integers by their common denominator (a positive factor).
-pub fn common_integers3(v: &[BigRational]) -> [BigInt; 3] {
-    let d = v.iter().fold(BigInt::from(1), |d, x| d.lcm(x.denom()));
-    let f = |x: &BigRational| x.numer() * (&d / x.denom());
-    [f(&v[0]), f(&v[1]), f(&v[2])]
 }
 
 /// The exact kernel on machine integers: `i64` grid coordinates below `2^60`, `i128` predicates.
@@ -333,7 +314,7 @@ impl Kernel for Exact {
     #[inline]
     fn dot_sign(u: &[i64; 2], v: &[i64; 2]) -> Sign {
         let s = u[0] as i128 * v[0] as i128 + u[1] as i128 * v[1] as i128;
-        Sign::of_i128(s)
+        Sign::of(&s)
     }
 }
 

@@ -187,12 +187,8 @@ fn expansion_sign(terms: &[f64]) -> Sign {
 }
 
 fn f64_primitive(a: &[f64; 3]) -> [BigInt; 3] {
-    let r: Vec<BigRational> = a
-        .iter()
-        .map(|&x| BigRational::from_f64(x).unwrap_or_else(BigRational::zero))
-        .collect();
-    let v = IntVec3::from_big(super::kernel::common_integers3(&r));
-    v.to_big()
+    let r = a.map(|x| BigRational::from_f64(x).unwrap_or_else(BigRational::zero));
+    IntVec3::from_big(super::num::vec::integers(&r)).to_big()
 }
 
 fn f64_cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {

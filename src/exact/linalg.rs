@@ -9,13 +9,14 @@
 //! Bit bounds (Hadamard): if every `k × k` minor of the input is below `2^h`, every
 //! entry during elimination of a rank-`r` matrix is a minor of size at most `r`
 //! and every product formed before a division is below `2^(2h+1)`. The exact
-//! kernels pick the integer width from that bound ([`crate::exact::wide`]).
+//! kernels pick the integer width from that bound ([`crate::exact::num`]).
 //!
 //! The kernel-generic entry points are [`rank`], [`null_space`] and [`det_sign`];
 //! [`echelon`], [`det`] and [`det_chain`] are the number-type level.
 
+pub use crate::exact::num::bounds::{det_bits_i64, echelon_bits};
+use crate::exact::num::{Int, IntTask, Width, minor_bits, norms_sq};
 use crate::exact::row_kernel::{RowKernel, RowNum, RowTask};
-use crate::exact::wide::{Int, IntTask, Width, minor_bits, norms_sq};
 use crate::exact::{KernelError, RowSet, Sign};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -185,36 +186,6 @@ fn det_in_place<I: Int>(a: &mut [I], n: usize) -> I {
     if negate { d.neg() } else { d }
 }
 
-/// Bits needed by Bareiss on an `n × n` matrix of `i64` entries: every product is
-/// below `2^(2h+1)` with `2^h` bounding the `(n−1)`-minors (Hadamard on the rows, with the
-/// bit length of a squared norm as its logarithm: cheap, at most `n` bits loose).
-pub fn det_bits_i64(entries: &[i64], n: usize) -> u64 {
-    debug_assert_eq!(entries.len(), n * n);
-    let mut stack = [0u64; 8];
-    let mut heap = Vec::new();
-    let bits: &mut [u64] = if n <= stack.len() {
-        &mut stack[..n]
-    } else {
-        heap.resize(n, 0);
-        &mut heap
-    };
-    let mut input = 0;
-    for (i, b) in bits.iter_mut().enumerate() {
-        let mut s: u128 = 0;
-        for &x in &entries[i * n..(i + 1) * n] {
-            let a = x.unsigned_abs();
-            input = input.max(64 - a.leading_zeros() as u64);
-            s = s.saturating_add(a as u128 * a as u128);
-        }
-        *b = (128 - s.leading_zeros()) as u64;
-    }
-    bits.sort_unstable_by(|a, b| b.cmp(a));
-    // prod of the n-1 largest squared norms < 2^sum, so every (n-1)-minor < 2^ceil(sum/2)
-    let sum: u64 = bits.iter().take(n.saturating_sub(1)).sum();
-    let h = sum.div_ceil(2).max(1);
-    (2 * h + 1).max(input + 1)
-}
-
 struct DetTask<'a> {
     entries: &'a [i64],
     n: usize,
@@ -263,14 +234,6 @@ pub fn det_chain(entries: &[i64], n: usize) -> BigInt {
 /// the fast path).
 pub fn det_chain_sign(entries: &[i64], n: usize) -> Sign {
     det_width(entries, n).run(DetSignTask { entries, n })
-}
-
-/// Bits needed by [`echelon`] on these rows: products of two minors of size at most the
-/// rank bound `min(m, n)`.
-pub fn echelon_bits(rows: &[Vec<BigInt>], columns: usize) -> u64 {
-    let r = rows.len().min(columns);
-    let h = minor_bits(&norms_sq(rows), r);
-    2 * h + 1
 }
 
 struct RankTask {
@@ -446,7 +409,7 @@ pub fn det_sign<K: RowKernel>(rows: &RowSet) -> Result<Sign, KernelError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact::wide::I256;
+    use crate::exact::num::I256;
     use crate::exact::{Exact, ExactBig, NaiveF64, RobustF64};
 
     #[allow(clippy::needless_range_loop)] // textbook form, the oracle

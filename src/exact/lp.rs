@@ -37,8 +37,8 @@
 //! Paper: Wilson et al. 1995, Section 6 — the motions allowed by point-plane contacts
 //! are the solutions of such systems `n·(J_V dX) ≥ 0`.
 
+use crate::exact::num::{minor_bits, norms_sq};
 use crate::exact::row_kernel::{RowKernel, RowNum, RowTask};
-use crate::exact::wide::{minor_bits, norms_sq};
 use crate::exact::{KernelError, RowSet, Sign};
 use num_bigint::BigInt;
 use num_rational::BigRational;

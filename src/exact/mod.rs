@@ -20,21 +20,24 @@ mod kernel;
 mod kernel3;
 pub mod linalg;
 pub mod lp;
+pub mod num;
 mod parse;
 pub mod row_kernel;
 mod rows;
 mod sign;
 pub mod text;
-pub mod wide;
+/// The number layer under its former name, for `parse.rs` (kept until its owner moves it to
+/// [`num`]).
+pub(crate) use num as wide;
 
 pub use dispatch::{KernelChoice, KernelId};
 pub use grid::{DEFAULT_MAX_GRID_BITS, Grid, GridTooLarge, bits, max_grid_bits, set_max_grid_bits};
 pub use intvec::IntVec3;
 pub use kernel::{
-    EXACT_I64_BITS, Exact, ExactBig, F64_MAX_MAGNITUDE, Kernel, KernelError, NAIVE_EPS, NaiveF64,
-    RobustF64, primitive,
+    Exact, ExactBig, F64_MAX_MAGNITUDE, Kernel, KernelError, NAIVE_EPS, NaiveF64, RobustF64,
 };
 pub use kernel3::{Kernel3, exact_dot_sign};
+pub use num::bounds::EXACT_I64_BITS;
 pub use parse::{
     DEFAULT_MAX_DIGITS, MAX_EXPONENT, NumberError, format_rational, max_digits, parse_rational,
     set_max_digits,

@@ -7,7 +7,7 @@
 //!
 //! | kernel | rows the task sees | number type |
 //! |---|---|---|
-//! | [`Exact`] | primitive integer rows | the narrowest of `i64` / `i128` / `I256` / `BigInt` whose width the task's proven bit bound fits ([`crate::exact::wide`]) |
+//! | [`Exact`] | primitive integer rows | the narrowest of `i64` / `i128` / `I256` / `BigInt` whose width the task's proven bit bound fits ([`crate::exact::num`]) |
 //! | [`ExactBig`] | primitive integer rows | `BigInt` always (the baseline without the fast path) |
 //! | [`RobustF64`] | the input rounded to `f64`, then read back *exactly* as integer rows | as [`Exact`]: exact on the rounded values, the analogue of adaptive predicates |
 //! | [`NaiveF64`] | the input rounded to `f64`, each row divided by its largest entry | `f64`, a value is zero when `|x| ≤ NAIVE_EPS` (relative to the unit row scale) |
@@ -17,7 +17,7 @@
 //! pivoting. Both are expressed by the same [`RowNum`] operations, so the code
 //! of every algorithm is shared and the comparison is fair.
 
-use crate::exact::wide::{Int, IntTask, Width};
+use crate::exact::num::{Int, IntTask, Width};
 use crate::exact::{
     Exact, ExactBig, Kernel, KernelError, NAIVE_EPS, NaiveF64, RobustF64, RowSet, Sign,
 };
@@ -492,7 +492,7 @@ impl RowKernel for NaiveF64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact::wide::I256;
+    use crate::exact::num::I256;
 
     fn grouping<N: RowNum>(rows: &[Vec<N>]) -> Classes {
         let refs: Vec<&[N]> = rows.iter().map(|r| r.as_slice()).collect();

@@ -158,7 +158,7 @@ impl RowSet {
         if self.dimension < 2 {
             return entries;
         }
-        let h = super::wide::minor_bits(&super::wide::norms_sq(&self.integers), self.dimension - 1);
+        let h = super::num::minor_bits(&super::num::norms_sq(&self.integers), self.dimension - 1);
         entries.max(2 * h + 1)
     }
 
@@ -266,7 +266,7 @@ fn primitive_bits_beyond(r: &[BigRational], max_bits: u64) -> Option<u64> {
         if q.is_one() || (&den % q).is_zero() {
             continue;
         }
-        den = super::wide::lcm_big(&den, q);
+        den = super::num::lcm_big(&den, q);
         if den.bits() > max_bits {
             return Some(den.bits());
         }
@@ -274,7 +274,7 @@ fn primitive_bits_beyond(r: &[BigRational], max_bits: u64) -> Option<u64> {
     let mut ints: Vec<BigInt> = r.iter().map(|x| x.numer() * (&den / x.denom())).collect();
     let mut g = BigInt::zero();
     for x in &ints {
-        g = super::wide::gcd_big(&g, x);
+        g = super::num::gcd_big(&g, x);
     }
     if !g.is_zero() {
         for x in &mut ints {
@@ -290,13 +290,13 @@ pub fn primitive_row(r: &[BigRational]) -> (Vec<BigInt>, BigRational) {
     let mut den = BigInt::one();
     for x in r {
         if !x.denom().is_one() {
-            den = super::wide::lcm_big(&den, x.denom());
+            den = super::num::lcm_big(&den, x.denom());
         }
     }
     let mut ints: Vec<BigInt> = r.iter().map(|x| x.numer() * (&den / x.denom())).collect();
     let mut g = BigInt::zero();
     for x in &ints {
-        g = super::wide::gcd_big(&g, x);
+        g = super::num::gcd_big(&g, x);
     }
     if g.is_zero() {
         return (ints, BigRational::one());
@@ -305,7 +305,7 @@ pub fn primitive_row(r: &[BigRational]) -> (Vec<BigInt>, BigRational) {
         *x /= &g;
     }
     debug_assert!(g.is_positive());
-    (ints, super::wide::ratio_big(den, g))
+    (ints, super::num::ratio_big(den, g))
 }
 
 #[cfg(test)]

@@ -27,22 +27,14 @@ impl Sign {
         }
     }
 
-    /// The sign of `x` compared with zero.
-    pub fn of<T: PartialOrd + Default>(x: &T) -> Sign {
-        let zero = T::default();
-        if *x > zero {
-            Sign::Positive
-        } else if *x < zero {
-            Sign::Negative
-        } else {
-            Sign::Zero
-        }
-    }
-
-    /// The sign of an `i128`.
+    /// The sign of `x` compared with zero (`T::default()`): the one sign function of the
+    /// crate, for every integer width and for `f64` (a NaN is `Zero`).
     #[inline]
-    pub fn of_i128(x: i128) -> Sign {
-        Sign::from_ordering(x.cmp(&0))
+    pub fn of<T: PartialOrd + Default>(x: &T) -> Sign {
+        match x.partial_cmp(&T::default()) {
+            Some(o) => Sign::from_ordering(o),
+            None => Sign::Zero,
+        }
     }
 
     /// `true` for `Positive`.
@@ -108,7 +100,8 @@ mod tests {
 
     #[test]
     fn sign_algebra() {
-        assert_eq!(Sign::of_i128(-5), Sign::Negative);
+        assert_eq!(Sign::of(&-5i128), Sign::Negative);
+        assert_eq!(Sign::of(&f64::NAN), Sign::Zero);
         assert_eq!(Sign::of(&0i64), Sign::Zero);
         assert_eq!(-Sign::Positive, Sign::Negative);
         assert_eq!(Sign::Negative * Sign::Negative, Sign::Positive);

@@ -23,7 +23,8 @@
 
 use super::free_space::RatPoint2;
 use super::index::{Bvh, IBox};
-use super::num::PInt;
+use crate::exact::num::Int;
+use crate::exact::num::vec::{cross2, sub2};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
@@ -76,8 +77,9 @@ impl fmt::Display for MotionViolation {
 
 impl std::error::Error for MotionViolation {}
 
+/// `(a − o) × (b − o)`.
 fn cross(o: &[BigInt; 2], a: &[BigInt; 2], b: &[BigInt; 2]) -> BigInt {
-    (&a[0] - &o[0]) * (&b[1] - &o[1]) - (&a[1] - &o[1]) * (&b[0] - &o[0])
+    cross2(&sub2(a, o), &sub2(b, o))
 }
 
 /// Strictly convex counter-clockwise hull (Andrew's monotone chain), exact.
@@ -128,18 +130,18 @@ pub fn interiors_disjoint(a: &[[BigInt; 2]], b: &[[BigInt; 2]]) -> bool {
 fn ibox(pts: &[[BigInt; 2]]) -> IBox {
     let mut b = [i64::MAX, i64::MAX, i64::MIN, i64::MIN];
     for p in pts {
-        let (x, y) = (p[0].to_i64_sat(), p[1].to_i64_sat());
+        let (x, y) = (p[0].to_i64_saturating(), p[1].to_i64_saturating());
         b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
     }
     b
 }
 
 fn floor_i64(x: &BigRational) -> i64 {
-    x.floor().to_integer().to_i64_sat()
+    x.floor().to_integer().to_i64_saturating()
 }
 
 fn ceil_i64(x: &BigRational) -> i64 {
-    x.ceil().to_integer().to_i64_sat()
+    x.ceil().to_integer().to_i64_saturating()
 }
 
 /// Checks that translating the convex `moving` pieces along the polygonal `path`
@@ -298,8 +300,8 @@ pub fn check_rotation_clearance(
     ];
     let r2q = BigRational::from_integer(r2.clone());
     let r = r2.sqrt() + BigInt::one(); // an integer above the radius, for the box filter
-    let (cx, cy) = (center[0].to_i64_sat(), center[1].to_i64_sat());
-    let ri = r.to_i64_sat();
+    let (cx, cy) = (center[0].to_i64_saturating(), center[1].to_i64_saturating());
+    let ri = r.to_i64_saturating();
     let qbox = [
         cx.saturating_sub(ri),
         cy.saturating_sub(ri),

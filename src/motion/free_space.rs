@@ -22,7 +22,8 @@
 //!    closure of one convex cell, so every segment is free).
 //!
 //! Arithmetic is exact: `i128` when the obstacle coordinates have at most
-//! [`super::num::I128_MAX_BITS`] bits (no predicate can overflow up to 23 bits;
+//! [`MOTION_I128_BITS`] bits (no predicate can overflow up to
+//! [`MOTION_UNCHECKED_BITS`](crate::exact::num::bounds::MOTION_UNCHECKED_BITS) bits;
 //! beyond, predicates detect overflow and recompute on big integers — see `num`),
 //! `BigInt` otherwise. Paths can be checked independently by
 //! [`super::check_translation_path`], which never looks at the arrangement.
@@ -38,7 +39,9 @@
 
 use super::graph::{Graph, build_graph};
 use super::index::Bvh;
-use super::num::{HPoint, I128_MAX_BITS, PInt};
+use super::num::HPoint;
+use crate::exact::num::Int;
+use crate::exact::num::bounds::{MOTION_I128_BITS, MOTION_QUERY_I128_BITS};
 
 /// A progress callback: `(stage, done, total)`.
 pub(crate) type Progress<'a> = &'a mut dyn FnMut(&'static str, usize, usize);
@@ -291,7 +294,7 @@ fn unite(parent: &mut [u32], a: u32, b: u32) {
     }
 }
 
-impl<T: PInt> Arr<T> {
+impl<T: Int> Arr<T> {
     fn build(
         obstacles: Vec<Vec<[T; 2]>>,
         stats: &mut FreeSpaceStats,
@@ -427,12 +430,12 @@ impl<T: PInt> Arr<T> {
 
     /// The cell containing a query point, `Err` when the point is inside an obstacle.
     /// Computes in `Q`, which must hold every predicate on the query (see [`FreeSpace2::locate`]).
-    fn locate<Q: PInt>(&self, q: &HPoint<Q>) -> Result<FreeCell, ()> {
+    fn locate<Q: Int>(&self, q: &HPoint<Q>) -> Result<FreeCell, ()> {
         let g = &self.graph;
         if let (Some(x), Some(y), Some(w)) = (
-            T::from_big(&q.x.to_big()),
-            T::from_big(&q.y.to_big()),
-            T::from_big(&q.w.to_big()),
+            T::from_bigint(&q.x.to_bigint()),
+            T::from_bigint(&q.y.to_bigint()),
+            T::from_bigint(&q.w.to_bigint()),
         ) && let Some(&v) = g.index.get(&HPoint::new(x, y, w))
         {
             return Ok(FreeCell::Vertex(v as usize));
@@ -623,18 +626,18 @@ impl FreeSpace2 {
         let mut stats = FreeSpaceStats {
             obstacles: obstacles.len(),
             obstacle_bits: b,
-            machine_integers: b <= I128_MAX_BITS,
+            machine_integers: b <= MOTION_I128_BITS,
             ..Default::default()
         };
-        let core = if b <= I128_MAX_BITS {
+        let core = if b <= MOTION_I128_BITS {
             let small: Vec<Vec<[i128; 2]>> = obstacles
                 .iter()
                 .map(|o| {
                     o.iter()
                         .map(|p| {
                             [
-                                i128::from_big(&p[0]).expect("bounded"),
-                                i128::from_big(&p[1]).expect("bounded"),
+                                i128::from_bigint(&p[0]).expect("bounded"),
+                                i128::from_bigint(&p[1]).expect("bounded"),
                             ]
                         })
                         .collect()
@@ -675,7 +678,9 @@ impl FreeSpace2 {
     /// and fall back to big integers), on big integers otherwise. Complexity: O(V + E + T).
     pub fn locate(&self, p: &RatPoint2) -> Result<FreeCell, NotFree> {
         let q = hpoint(p);
-        let small = q.x.bits() < 126 && q.y.bits() < 126 && q.w.bits() < 126;
+        let small = [&q.x, &q.y, &q.w]
+            .iter()
+            .all(|x| x.bits() <= MOTION_QUERY_I128_BITS);
         let r = match &self.core {
             Core::Small(a) if small => a.locate(&q.convert::<i128>()),
             Core::Small(a) => a.locate(&q),

@@ -10,8 +10,9 @@
 //!
 //! Complexity: O(P) expected for P free points (hashing).
 
-use super::num::{HPoint, Line, PInt};
+use super::num::{HPoint, Line};
 use super::prune::LineFree;
+use crate::exact::num::Int;
 use std::collections::HashMap;
 
 /// An edge of the free-boundary graph, `a < b` lexicographically.
@@ -37,7 +38,7 @@ pub(crate) struct Graph<T> {
     pub pieces: usize,
 }
 
-impl<T: PInt> Graph<T> {
+impl<T: Int> Graph<T> {
     fn vertex(&mut self, p: &HPoint<T>) -> u32 {
         if let Some(&i) = self.index.get(p) {
             return i;
@@ -50,7 +51,7 @@ impl<T: PInt> Graph<T> {
 }
 
 /// The graph of the free parts of all supporting lines: global vertex numbering.
-pub(crate) fn build_graph<T: PInt>(lines: Vec<LineFree<T>>) -> Graph<T> {
+pub(crate) fn build_graph<T: Int>(lines: Vec<LineFree<T>>) -> Graph<T> {
     let mut g = Graph {
         vertices: Vec::new(),
         index: HashMap::new(),

@@ -23,4 +23,3 @@ pub use free_space::{
     CObstacle2, FreeCell, FreeSpace2, FreeSpaceError, FreeSpaceStats, NotFree, RatPoint2,
     c_obstacles, is_convex_ccw_polygon, translation_obstacles,
 };
-pub use num::I128_MAX_BITS;

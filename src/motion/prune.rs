@@ -21,7 +21,8 @@
 //! sort of the breakpoints per cluster.
 
 use super::index::{Bvh, IBox};
-use super::num::{HPoint, Line, PInt, Param, cross, dot, sub2};
+use super::num::{HPoint, Line, Param, cross, dot, sub2};
+use crate::exact::num::Int;
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
@@ -32,11 +33,11 @@ pub(crate) struct Obstacle<T> {
     pub bbox: IBox,
 }
 
-impl<T: PInt> Obstacle<T> {
+impl<T: Int> Obstacle<T> {
     pub fn new(verts: Vec<[T; 2]>) -> Obstacle<T> {
         let mut b = [i64::MAX, i64::MAX, i64::MIN, i64::MIN];
         for v in &verts {
-            let (x, y) = (v[0].to_i64_sat(), v[1].to_i64_sat());
+            let (x, y) = (v[0].to_i64_saturating(), v[1].to_i64_saturating());
             b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
         }
         Obstacle { verts, bbox: b }
@@ -60,7 +61,7 @@ pub(crate) struct LineFree<T> {
 }
 
 /// The open interval of parameters of `u + t(v − u)` inside `int(o)`, or `None`.
-fn inside_interval<T: PInt>(u: &[T; 2], v: &[T; 2], o: &[[T; 2]]) -> Option<(Param<T>, Param<T>)> {
+fn inside_interval<T: Int>(u: &[T; 2], v: &[T; 2], o: &[[T; 2]]) -> Option<(Param<T>, Param<T>)> {
     let d = sub2(v, u);
     let mut lo: Option<Param<T>> = None;
     let mut hi: Option<Param<T>> = None;
@@ -70,14 +71,14 @@ fn inside_interval<T: PInt>(u: &[T; 2], v: &[T; 2], o: &[[T; 2]]) -> Option<(Par
         let e = sub2(&o[(i + 1) % k], a);
         let alpha = cross(&e, &sub2(u, a));
         let beta = cross(&e, &d);
-        if beta.is_zero() {
-            if !alpha.is_positive() {
+        if beta.sign().is_zero() {
+            if !alpha.sign().is_positive() {
                 return None;
             }
             continue;
         }
-        let p = Param::new(-alpha, beta.clone());
-        if beta.is_positive() {
+        let p = Param::new(alpha.neg(), beta.clone());
+        if beta.sign().is_positive() {
             if lo.as_ref().is_none_or(|l| p > *l) {
                 lo = Some(p);
             }
@@ -115,7 +116,7 @@ enum Event {
 /// side). A sweep over the sorted breakpoints (edge endpoints, interval endpoints,
 /// candidate vertices on the line) keeps the number of edges and of open intervals
 /// covering the current position.
-pub(crate) fn prune_lines<T: PInt>(
+pub(crate) fn prune_lines<T: Int>(
     obstacles: &[Obstacle<T>],
     bvh: &Bvh,
     progress: &mut dyn FnMut(&'static str, usize, usize),
@@ -181,10 +182,10 @@ pub(crate) fn prune_lines<T: PInt>(
             }
             let bbox = {
                 let (ax, ay, bx, by) = (
-                    a[0].to_i64_sat(),
-                    a[1].to_i64_sat(),
-                    b[0].to_i64_sat(),
-                    b[1].to_i64_sat(),
+                    a[0].to_i64_saturating(),
+                    a[1].to_i64_saturating(),
+                    b[0].to_i64_saturating(),
+                    b[1].to_i64_saturating(),
                 );
                 [ax.min(bx), ay.min(by), ax.max(bx), ay.max(by)]
             };
@@ -208,9 +209,9 @@ pub(crate) fn prune_lines<T: PInt>(
                 }
                 for p in w {
                     let r = sub2(p, &a);
-                    if cross(&d, &r).is_zero() {
+                    if cross(&d, &r).sign().is_zero() {
                         let t = dot(&r, &d);
-                        if !t.is_negative() && t <= dd {
+                        if !t.sign().is_negative() && t <= dd {
                             ev.push((Param::new(t, dd.clone()), Event::Mark));
                         }
                     }

@@ -17,8 +17,9 @@
 //! rebuild the status (a sorted vector).
 
 use super::graph::Graph;
-use super::num::{PInt, cross};
+use super::num::cross;
 use crate::exact::Sign;
+use crate::exact::num::Int;
 
 /// A trapezoid: `x` bounds as vertices whose x-coordinate it is (`None`: infinite), and
 /// the edges below and above (`None`: unbounded).
@@ -74,7 +75,7 @@ pub(crate) struct Decomposition {
     pub adjacent: Vec<(CellRef, CellRef, Portal)>,
 }
 
-pub(crate) fn decompose<T: PInt>(
+pub(crate) fn decompose<T: Int>(
     g: &Graph<T>,
     progress: &mut dyn FnMut(&'static str, usize, usize),
 ) -> Decomposition {

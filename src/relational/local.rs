@@ -23,7 +23,8 @@ use super::bits::Bits;
 use super::feasibility::{Decomposition, DecompositionPredicate, FeasibilityError};
 use super::format::q;
 use super::model::{ContactGeometry, ContactKind, Model};
-use crate::cone::{Cone, Scalar, V3, convert, fits_small, neg, parallel, perp_basis, solve_in};
+use crate::cone::{Cone, V3, convert, fits_small, neg, parallel, perp_basis, solve_in};
+use crate::exact::num::Int;
 use num_bigint::BigInt;
 
 /// The local motion left by a set of contacts.
@@ -37,7 +38,7 @@ pub enum LocalMotion<T> {
     Jammed(String),
 }
 
-impl<T: Scalar> LocalMotion<T> {
+impl<T: Int> LocalMotion<T> {
     /// Whether some incremental motion separates the two sides.
     pub fn is_feasible(&self) -> bool {
         match self {
@@ -73,7 +74,7 @@ pub struct LocalAnalysis<T> {
     axial: Vec<Option<Axis<T>>>,
 }
 
-impl<T: Scalar> LocalAnalysis<T> {
+impl<T: Int> LocalAnalysis<T> {
     /// Prepares the model's normals and axes; `None` if a vector does not fit `T`
     /// within the cone module's bound (then use `BigInt`).
     pub fn new(model: &Model) -> Option<LocalAnalysis<T>> {
@@ -232,7 +233,7 @@ pub struct LocalGeometric<T> {
     analysis: LocalAnalysis<T>,
 }
 
-impl<T: Scalar> LocalGeometric<T> {
+impl<T: Int> LocalGeometric<T> {
     /// The predicate for a model, if its vectors fit `T`.
     pub fn new(model: &Model) -> Option<LocalGeometric<T>> {
         Some(LocalGeometric {
@@ -241,7 +242,7 @@ impl<T: Scalar> LocalGeometric<T> {
     }
 }
 
-impl<T: Scalar, B: Bits> DecompositionPredicate<B> for LocalGeometric<T> {
+impl<T: Int, B: Bits> DecompositionPredicate<B> for LocalGeometric<T> {
     fn holds(&mut self, d: &Decomposition<'_, B>) -> Result<bool, FeasibilityError> {
         let cut = d.cut_contacts();
         Ok(self.analysis.motion(d.model, d.moving, &cut).is_feasible())

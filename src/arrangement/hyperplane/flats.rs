@@ -36,8 +36,8 @@
 
 use super::signs::{BitSet, SignVector};
 use crate::exact::Sign;
+use crate::exact::num::{minor_bits, norms_sq};
 use crate::exact::row_kernel::{RowNum, RowTask};
-use crate::exact::wide::{minor_bits, norms_sq};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use std::collections::HashMap;

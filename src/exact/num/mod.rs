@@ -1,12 +1,14 @@
-//! The widening chain of exact integers: `i64` → `i128` → 256-bit → `BigInt`.
+//! The number layer: one exact integer type family with width selection, its gcd, its
+//! vector helpers, its proven bounds and its filter.
 //!
-//! Fraction-free algorithms (Bareiss elimination, the integer simplex, the
-//! enumeration of flats) are generic over [`Int`]. Before one runs, its caller
-//! proves a bound on the size of every intermediate value from the input
-//! (Hadamard's inequality on the rows, see [`minor_bits`]) and [`Width::for_bits`]
-//! picks the narrowest type that holds it. No arithmetic operation is checked
-//! afterwards (checking every operation costs 5–8×, DESIGN.md); in debug builds
-//! the fixed-width types panic on overflow, which would reveal a wrong bound.
+//! Every exact computation of the crate runs on an [`Int`]: `i64` → `i128` → 256-bit →
+//! `BigInt`, the narrowest width a proven bound allows. The bound is proven once, before the
+//! computation starts, from the size of its input; [`bounds`] is the one table of every such
+//! bound with its derivation, and [`Width::for_bits`] turns a bound into a width. No
+//! arithmetic operation is checked afterwards (checking every operation costs 5–8×,
+//! DESIGN.md); in debug builds the fixed-width types panic on overflow, which would reveal a
+//! wrong bound. Generic code is monomorphised per width ([`Width::run`]): the choice is made
+//! once per computation, never per operation.
 //!
 //! | width | type | magnitude held |
 //! |---|---|---|
@@ -14,17 +16,37 @@
 //! | [`Width::I128`] | `i128` | `< 2^127` |
 //! | [`Width::I256`] | [`I256`] (`ethnum`) | `< 2^255` |
 //! | [`Width::Big`] | `BigInt` | unbounded |
+//!
+//! The parts:
+//! - [`Int`], [`Width`], [`IntTask`]: the type family and the width choice (this file);
+//! - [`gcd`]: the one gcd (binary on machine words, Lehmer on big integers);
+//! - [`vec`](mod@vec): the one set of vector helpers (cross, dot, det, primitive, …) over [`Int`];
+//! - [`bounds`]: every proven bit bound of the crate, with its derivation;
+//! - [`filter`]: the one "approximate → certain? → exact" wrapper (CGAL's
+//!   `Filtered_predicate`, spade's `math.rs`), used by every filtered predicate.
+//!
+//! Fraction-free algorithms (Bareiss elimination, the integer simplex, the enumeration of
+//! flats) are generic over [`Int`] too: their bound is Hadamard's inequality on the rows
+//! ([`minor_bits`]).
+
+pub mod bounds;
+pub mod filter;
+pub mod gcd;
+pub mod vec;
+
+pub use bounds::{minor_bits, norms_sq};
+pub use ethnum::I256;
+pub use gcd::{gcd_big, lcm_big, ratio_big};
+pub use vec::V3;
 
 use crate::exact::Sign;
 use crate::exact::row_kernel::{Classes, FxHasher, RowNum};
-use num_bigint::{BigInt, BigUint};
-use num_integer::Integer;
+use gcd::{gcd_u64, gcd_u128, gcd_u256};
+use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::cmp::Ordering;
 use std::hash::{Hash, Hasher};
-
-pub use ethnum::I256;
 
 /// An exact integer ring for fraction-free algorithms: a [`RowNum`] with the
 /// operations only integers have.
@@ -47,6 +69,29 @@ pub trait Int: RowNum + Eq + Hash + Ord {
     fn gcd(&self, o: &Self) -> Self;
     /// Number of bits of `|self|` (0 for 0).
     fn bits(&self) -> u64;
+    /// `self · o`, `None` when the product leaves the width (never for `BigInt`).
+    fn checked_mul(&self, o: &Self) -> Option<Self>;
+    /// `self − o`, `None` when the difference leaves the width (never for `BigInt`).
+    fn checked_sub(&self, o: &Self) -> Option<Self>;
+    /// The value as `i128`, `None` when it does not fit.
+    fn try_i128(&self) -> Option<i128>;
+    /// The value of an `i128`, `None` when it does not fit.
+    fn try_from_i128(v: i128) -> Option<Self>;
+    /// The value clamped to the `i64` range (for bounding boxes of spatial indexes).
+    fn to_i64_saturating(&self) -> i64 {
+        match self.try_i128() {
+            Some(v) => v.clamp(i64::MIN as i128, i64::MAX as i128) as i64,
+            None if self.sign().is_negative() => i64::MIN,
+            None => i64::MAX,
+        }
+    }
+    /// The same value in another width (which must hold it).
+    fn convert<Q: Int>(&self) -> Q {
+        match self.try_i128().and_then(Q::try_from_i128) {
+            Some(v) => v,
+            None => Q::from_bigint(&self.to_bigint()).expect("the target width holds the value"),
+        }
+    }
 }
 
 /// A link of the widening chain.
@@ -66,7 +111,7 @@ impl Width {
     /// The narrowest width whose type holds every `x` with `|x| < 2^bits`.
     ///
     /// ```
-    /// use apart::exact::wide::Width;
+    /// use apart::exact::num::Width;
     /// assert_eq!(Width::for_bits(63), Width::I64);
     /// assert_eq!(Width::for_bits(64), Width::I128);
     /// assert_eq!(Width::for_bits(255), Width::I256);
@@ -111,85 +156,6 @@ pub trait IntTask {
     type Output;
     /// Runs on integers of type `I`.
     fn run<I: Int>(self) -> Self::Output;
-}
-
-/// Upper bound (in bits) on the absolute value of every `k × k` minor of a matrix
-/// whose rows (or columns) have the given squared Euclidean norms.
-///
-/// By Hadamard's inequality a `k × k` minor is at most the product of the norms of
-/// its rows, so at most the product of the `k` largest norms. Returns `b` with
-/// `|minor| < 2^b` (0 when there are no rows).
-///
-/// ```
-/// use apart::exact::wide::minor_bits;
-/// use num_bigint::BigInt;
-/// // rows (3, 4) and (1, 0): norms 5 and 1; every 2x2 minor is at most 5 < 2^3
-/// let n: Vec<BigInt> = vec![25.into(), 1.into()];
-/// assert_eq!(minor_bits(&n, 2), 3);
-/// ```
-pub fn minor_bits(norms_sq: &[BigInt], k: usize) -> u64 {
-    let mut sorted: Vec<&BigInt> = norms_sq.iter().collect();
-    sorted.sort_unstable_by(|a, b| b.cmp(a));
-    let mut product = <BigInt as One>::one();
-    for n in sorted.into_iter().take(k) {
-        if !Zero::is_zero(n) {
-            product *= n;
-        }
-    }
-    // |minor| <= sqrt(P) < sqrt(2^bits(P)) <= 2^ceil(bits(P)/2)
-    product.bits().div_ceil(2)
-}
-
-/// Squared Euclidean norms of integer rows.
-pub fn norms_sq(rows: &[Vec<BigInt>]) -> Vec<BigInt> {
-    rows.iter()
-        .map(|r| r.iter().map(|x| x * x).sum::<BigInt>())
-        .collect()
-}
-
-macro_rules! binary_gcd {
-    ($name:ident, $u:ty, $zero:expr) => {
-        #[inline]
-        fn $name(mut a: $u, mut b: $u) -> $u {
-            if a == $zero {
-                return b;
-            }
-            if b == $zero {
-                return a;
-            }
-            let shift = (a | b).trailing_zeros();
-            a >>= a.trailing_zeros();
-            loop {
-                b >>= b.trailing_zeros();
-                if a > b {
-                    std::mem::swap(&mut a, &mut b);
-                }
-                b -= a;
-                if b == $zero {
-                    break;
-                }
-            }
-            a << shift
-        }
-    };
-}
-
-binary_gcd!(gcd_u64, u64, 0u64);
-binary_gcd!(gcd_u128_slow, u128, 0u128);
-binary_gcd!(gcd_u256, ethnum::U256, ethnum::U256::ZERO);
-
-#[inline]
-fn gcd_u128(a: u128, b: u128) -> u128 {
-    if (a | b) >> 64 == 0 {
-        gcd_u64(a as u64, b as u64) as u128
-    } else {
-        gcd_u128_slow(a, b)
-    }
-}
-
-#[inline]
-fn sign_of<T: Ord + Default>(x: &T) -> Sign {
-    Sign::from_ordering(x.cmp(&T::default()))
 }
 
 /// Divides a row by the gcd of its entries (a positive scaling); `false` for a zero row.
@@ -338,7 +304,7 @@ macro_rules! fixed_width_row_num {
             }
             #[inline]
             fn sign(&self) -> Sign {
-                sign_of(self)
+                Sign::of(self)
             }
             #[inline]
             fn div(&self, o: &Self) -> Self {
@@ -405,6 +371,22 @@ impl Int for i64 {
         gcd_u64(self.unsigned_abs(), o.unsigned_abs()) as i64
     }
     #[inline]
+    fn checked_mul(&self, o: &Self) -> Option<Self> {
+        i64::checked_mul(*self, *o)
+    }
+    #[inline]
+    fn checked_sub(&self, o: &Self) -> Option<Self> {
+        i64::checked_sub(*self, *o)
+    }
+    #[inline]
+    fn try_i128(&self) -> Option<i128> {
+        Some(*self as i128)
+    }
+    #[inline]
+    fn try_from_i128(v: i128) -> Option<Self> {
+        i64::try_from(v).ok()
+    }
+    #[inline]
     fn bits(&self) -> u64 {
         (64 - self.unsigned_abs().leading_zeros()) as u64
     }
@@ -426,6 +408,22 @@ impl Int for i128 {
     #[inline]
     fn gcd(&self, o: &Self) -> Self {
         gcd_u128(self.unsigned_abs(), o.unsigned_abs()) as i128
+    }
+    #[inline]
+    fn checked_mul(&self, o: &Self) -> Option<Self> {
+        i128::checked_mul(*self, *o)
+    }
+    #[inline]
+    fn checked_sub(&self, o: &Self) -> Option<Self> {
+        i128::checked_sub(*self, *o)
+    }
+    #[inline]
+    fn try_i128(&self) -> Option<i128> {
+        Some(*self)
+    }
+    #[inline]
+    fn try_from_i128(v: i128) -> Option<Self> {
+        Some(v)
     }
     #[inline]
     fn bits(&self) -> u64 {
@@ -460,6 +458,22 @@ impl Int for I256 {
             return I256::from(gcd_u128(*a.low(), *b.low()));
         }
         gcd_u256(a, b).as_i256()
+    }
+    #[inline]
+    fn checked_mul(&self, o: &Self) -> Option<Self> {
+        I256::checked_mul(*self, *o)
+    }
+    #[inline]
+    fn checked_sub(&self, o: &Self) -> Option<Self> {
+        I256::checked_sub(*self, *o)
+    }
+    #[inline]
+    fn try_i128(&self) -> Option<i128> {
+        i128::try_from(*self).ok()
+    }
+    #[inline]
+    fn try_from_i128(v: i128) -> Option<Self> {
+        Some(I256::from(v))
     }
     #[inline]
     fn bits(&self) -> u64 {
@@ -541,135 +555,27 @@ impl Int for BigInt {
     fn gcd(&self, o: &Self) -> Self {
         gcd_big(self, o)
     }
+    fn checked_mul(&self, o: &Self) -> Option<Self> {
+        Some(self * o)
+    }
+    fn checked_sub(&self, o: &Self) -> Option<Self> {
+        Some(self - o)
+    }
+    fn try_i128(&self) -> Option<i128> {
+        ToPrimitive::to_i128(self)
+    }
+    fn try_from_i128(v: i128) -> Option<Self> {
+        Some(BigInt::from(v))
+    }
     fn bits(&self) -> u64 {
         BigInt::bits(self)
     }
 }
 
-/// The non-negative gcd of two big integers, by Lehmer's algorithm.
-///
-/// num-bigint's `gcd` is Stein's binary algorithm, which removes about one bit per pass over
-/// the larger number: `gcd(9, 10^3352)` costs ~11,000 passes of 200 words (a millisecond),
-/// a rows file of such numbers took seconds to read, and on a model with a 1,400-bit grid
-/// 72% of `partition --motion infinitesimal --method rays` was spent there (fuzz, `perf`).
-/// Here a Euclidean remainder is taken while one operand has 64 or more bits more than the
-/// other (each `O(n·m)` and removing at least 64 bits), numbers that fit in 64 bits finish
-/// with the machine gcd, and operands of about the same size take Lehmer's steps (Knuth,
-/// TAOCP vol. 2, §4.5.2, Algorithm L): the quotients of the leading 63 bits, while they are
-/// provably those of the whole numbers, are composed into a 2×2 cofactor matrix applied to
-/// both numbers at once, removing ~30 bits per pass of four word-by-bignum products.
-///
-/// ```
-/// use apart::exact::wide::gcd_big;
-/// use num_bigint::BigInt;
-/// let big = num_traits::pow(BigInt::from(10), 3352) * 3;
-/// assert_eq!(gcd_big(&BigInt::from(-9), &big), BigInt::from(3));
-/// assert_eq!(gcd_big(&BigInt::from(0), &BigInt::from(-4)), BigInt::from(4));
-/// ```
-pub fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
-    BigInt::from(gcd_biguint(a.magnitude().clone(), b.magnitude().clone()))
-}
-
-fn gcd_biguint(mut a: BigUint, mut b: BigUint) -> BigUint {
-    loop {
-        if a < b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        if b.is_zero() {
-            return a;
-        }
-        if let (Some(x), Some(y)) = (a.to_u64(), b.to_u64()) {
-            return BigUint::from(Integer::gcd(&x, &y));
-        }
-        if a.bits() >= b.bits() + 64 || b.bits() <= 64 {
-            a %= &b;
-            continue;
-        }
-        match lehmer_matrix(&a, &b) {
-            None => a %= &b,
-            Some([p, q, r, s]) => {
-                let (na, nb) = (apply_row(&a, &b, p, q), apply_row(&a, &b, r, s));
-                a = na;
-                b = nb;
-            }
-        }
-    }
-}
-
-/// The cofactors `[A, B, C, D]` (`|·| ≤ 2^63`, bounded by the leading digits) of Lehmer's inner
-/// loop on the leading 63 bits of `a ≥ b` (`b` within 64 bits of `a`'s size): the pair
-/// `(A·a + B·b, C·a + D·b)` is a pair of consecutive remainders of Euclid's algorithm on
-/// `(a, b)`. `None` when not even the first quotient is certain (then one Euclidean step
-/// is taken).
-fn lehmer_matrix(a: &BigUint, b: &BigUint) -> Option<[i128; 4]> {
-    let shift = a.bits().saturating_sub(63);
-    let mut x = (a >> shift).to_u64().expect("63 bits") as i128;
-    let mut y = (b >> shift).to_u64().expect("63 bits") as i128;
-    let (mut p, mut q, mut r, mut s) = (1i128, 0i128, 0i128, 1i128);
-    // the quotient is the whole numbers' one when both ends of the interval holding
-    // `a / b` give it (Knuth's test; the ends are kept non-negative, so that integer
-    // division is the floor)
-    loop {
-        if y + r <= 0 || y + s <= 0 || x + p < 0 || x + q < 0 {
-            break;
-        }
-        let q1 = (x + p) / (y + r);
-        let q2 = (x + q) / (y + s);
-        if q1 != q2 {
-            break;
-        }
-        let t = p - q1 * r;
-        p = r;
-        r = t;
-        let t = q - q1 * s;
-        q = s;
-        s = t;
-        let t = x - q1 * y;
-        x = y;
-        y = t;
-    }
-    if q == 0 {
-        return None;
-    }
-    Some([p, q, r, s])
-}
-
-/// `p·a + q·b` for cofactors of opposite signs (or one zero) whose combination is known
-/// to be non-negative.
-fn apply_row(a: &BigUint, b: &BigUint, p: i128, q: i128) -> BigUint {
-    let (pa, qb) = (a * p.unsigned_abs(), b * q.unsigned_abs());
-    match (p < 0, q < 0) {
-        (false, false) => pa + qb,
-        (false, true) => pa - qb,
-        (true, false) => qb - pa,
-        (true, true) => unreachable!("Lehmer cofactors alternate in sign"),
-    }
-}
-
-/// The non-negative lcm of two big integers (0 when either is 0), by [`gcd_big`].
-pub fn lcm_big(a: &BigInt, b: &BigInt) -> BigInt {
-    if a.is_zero() || b.is_zero() {
-        return <BigInt as Zero>::zero();
-    }
-    Signed::abs(&(a / gcd_big(a, b) * b))
-}
-
-/// `n / d` in lowest terms with a positive denominator, reduced by [`gcd_big`] (what
-/// `BigRational::new` does with Stein's gcd). Panics when `d` is zero, as `new` does.
-pub fn ratio_big(n: BigInt, d: BigInt) -> BigRational {
-    assert!(!d.is_zero(), "zero denominator");
-    let g = gcd_big(&n, &d);
-    let (mut n, mut d) = (n / &g, d / &g);
-    if d.is_negative() {
-        n = -n;
-        d = -d;
-    }
-    BigRational::new_raw(n, d)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use num_integer::Integer;
 
     /// The fast paths of the exact divisions keep the quotients that overflow the narrower
     /// type (`i64::MIN / -1` panicked on a planar model with a coordinate of 2^63, fuzz).
@@ -679,98 +585,6 @@ mod tests {
         assert_eq!(div_i128(-6, 3), -2);
         let m = I256::from(i128::MIN);
         assert_eq!(div_i256(m, I256::from(-1i128)), -m);
-    }
-
-    /// `gcd_big`, `lcm_big` and `ratio_big` agree with num's on operands of every relative
-    /// size and sign (the fast paths: unbalanced, machine-sized, balanced, zero).
-    #[test]
-    fn big_gcd_agrees_with_num() {
-        fn next(x: &mut u64) -> u64 {
-            *x ^= *x << 13;
-            *x ^= *x >> 7;
-            *x ^= *x << 17;
-            *x
-        }
-        fn make(x: &mut u64, limbs: u64) -> BigInt {
-            let mut v = <BigInt as Zero>::zero();
-            for _ in 0..limbs {
-                v = (v << 64) + BigInt::from(next(x));
-            }
-            if next(x) % 2 == 0 { -v } else { v }
-        }
-        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
-        for _ in 0..400 {
-            let (la, lb, lc) = (next(&mut x) % 12, next(&mut x) % 12, next(&mut x) % 4);
-            let common = make(&mut x, lc);
-            let a = make(&mut x, la) * &common;
-            let b = make(&mut x, lb) * &common;
-            assert_eq!(gcd_big(&a, &b), Integer::gcd(&a, &b), "{a} {b}");
-            assert_eq!(lcm_big(&a, &b), Integer::lcm(&a, &b), "{a} {b}");
-            if !b.is_zero() {
-                let r = ratio_big(a.clone(), b.clone());
-                assert_eq!(r, BigRational::new(a.clone(), b.clone()));
-                assert!(Signed::is_positive(r.denom()));
-                assert_eq!(gcd_big(r.numer(), r.denom()), <BigInt as One>::one());
-            }
-        }
-    }
-
-    /// Lehmer's steps on operands of the same size, where they act: random balanced pairs
-    /// with common factors, consecutive Fibonacci numbers (the most quotient steps), equal
-    /// and adjacent numbers, powers of two, and numbers whose leading 63 bits agree.
-    #[test]
-    fn lehmer_gcd_agrees_with_num_on_balanced_operands() {
-        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
-        let mut make = |limbs: u64| {
-            let mut v = BigUint::zero();
-            for _ in 0..limbs {
-                v = (v << 64) + BigUint::from(next());
-            }
-            v
-        };
-        let mut pairs: Vec<(BigUint, BigUint)> = Vec::new();
-        for k in 0..300u64 {
-            let limbs = 2 + k % 30;
-            let common = make(k % 5);
-            let (a, b) = (make(limbs), make(limbs));
-            pairs.push((&a * &common, &b * &common));
-            // the same leading bits, different tails
-            let c = (&a >> 100u32 << 100u32) + make(1);
-            pairs.push((a.clone(), c));
-            pairs.push((a.clone(), &a + 1u32));
-            pairs.push((a.clone(), a.clone()));
-        }
-        let (mut f0, mut f1) = (BigUint::one(), BigUint::one());
-        for _ in 0..3000 {
-            let f2 = &f0 + &f1;
-            f0 = std::mem::replace(&mut f1, f2);
-        }
-        pairs.push((f1.clone(), f0.clone()));
-        pairs.push((&f1 * 6u32, &f0 * 6u32));
-        pairs.push((BigUint::one() << 1000u32, BigUint::one() << 999u32));
-        pairs.push((
-            (BigUint::one() << 1000u32) - 1u32,
-            (BigUint::one() << 999u32) - 1u32,
-        ));
-        for (a, b) in pairs {
-            let (ia, ib) = (BigInt::from(a.clone()), -BigInt::from(b.clone()));
-            assert_eq!(
-                gcd_big(&ia, &ib),
-                BigInt::from(Integer::gcd(&a, &b)),
-                "{a} {b}"
-            );
-            assert_eq!(
-                gcd_big(&ib, &ia),
-                BigInt::from(Integer::gcd(&a, &b)),
-                "{b} {a}"
-            );
-        }
     }
 
     fn ring_laws<I: Int>(values: &[i64]) {
@@ -838,14 +652,5 @@ mod tests {
         assert!(i128::from_bigint(&(BigInt::from(1) << 127)).is_none());
         assert!(i64::from_bigint(&BigInt::from(i64::MIN)).is_none());
         assert_eq!(Int::bits(&x), big.bits());
-    }
-
-    #[test]
-    fn hadamard_bound_holds() {
-        // [[3, 4], [4, -3]]: det -25, norms 5 and 5: bound 25 < 2^6
-        let n = norms_sq(&[vec![3.into(), 4.into()], vec![4.into(), (-3).into()]]);
-        let b = minor_bits(&n, 2);
-        assert!(BigInt::from(25).bits() <= b);
-        assert_eq!(minor_bits(&[], 3), 1);
     }
 }
