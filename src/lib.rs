@@ -32,8 +32,10 @@
 //! ## Kernels
 //!
 //! Planners are generic over a kernel type ([`exact::Kernel`], [`exact::Kernel3`],
-//! [`exact::RowKernel`]): [`exact::Exact`] (`i64` grid coordinates below `2^60`, `i128`
-//! predicates), [`exact::ExactBig`] (big integers), [`exact::RobustF64`] (Shewchuk's
+//! [`exact::RowKernel`]): the exact kernel [`exact::ExactOn`], one implementation over the
+//! number layer ([`exact::num`]) at the coordinate width the kernel table picks from the
+//! model's bound — [`exact::Exact`] (`i64` grid coordinates below `2^60`, `i128`
+//! predicates) or [`exact::ExactBig`] (big integers) — [`exact::RobustF64`] (Shewchuk's
 //! adaptive predicates on the input rounded to `f64`) and [`exact::NaiveF64`] (plain `f64`
 //! with an epsilon).
 //!

@@ -15,8 +15,8 @@ mod solve;
 
 pub use crate::exact::num::vec::{
     V3, convert, cross, dot, dot_sign, is_zero, neg, orient, parallel, perp_basis, primitive,
-    to_big, triple_sign,
+    primitive_rational, to_big, triple_sign,
 };
 pub use inter::inter;
 pub use shape::{Cone, Representations, Shape};
-pub use solve::{Solution, fits_small, primitive_rational, solve, solve_in, solve_steps_in};
+pub use solve::{Solution, fits_small, solve, solve_in, solve_steps_in};

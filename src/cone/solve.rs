@@ -14,7 +14,6 @@ use crate::exact::num::Int;
 use crate::exact::num::bounds::CONE_I128_BITS;
 use crate::exact::num::vec::{V3, convert, primitive};
 use num_bigint::BigInt;
-use num_rational::BigRational;
 
 /// SOLVE on one scalar type: `C₀ = SPACE`, `Cᵢ = INTER(Cᵢ₋₁, nᵢ)`, stopping at POINT.
 ///
@@ -53,12 +52,6 @@ pub fn solve_steps_in<T: Int>(normals: &[V3<T>]) -> Vec<Cone<T>> {
         steps.push(c.clone());
     }
     steps
-}
-
-/// The primitive integer vector with the direction of a rational vector
-/// (scaled by the positive lcm of the denominators, divided by the gcd; zero stays zero).
-pub fn primitive_rational(v: &[BigRational; 3]) -> V3<BigInt> {
-    crate::exact::num::vec::primitive_rational(v)
 }
 
 /// Whether every coordinate of `v` has at most [`CONE_I128_BITS`] bits: whether a cone with
@@ -115,6 +108,8 @@ pub fn solve(normals: &[V3<BigInt>]) -> Solution {
 mod tests {
     use super::*;
     use crate::cone::Shape;
+    use crate::cone::primitive_rational;
+    use num_rational::BigRational;
 
     fn big(x: [i64; 3]) -> V3<BigInt> {
         x.map(BigInt::from)

@@ -4,10 +4,15 @@
 //! [`with_kernel!`](crate::with_kernel) and [`with_exact_kernel!`](crate::with_exact_kernel)
 //! built on it); no caller picks [`ExactBig`](super::ExactBig) by hand.
 //!
+//! The exact kernel is one implementation, [`ExactOn`](super::ExactOn), generic over the
+//! coordinate width of the number layer ([`ExactCoord`](super::ExactCoord)); this table is
+//! where the width is chosen, from the model's bound ([`fits_exact_i64`](super::fits_exact_i64),
+//! the bound of [`crate::exact::num::bounds`]):
+//!
 //! | asked for | model's grid fits [`EXACT_I64_BITS`](super::EXACT_I64_BITS) | kernel | label |
 //! |---|---|---|---|
-//! | exact | yes | [`Exact`](super::Exact) (`i64` coordinates, `i128` predicates) | `exact` |
-//! | exact | no | [`ExactBig`](super::ExactBig) (big integers) | `exact (big integers)` |
+//! | exact | yes | [`Exact`](super::Exact) = `ExactOn<i64>` (`i64` coordinates, `i128` predicates) | `exact` |
+//! | exact | no | [`ExactBig`](super::ExactBig) = `ExactOn<BigInt>` (big integers) | `exact (big integers)` |
 //! | robust | either | [`RobustF64`](super::RobustF64) | `robust` |
 //! | naive | either | [`NaiveF64`](super::NaiveF64) | `naive` |
 //!
@@ -75,11 +80,12 @@ impl KernelChoice {
 /// function name or a path such as `Self::f`.
 ///
 /// ```
-/// use apart::exact::{Kernel, KernelChoice};
-/// fn name<K: Kernel>() -> &'static str { std::any::type_name::<K>().rsplit("::").next().unwrap() }
-/// assert_eq!(apart::with_kernel!(KernelChoice::Exact, true, name,), "Exact");
-/// assert_eq!(apart::with_kernel!(KernelChoice::Exact, false, name,), "ExactBig");
-/// assert_eq!(apart::with_kernel!(KernelChoice::Robust, true, name,), "RobustF64");
+/// use apart::exact::{Exact, ExactBig, Kernel, KernelChoice, RobustF64};
+/// use std::any::TypeId;
+/// fn id<K: Kernel>() -> TypeId { TypeId::of::<K>() }
+/// assert_eq!(apart::with_kernel!(KernelChoice::Exact, true, id,), TypeId::of::<Exact>());
+/// assert_eq!(apart::with_kernel!(KernelChoice::Exact, false, id,), TypeId::of::<ExactBig>());
+/// assert_eq!(apart::with_kernel!(KernelChoice::Robust, true, id,), TypeId::of::<RobustF64>());
 /// ```
 #[macro_export]
 macro_rules! with_kernel {

@@ -20,7 +20,6 @@
 use super::format_rational;
 use super::text::quote;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed};
 use std::fmt;
@@ -91,6 +90,57 @@ impl fmt::Display for GridTooLarge {
 
 impl std::error::Error for GridTooLarge {}
 
+/// A rational point of R^N (`N = 2` by default): the one type of exact input and output
+/// points, planar ([`crate::geom2::RatPoint`], [`crate::motion::RatPoint2`]) and spatial
+/// ([`crate::geom3::RatPoint3`]).
+pub type RatPoint<const N: usize = 2> = [BigRational; N];
+
+/// The grid of a model and its size bound: what [`Assembly2::new`](crate::geom2::Assembly2::new)
+/// and [`Assembly3::new`](crate::geom3::Assembly3::new) share. The bound picks the exact
+/// kernel's coordinate width through the kernel table
+/// ([`KernelChoice::resolve`](crate::exact::KernelChoice::resolve), [`with_exact_kernel!`](crate::with_exact_kernel)).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelGrid {
+    /// The common grid of every coordinate of the model.
+    pub grid: Grid,
+    /// Bits of the largest grid coordinate.
+    pub max_bits: u64,
+}
+
+impl ModelGrid {
+    /// The common grid of a model's coordinates and the bits of its largest grid coordinate.
+    ///
+    /// ```
+    /// use apart::exact::{ModelGrid, parse_rational};
+    /// let xs = ["1/2", "0.25", "3"].map(|s| parse_rational(s).unwrap());
+    /// let m = ModelGrid::of(xs.iter());
+    /// assert_eq!((m.grid.denominator.clone(), m.max_bits), (4.into(), 4)); // 3 is 12 on the grid
+    /// assert!(m.fits_exact_i64());
+    /// ```
+    pub fn of<'a, I>(values: I) -> ModelGrid
+    where
+        I: IntoIterator<Item = &'a BigRational>,
+        I::IntoIter: Clone,
+    {
+        let values = values.into_iter();
+        let grid = Grid::common(values.clone());
+        let max_bits = values.map(|x| bits(&grid.scale(x))).max().unwrap_or(0);
+        ModelGrid { grid, max_bits }
+    }
+
+    /// Whether the grid fits the exact kernel on machine integers ([`Exact`](crate::exact::Exact)).
+    pub fn fits_exact_i64(&self) -> bool {
+        fits_exact_i64(self.max_bits)
+    }
+}
+
+/// Whether a model whose largest grid coordinate has `max_bits` bits fits the exact kernel
+/// on machine integers: below [`EXACT_I64_BITS`](crate::exact::EXACT_I64_BITS) bits (the
+/// table of bounds, [`crate::exact::num::bounds`]).
+pub fn fits_exact_i64(max_bits: u64) -> bool {
+    max_bits < crate::exact::num::bounds::EXACT_I64_BITS
+}
+
 /// The common denominator of a model.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Grid {
@@ -112,7 +162,7 @@ impl Grid {
         let mut d = BigInt::one();
         for v in values {
             if !v.denom().is_one() {
-                d = d.lcm(v.denom());
+                d = crate::exact::num::lcm_big(&d, v.denom());
             }
         }
         Grid { denominator: d }
@@ -146,7 +196,7 @@ impl Grid {
             if q.is_one() || (&d % q).bits() == 0 {
                 continue;
             }
-            d = d.lcm(q);
+            d = crate::exact::num::lcm_big(&d, q);
             if d.bits() > max_bits {
                 return Err(GridTooLarge::Denominator {
                     bits: d.bits(),

@@ -19,13 +19,17 @@
 //! vectors below `2·2^124 = 2^125` (fits `i128`).
 //! Epsilons exist only inside [`NaiveF64`].
 
+use crate::exact::IntVec3;
 use crate::exact::Sign;
+use crate::exact::intvec::det3_sign_i64;
 use crate::exact::num::bounds::EXACT_I64_BITS;
+use crate::exact::num::{Int, Width, vec};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{FromPrimitive, Signed, ToPrimitive, Zero};
 use std::cmp::Ordering;
 use std::fmt::Debug;
+use std::marker::PhantomData;
 
 /// Largest magnitude accepted by the `f64` kernels (`2^500`): products of two
 /// coordinates stay finite, so no planar predicate sees an infinity. The polyhedral
@@ -250,13 +254,98 @@ pub trait Kernel: Copy + Default + Debug + Send + Sync + 'static {
     }
 }
 
-/// The exact kernel on machine integers: `i64` grid coordinates below `2^60`, `i128` predicates.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Exact;
+/// The exact kernel: grid integers of the number layer as coordinates, predicates on the
+/// width of their products. One implementation for every coordinate width
+/// ([`ExactCoord`]); which width runs a model is resolved by the kernel table
+/// ([`KernelChoice::resolve`](crate::exact::KernelChoice::resolve)) from the model's bound:
+/// [`Exact`] (`i64` grid coordinates below `2^`[`EXACT_I64_BITS`], `i128` predicates) or
+/// [`ExactBig`] (`BigInt`: any grid, big-integer predicates).
+pub struct ExactOn<C>(PhantomData<fn() -> C>);
 
-/// The exact kernel on big integers, for models whose grid exceeds [`Exact`]'s bound.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct ExactBig;
+/// The exact kernel on machine-integer coordinates: `i64` grid coordinates below
+/// `2^`[`EXACT_I64_BITS`], `i128` predicates; rows on the narrowest width their proven bound
+/// allows.
+pub type Exact = ExactOn<i64>;
+
+/// The exact kernel on big-integer coordinates: models of any size (the kernel table's
+/// choice beyond [`EXACT_I64_BITS`]), and the baseline of the tests that compare both widths.
+pub type ExactBig = ExactOn<BigInt>;
+
+impl<C> Clone for ExactOn<C> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<C> Copy for ExactOn<C> {}
+impl<C> Default for ExactOn<C> {
+    fn default() -> Self {
+        ExactOn(PhantomData)
+    }
+}
+impl<C> PartialEq for ExactOn<C> {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+impl<C> Eq for ExactOn<C> {}
+impl<C: ExactCoord> Debug for ExactOn<C> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "ExactOn<{}>", C::NAME)
+    }
+}
+
+/// A coordinate width of the exact kernel: an [`Int`] of the number layer with the width
+/// of its products and the grid bound it holds ([`crate::exact::num::bounds`]). Implemented
+/// by `i64` (products in `i128`, grid below `2^`[`EXACT_I64_BITS`]) and `BigInt` (any grid).
+pub trait ExactCoord: Int {
+    /// The width of a product of two coordinates (the planar predicates' width).
+    type Product: Int;
+    /// Grid coordinates must have at most this many bits (`u64::MAX`: any).
+    const GRID_BITS: u64;
+    /// The width rows run on: `None` for the narrowest one the task's proven bound allows,
+    /// `Some` for a fixed one (`BigInt`: the baseline without the fast path).
+    const ROW_WIDTH: Option<Width>;
+    /// `self · o` in the product width.
+    fn product(&self, o: &Self) -> Self::Product;
+    /// The sign of `det(a, b, c)` of differences of two grid points.
+    fn det3_sign(a: &[Self; 3], b: &[Self; 3], c: &[Self; 3]) -> Sign;
+    /// The primitive direction of a difference of two grid points.
+    fn direction(v: [Self; 3]) -> IntVec3;
+}
+
+impl ExactCoord for i64 {
+    type Product = i128;
+    const GRID_BITS: u64 = EXACT_I64_BITS;
+    const ROW_WIDTH: Option<Width> = None;
+    #[inline]
+    fn product(&self, o: &i64) -> i128 {
+        *self as i128 * *o as i128
+    }
+    #[inline]
+    fn det3_sign(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3]) -> Sign {
+        // grid coordinates below 2^60: the differences are below 2^61
+        det3_sign_i64(a, b, c)
+    }
+    #[inline]
+    fn direction(v: [i64; 3]) -> IntVec3 {
+        IntVec3::from_i128(v.map(|x| x as i128))
+    }
+}
+
+impl ExactCoord for BigInt {
+    type Product = BigInt;
+    const GRID_BITS: u64 = u64::MAX;
+    const ROW_WIDTH: Option<Width> = Some(Width::Big);
+    fn product(&self, o: &BigInt) -> BigInt {
+        self * o
+    }
+    fn det3_sign(a: &[BigInt; 3], b: &[BigInt; 3], c: &[BigInt; 3]) -> Sign {
+        vec::triple_sign(a, b, c)
+    }
+    fn direction(v: [BigInt; 3]) -> IntVec3 {
+        IntVec3::from_big(v)
+    }
+}
 
 /// `f64` coordinates with Shewchuk's adaptive predicates (the `robust` crate).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -266,86 +355,49 @@ pub struct RobustF64;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct NaiveF64;
 
-impl Kernel for Exact {
-    type Coord = i64;
+impl<C: ExactCoord> Kernel for ExactOn<C> {
+    type Coord = C;
     const NAME: &'static str = "exact";
     const EXACT: bool = true;
 
-    fn coord(grid: &BigInt, _value: &BigRational) -> Result<i64, KernelError> {
-        match grid.to_i64() {
-            Some(v) if v.unsigned_abs() < (1u64 << EXACT_I64_BITS) => Ok(v),
+    fn coord(grid: &BigInt, _value: &BigRational) -> Result<C, KernelError> {
+        match C::from_bigint(grid) {
+            Some(v) if grid.bits() <= C::GRID_BITS => Ok(v),
             _ => Err(KernelError::GridBeyondI64 {
                 grid: grid.clone(),
                 bits: EXACT_I64_BITS,
             }),
         }
     }
-    fn to_rational(c: &i64) -> BigRational {
-        BigRational::from_integer((*c).into())
+    fn to_rational(c: &C) -> BigRational {
+        BigRational::from_integer(c.to_bigint())
     }
     #[inline]
-    fn sub(a: &i64, b: &i64) -> i64 {
-        a - b
+    fn sub(a: &C, b: &C) -> C {
+        a.sub(b)
     }
     #[inline]
-    fn add(a: &i64, b: &i64) -> i64 {
-        a + b
+    fn add(a: &C, b: &C) -> C {
+        a.add(b)
     }
     #[inline]
-    fn neg(a: &i64) -> i64 {
-        -a
+    fn neg(a: &C) -> C {
+        a.neg()
     }
     #[inline]
-    fn sign(a: &i64) -> Sign {
-        Sign::from_ordering(a.cmp(&0))
+    fn sign(a: &C) -> Sign {
+        a.sign()
     }
     #[inline]
-    fn cross_sign(u: &[i64; 2], v: &[i64; 2]) -> Sign {
-        let l = u[0] as i128 * v[1] as i128;
-        let r = u[1] as i128 * v[0] as i128;
-        Sign::from_ordering(l.cmp(&r))
+    fn cross_sign(u: &[C; 2], v: &[C; 2]) -> Sign {
+        // i64: every vector the planners pass is below 2^62 (grid points, Minkowski
+        // vertices and edges): products below 2^124
+        Sign::from_ordering(u[0].product(&v[1]).cmp(&u[1].product(&v[0])))
     }
     #[inline]
-    fn orient2d(a: &[i64; 2], b: &[i64; 2], c: &[i64; 2]) -> Sign {
-        // every point the planners pass is below 2^61 (grid points, Minkowski vertices):
-        // differences are below 2^62, products below 2^124
-        Self::cross_sign(&[b[0] - a[0], b[1] - a[1]], &[c[0] - a[0], c[1] - a[1]])
-    }
-    #[inline]
-    fn dot_sign(u: &[i64; 2], v: &[i64; 2]) -> Sign {
-        let s = u[0] as i128 * v[0] as i128 + u[1] as i128 * v[1] as i128;
-        Sign::of(&s)
-    }
-}
-
-impl Kernel for ExactBig {
-    type Coord = BigInt;
-    const NAME: &'static str = "exact";
-    const EXACT: bool = true;
-
-    fn coord(grid: &BigInt, _value: &BigRational) -> Result<BigInt, KernelError> {
-        Ok(grid.clone())
-    }
-    fn to_rational(c: &BigInt) -> BigRational {
-        BigRational::from_integer(c.clone())
-    }
-    fn sub(a: &BigInt, b: &BigInt) -> BigInt {
-        a - b
-    }
-    fn add(a: &BigInt, b: &BigInt) -> BigInt {
-        a + b
-    }
-    fn neg(a: &BigInt) -> BigInt {
-        -a
-    }
-    fn sign(a: &BigInt) -> Sign {
-        Sign::of(a)
-    }
-    fn cross_sign(u: &[BigInt; 2], v: &[BigInt; 2]) -> Sign {
-        Sign::from_ordering((&u[0] * &v[1]).cmp(&(&u[1] * &v[0])))
-    }
-    fn dot_sign(u: &[BigInt; 2], v: &[BigInt; 2]) -> Sign {
-        Sign::of(&(&u[0] * &v[0] + &u[1] * &v[1]))
+    fn dot_sign(u: &[C; 2], v: &[C; 2]) -> Sign {
+        use crate::exact::row_kernel::RowNum;
+        RowNum::add(&u[0].product(&v[0]), &u[1].product(&v[1])).sign()
     }
 }
 

@@ -6,7 +6,7 @@
 //!
 //! | kernel | `Dir` | predicates |
 //! |---|---|---|
-//! | [`Exact`], [`ExactBig`] | [`IntVec3`], primitive, `i64`/`i128` fast paths, `BigInt` beyond | exact |
+//! | [`Exact`] (every coordinate width) | [`IntVec3`], primitive, `i64`/`i128` fast paths, `BigInt` beyond | exact |
 //! | [`RobustF64`] | `[f64; 3]`, constructions rounded | exact signs of the rounded values (expansion arithmetic; `robust::orient3d` for determinants) |
 //! | [`NaiveF64`] | `[f64; 3]` | plain `f64`, relative epsilon [`NAIVE_EPS`] |
 //!
@@ -16,7 +16,7 @@
 
 use super::Sign;
 use super::intvec::IntVec3;
-use super::kernel::{Exact, ExactBig, Kernel, NAIVE_EPS, NaiveF64, RobustF64};
+use super::kernel::{ExactCoord, ExactOn, Kernel, NAIVE_EPS, NaiveF64, RobustF64};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{FromPrimitive, Zero};
@@ -65,83 +65,47 @@ pub trait Kernel3: Kernel {
     }
 }
 
-fn det_big(a: &[BigInt; 3], b: &[BigInt; 3], c: &[BigInt; 3]) -> Sign {
-    let d = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
-    Sign::of(&d)
-}
-
-/// The direction operations of the exact kernels: primitive integer vectors
-/// ([`IntVec3`], with its own `i64`/`i128` fast paths and big-integer fallback), the same
-/// for [`Exact`] and [`ExactBig`] (they differ in their coordinates only).
-macro_rules! intvec3_directions {
-    () => {
-        fn cross3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
-            a.cross(b)
-        }
-        fn add3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
-            a.add(b)
-        }
-        fn neg3(a: &IntVec3) -> IntVec3 {
-            a.neg()
-        }
-        fn dot3(a: &IntVec3, b: &IntVec3) -> Sign {
-            a.dot_sign(b)
-        }
-        fn det3(a: &IntVec3, b: &IntVec3, c: &IntVec3) -> Sign {
-            IntVec3::det_sign(a, b, c)
-        }
-        fn is_zero3(a: &IntVec3) -> bool {
-            a.is_zero()
-        }
-        fn key3(a: &IntVec3) -> IntVec3 {
-            a.clone()
-        }
-        fn ints3(a: &IntVec3) -> [BigInt; 3] {
-            a.to_big()
-        }
-        fn from_ints3(v: [i64; 3]) -> IntVec3 {
-            IntVec3::from_i128([v[0] as i128, v[1] as i128, v[2] as i128])
-        }
-        fn same3(a: &IntVec3, b: &IntVec3) -> bool {
-            a == b
-        }
-    };
-}
-
-impl Kernel3 for Exact {
+impl<C: ExactCoord> Kernel3 for ExactOn<C> {
     type Dir = IntVec3;
     type DirKey = IntVec3;
 
-    fn orient3d(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3], d: &[i64; 3]) -> Sign {
-        // grid coordinates below 2^60: the differences are below 2^61
-        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-        let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let w = [d[0] - a[0], d[1] - a[1], d[2] - a[2]];
-        super::intvec::det3_sign_i64(&u, &v, &w)
+    fn orient3d(a: &[C; 3], b: &[C; 3], c: &[C; 3], d: &[C; 3]) -> Sign {
+        let s = |p: &[C; 3]| [p[0].sub(&a[0]), p[1].sub(&a[1]), p[2].sub(&a[2])];
+        C::det3_sign(&s(b), &s(c), &s(d))
     }
-    fn dir_between(a: &[i64; 3], b: &[i64; 3]) -> IntVec3 {
-        IntVec3::from_i128([
-            (b[0] - a[0]) as i128,
-            (b[1] - a[1]) as i128,
-            (b[2] - a[2]) as i128,
-        ])
+    fn dir_between(a: &[C; 3], b: &[C; 3]) -> IntVec3 {
+        C::direction([b[0].sub(&a[0]), b[1].sub(&a[1]), b[2].sub(&a[2])])
     }
-    intvec3_directions!();
-}
-
-impl Kernel3 for ExactBig {
-    type Dir = IntVec3;
-    type DirKey = IntVec3;
-
-    fn orient3d(a: &[BigInt; 3], b: &[BigInt; 3], c: &[BigInt; 3], d: &[BigInt; 3]) -> Sign {
-        let s = |p: &[BigInt; 3]| [&p[0] - &a[0], &p[1] - &a[1], &p[2] - &a[2]];
-        det_big(&s(b), &s(c), &s(d))
+    fn cross3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
+        a.cross(b)
     }
-    fn dir_between(a: &[BigInt; 3], b: &[BigInt; 3]) -> IntVec3 {
-        IntVec3::from_big([&b[0] - &a[0], &b[1] - &a[1], &b[2] - &a[2]])
+    fn add3(a: &IntVec3, b: &IntVec3) -> IntVec3 {
+        a.add(b)
     }
-    intvec3_directions!();
+    fn neg3(a: &IntVec3) -> IntVec3 {
+        a.neg()
+    }
+    fn dot3(a: &IntVec3, b: &IntVec3) -> Sign {
+        a.dot_sign(b)
+    }
+    fn det3(a: &IntVec3, b: &IntVec3, c: &IntVec3) -> Sign {
+        IntVec3::det_sign(a, b, c)
+    }
+    fn is_zero3(a: &IntVec3) -> bool {
+        a.is_zero()
+    }
+    fn key3(a: &IntVec3) -> IntVec3 {
+        a.clone()
+    }
+    fn ints3(a: &IntVec3) -> [BigInt; 3] {
+        a.to_big()
+    }
+    fn from_ints3(v: [i64; 3]) -> IntVec3 {
+        IntVec3::from_i128([v[0] as i128, v[1] as i128, v[2] as i128])
+    }
+    fn same3(a: &IntVec3, b: &IntVec3) -> bool {
+        a == b
+    }
 }
 
 /// Exact sign of a sum of `f64` products `Σ aᵢ·bᵢ` (error-free transformations: each
@@ -327,6 +291,7 @@ impl Kernel3 for NaiveF64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exact::{Exact, ExactBig};
 
     #[test]
     fn conventions_agree_across_kernels() {

@@ -31,10 +31,14 @@ pub mod text;
 pub(crate) use num as wide;
 
 pub use dispatch::{KernelChoice, KernelId};
-pub use grid::{DEFAULT_MAX_GRID_BITS, Grid, GridTooLarge, bits, max_grid_bits, set_max_grid_bits};
+pub use grid::{
+    DEFAULT_MAX_GRID_BITS, Grid, GridTooLarge, ModelGrid, RatPoint, bits, fits_exact_i64,
+    max_grid_bits, set_max_grid_bits,
+};
 pub use intvec::IntVec3;
 pub use kernel::{
-    Exact, ExactBig, F64_MAX_MAGNITUDE, Kernel, KernelError, NAIVE_EPS, NaiveF64, RobustF64,
+    Exact, ExactBig, ExactCoord, ExactOn, F64_MAX_MAGNITUDE, Kernel, KernelError, NAIVE_EPS,
+    NaiveF64, RobustF64,
 };
 pub use kernel3::{Kernel3, exact_dot_sign};
 pub use num::bounds::EXACT_I64_BITS;

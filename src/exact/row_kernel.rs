@@ -7,9 +7,9 @@
 //!
 //! | kernel | rows the task sees | number type |
 //! |---|---|---|
-//! | [`Exact`] | primitive integer rows | the narrowest of `i64` / `i128` / `I256` / `BigInt` whose width the task's proven bit bound fits ([`crate::exact::num`]) |
-//! | [`ExactBig`] | primitive integer rows | `BigInt` always (the baseline without the fast path) |
-//! | [`RobustF64`] | the input rounded to `f64`, then read back *exactly* as integer rows | as [`Exact`]: exact on the rounded values, the analogue of adaptive predicates |
+//! | [`Exact`](crate::exact::Exact) | primitive integer rows | the narrowest of `i64` / `i128` / `I256` / `BigInt` whose width the task's proven bit bound fits ([`crate::exact::num`]) |
+//! | [`ExactBig`](crate::exact::ExactBig) | primitive integer rows | `BigInt` always (the baseline without the fast path) |
+//! | [`RobustF64`] | the input rounded to `f64`, then read back *exactly* as integer rows | as [`Exact`](crate::exact::Exact): exact on the rounded values, the analogue of adaptive predicates |
 //! | [`NaiveF64`] | the input rounded to `f64`, each row divided by its largest entry | `f64`, a value is zero when `|x| ≤ NAIVE_EPS` (relative to the unit row scale) |
 //!
 //! Exact integer types run fraction-free (Bareiss / Edmonds pivoting, gcd
@@ -17,10 +17,9 @@
 //! pivoting. Both are expressed by the same [`RowNum`] operations, so the code
 //! of every algorithm is shared and the comparison is fair.
 
+use crate::exact::kernel::{ExactCoord, ExactOn};
 use crate::exact::num::{Int, IntTask, Width};
-use crate::exact::{
-    Exact, ExactBig, Kernel, KernelError, NAIVE_EPS, NaiveF64, RobustF64, RowSet, Sign,
-};
+use crate::exact::{Kernel, KernelError, NAIVE_EPS, NaiveF64, RobustF64, RowSet, Sign};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{FromPrimitive, Zero};
@@ -436,22 +435,17 @@ fn rationals_of(rows: &[Vec<f64>]) -> Vec<Vec<BigRational>> {
         .collect()
 }
 
-impl RowKernel for Exact {
+impl<C: ExactCoord> RowKernel for ExactOn<C> {
     fn run_rows<T: RowTask>(rows: &RowSet, task: T) -> Result<T::Output, KernelError> {
-        Ok(run_exact(rows.integers(), rows.scales(), task))
-    }
-    fn seen_rows(rows: &RowSet) -> Result<Vec<Vec<BigRational>>, KernelError> {
-        Ok(rows.rationals().to_vec())
-    }
-}
-
-impl RowKernel for ExactBig {
-    fn run_rows<T: RowTask>(rows: &RowSet, task: T) -> Result<T::Output, KernelError> {
-        Ok(Width::Big.run(Adapter {
-            task,
-            rows: rows.integers(),
-            scales: rows.scales(),
-        }))
+        let (ints, scales) = (rows.integers(), rows.scales());
+        Ok(match C::ROW_WIDTH {
+            None => run_exact(ints, scales, task),
+            Some(width) => width.run(Adapter {
+                task,
+                rows: ints,
+                scales,
+            }),
+        })
     }
     fn seen_rows(rows: &RowSet) -> Result<Vec<Vec<BigRational>>, KernelError> {
         Ok(rows.rationals().to_vec())
@@ -492,6 +486,7 @@ impl RowKernel for NaiveF64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exact::Exact;
     use crate::exact::num::I256;
 
     fn grouping<N: RowNum>(rows: &[Vec<N>]) -> Classes {

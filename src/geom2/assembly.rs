@@ -12,7 +12,7 @@ use super::clip::{RatPoint, interior_witness};
 use super::convex::convex_pieces;
 use super::polygon::{P2, PolygonError, normalize_ring};
 use super::{blocked_arc, minkowski_difference};
-use crate::exact::{EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, KernelError, bits};
+use crate::exact::{Grid, Kernel, KernelError, ModelGrid, fits_exact_i64};
 use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
 use std::collections::HashSet;
@@ -142,7 +142,7 @@ impl Assembly2 {
                 return Err(AssemblyError::NoPolygon(p.name.clone()));
             }
         }
-        let grid = Grid::common(
+        let ModelGrid { grid, max_bits } = ModelGrid::of(
             parts
                 .iter()
                 .flat_map(|p| p.polygons.iter().flatten().flatten()),
@@ -160,20 +160,9 @@ impl Assembly2 {
                     .collect()
             })
             .collect();
-        let max_bits = scaled
-            .iter()
-            .flatten()
-            .flatten()
-            .flat_map(|p| p.iter())
-            .map(bits)
-            .max()
-            .unwrap_or(0);
         let names: Vec<String> = parts.iter().map(|p| p.name.clone()).collect();
-        let built = if max_bits < EXACT_I64_BITS {
-            build::<Exact>(&names, &scaled, &grid)?
-        } else {
-            build::<ExactBig>(&names, &scaled, &grid)?
-        };
+        let built =
+            crate::with_exact_kernel!(fits_exact_i64(max_bits), build, &names, &scaled, &grid)?;
         Ok(Assembly2 {
             name,
             grid,
@@ -182,9 +171,10 @@ impl Assembly2 {
         })
     }
 
-    /// Whether the grid fits the machine-integer kernel [`Exact`] (`|X| < 2^60`).
+    /// Whether the grid fits the machine-integer kernel [`Exact`](crate::exact::Exact)
+    /// (`|X| < 2^60`, [`fits_exact_i64`]).
     pub fn fits_exact_i64(&self) -> bool {
-        self.max_bits < EXACT_I64_BITS
+        fits_exact_i64(self.max_bits)
     }
 
     /// The names of the parts, in order.

@@ -5,8 +5,7 @@
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
-/// A rational point.
-pub type RatPoint = [BigRational; 2];
+pub use crate::exact::RatPoint;
 
 fn cross(o: &RatPoint, a: &RatPoint, b: &RatPoint) -> BigRational {
     (&a[0] - &o[0]) * (&b[1] - &o[1]) - (&a[1] - &o[1]) * (&b[0] - &o[0])

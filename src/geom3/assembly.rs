@@ -9,15 +9,16 @@
 
 use super::blocked::{OriginPosition3, blocked_region};
 use super::hull::{Hull, HullError, P3};
-use crate::exact::{EXACT_I64_BITS, Exact, ExactBig, Grid, Kernel, Kernel3, Sign, bits};
+use crate::exact::{Exact, Grid, Kernel, Kernel3, ModelGrid, Sign, fits_exact_i64};
 use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
 use num_traits::Zero;
 use std::collections::HashSet;
 use std::fmt;
 
-/// A rational point of R³.
-pub type RatPoint3 = [BigRational; 3];
+/// A rational point of R³ (the one rational point type, [`crate::exact::RatPoint`], in three
+/// dimensions).
+pub type RatPoint3 = crate::exact::RatPoint<3>;
 
 /// A convex piece as read: its vertices, and the faces it declares (vertex-index lists into
 /// `vertices`), if the format has faces.
@@ -200,22 +201,12 @@ impl Assembly3 {
                 return Err(Assembly3Error::NoPiece(p.name.clone()));
             }
         }
-        let grid = Grid::common(
+        let ModelGrid { grid, max_bits } = ModelGrid::of(
             parts
                 .iter()
                 .flat_map(|p| p.pieces.iter().flat_map(|q| q.vertices.iter().flatten())),
         );
-        let max_bits = parts
-            .iter()
-            .flat_map(|p| p.pieces.iter().flat_map(|q| q.vertices.iter().flatten()))
-            .map(|x| bits(&grid.scale(x)))
-            .max()
-            .unwrap_or(0);
-        let built = if max_bits < EXACT_I64_BITS {
-            build::<Exact>(&parts, &grid)?
-        } else {
-            build::<ExactBig>(&parts, &grid)?
-        };
+        let built = crate::with_exact_kernel!(fits_exact_i64(max_bits), build, &parts, &grid)?;
         Ok(Assembly3 {
             name,
             grid,
@@ -224,9 +215,10 @@ impl Assembly3 {
         })
     }
 
-    /// Whether the grid fits the machine-integer kernel.
+    /// Whether the grid fits the machine-integer kernel [`Exact`](crate::exact::Exact)
+    /// ([`fits_exact_i64`]).
     pub fn fits_exact_i64(&self) -> bool {
-        self.max_bits < EXACT_I64_BITS
+        fits_exact_i64(self.max_bits)
     }
 
     /// The names of the parts.
@@ -312,15 +304,27 @@ fn boxes_overlap<K: Kernel>(a: &[K::Coord; 6], b: &[K::Coord; 6]) -> bool {
 }
 
 /// Facet planes `n · X ≤ c` (outward integer normals) of the hull of integer points `X`
-/// (`None` if the points are flat).
+/// (`None` if the points are flat), on the exact kernel the kernel table picks for their size.
 fn facet_planes(pts: &[[BigInt; 3]]) -> Option<Vec<([BigInt; 3], BigInt)>> {
-    let hull = Hull::<ExactBig>::new(pts.to_vec()).ok()?;
+    let max_bits = pts
+        .iter()
+        .flatten()
+        .map(crate::exact::bits)
+        .max()
+        .unwrap_or(0);
+    crate::with_exact_kernel!(fits_exact_i64(max_bits), facet_planes_in, pts)
+}
+
+fn facet_planes_in<K: Kernel3>(pts: &[[BigInt; 3]]) -> Option<Vec<([BigInt; 3], BigInt)>> {
+    let zero = BigRational::zero();
+    let c = |x: &BigInt| K::coord(x, &zero).expect("the kernel table's bound holds");
+    let hull = Hull::<K>::new(pts.iter().map(|p| [c(&p[0]), c(&p[1]), c(&p[2])]).collect()).ok()?;
     Some(
         hull.facets
             .iter()
             .map(|f| {
-                let n = hull.normal(f).to_big();
-                let p = &hull.points[f.vertices[0]];
+                let n = K::ints3(&hull.normal(f));
+                let p = &pts[f.vertices[0]];
                 let c = &n[0] * &p[0] + &n[1] * &p[1] + &n[2] * &p[2];
                 (n, c)
             })
@@ -373,7 +377,7 @@ pub fn interior_witness3(a: &[RatPoint3], b: &[RatPoint3]) -> Option<RatPoint3> 
     rows.push(vec![0.into(), 0.into(), 0.into(), 1.into()]);
     pattern.push(Constraint::Positive);
     let rows = RowSet::from_bigints(4, &rows).ok()?;
-    match feasible::<ExactBig>(&rows, &pattern).ok()? {
+    match feasible::<Exact>(&rows, &pattern).ok()? {
         LpAnswer::Feasible { point } => {
             let w = &point[3] * BigRational::from_integer(scale);
             Some([&point[0] / &w, &point[1] / &w, &point[2] / &w])

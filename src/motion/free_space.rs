@@ -48,16 +48,16 @@ pub(crate) type Progress<'a> = &'a mut dyn FnMut(&'static str, usize, usize);
 use super::prune::{Obstacle, prune_lines};
 use super::trap::{Bound, CellRef, Decomposition, Portal, decompose};
 use crate::blocking::PartSet;
-use crate::exact::{ExactBig, Sign, bits};
+use crate::exact::{Kernel, Sign, bits, fits_exact_i64};
 use crate::geom2::{Assembly2, minkowski_difference};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::{One, Signed};
+use num_traits::{One, Signed, Zero};
 use std::collections::VecDeque;
 
-/// A point of the translation plane (exact).
-pub type RatPoint2 = [BigRational; 2];
+/// A point of the translation plane (exact): the one rational point type.
+pub use crate::exact::RatPoint as RatPoint2;
 
 /// A labelled translational C-obstacle `X/Y` (Section 4.1): the translations of piece
 /// `moving_piece` of part `moving_part` that make its interior meet piece `fixed_piece` of
@@ -115,16 +115,42 @@ pub fn c_obstacles(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2> {
                         moving_piece: a,
                         fixed_part: j,
                         fixed_piece: b,
-                        polygon: minkowski_difference::<ExactBig>(pb, pa)
-                            .into_iter()
-                            .map(|v| v.point)
-                            .collect(),
+                        polygon: difference(pb, pa),
                     });
                 }
             }
         }
     }
     out
+}
+
+/// The Minkowski difference `B ⊖ A` of two convex grid polygons, on the exact kernel the
+/// kernel table picks for their size ([`with_exact_kernel!`](crate::with_exact_kernel)).
+fn difference(fixed: &[[BigInt; 2]], moving: &[[BigInt; 2]]) -> Vec<[BigInt; 2]> {
+    let max_bits = fixed
+        .iter()
+        .chain(moving)
+        .flatten()
+        .map(bits)
+        .max()
+        .unwrap_or(0);
+    crate::with_exact_kernel!(fits_exact_i64(max_bits), difference_in, fixed, moving)
+}
+
+fn difference_in<K: Kernel>(fixed: &[[BigInt; 2]], moving: &[[BigInt; 2]]) -> Vec<[BigInt; 2]> {
+    let zero = BigRational::zero();
+    let on = |pts: &[[BigInt; 2]]| -> Vec<[K::Coord; 2]> {
+        pts.iter()
+            .map(|p| {
+                let c = |x: &BigInt| K::coord(x, &zero).expect("the kernel table's bound holds");
+                [c(&p[0]), c(&p[1])]
+            })
+            .collect()
+    };
+    minkowski_difference::<K>(&on(fixed), &on(moving))
+        .into_iter()
+        .map(|v| v.point.map(|x| K::to_rational(&x).to_integer()))
+        .collect()
 }
 
 /// The C-obstacles `B ⊖ A` of convex moving pieces among convex fixed pieces.
@@ -135,12 +161,7 @@ pub fn translation_obstacles(
     let mut out = Vec::with_capacity(moving.len() * fixed.len());
     for a in moving {
         for b in fixed {
-            out.push(
-                minkowski_difference::<ExactBig>(b, a)
-                    .into_iter()
-                    .map(|v| v.point)
-                    .collect(),
-            );
+            out.push(difference(b, a));
         }
     }
     out
