@@ -431,17 +431,6 @@ fn f64_to_rational(c: f64) -> BigRational {
     BigRational::from_f64(c).unwrap_or_else(BigRational::zero)
 }
 
-#[inline]
-fn f64_sign(x: f64) -> Sign {
-    if x > 0.0 {
-        Sign::Positive
-    } else if x < 0.0 {
-        Sign::Negative
-    } else {
-        Sign::Zero
-    }
-}
-
 impl Kernel for RobustF64 {
     type Coord = f64;
     const NAME: &'static str = "robust";
@@ -463,18 +452,18 @@ impl Kernel for RobustF64 {
         -a
     }
     fn sign(a: &f64) -> Sign {
-        f64_sign(*a)
+        Sign::of(a)
     }
     fn cross_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
         let o = robust::Coord { x: 0.0, y: 0.0 };
-        f64_sign(robust::orient2d(
+        Sign::of(&robust::orient2d(
             o,
             robust::Coord { x: u[0], y: u[1] },
             robust::Coord { x: v[0], y: v[1] },
         ))
     }
     fn orient2d(a: &[f64; 2], b: &[f64; 2], c: &[f64; 2]) -> Sign {
-        f64_sign(robust::orient2d(
+        Sign::of(&robust::orient2d(
             robust::Coord { x: a[0], y: a[1] },
             robust::Coord { x: b[0], y: b[1] },
             robust::Coord { x: c[0], y: c[1] },
@@ -512,7 +501,7 @@ impl Kernel for NaiveF64 {
         if a.abs() <= NAIVE_EPS {
             Sign::Zero
         } else {
-            f64_sign(*a)
+            Sign::of(a)
         }
     }
     fn cross_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
@@ -521,7 +510,7 @@ impl Kernel for NaiveF64 {
         if det.abs() <= NAIVE_EPS * scale {
             Sign::Zero
         } else {
-            f64_sign(det)
+            Sign::of(&det)
         }
     }
     fn dot_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
@@ -530,7 +519,7 @@ impl Kernel for NaiveF64 {
         if dot.abs() <= NAIVE_EPS * scale {
             Sign::Zero
         } else {
-            f64_sign(dot)
+            Sign::of(&dot)
         }
     }
     /// Orders directions by `atan2` (what typical planners do).

@@ -153,37 +153,73 @@ pub fn det<I: Int>(entries: &[I], n: usize) -> I {
 }
 
 fn det_in_place<I: Int>(a: &mut [I], n: usize) -> I {
+    let (swapped, last) = eliminate(a, n);
+    if swapped { last.neg() } else { last }
+}
+
+/// The one determinant elimination, in place on `n × n` entries in row-major order: Bareiss'
+/// fraction-free elimination on exact rings (pivot: the first nonzero entry of the column;
+/// every entry stays a minor of the input, every division is exact by Sylvester's identity),
+/// Gaussian elimination with partial pivoting on `f64` ([`RowNum::pivot_update`] is both).
+///
+/// Returns whether an odd number of row swaps was made and the last pivot: for a ring the
+/// determinant is `±` the last pivot (zero when the matrix is singular); for `f64`, the sign
+/// of the determinant is the product of the signs of the pivots, returned in place of it.
+fn eliminate<N: RowNum>(a: &mut [N], n: usize) -> (bool, N) {
     debug_assert_eq!(a.len(), n * n);
     if n == 0 {
-        return I::one();
+        return (false, N::one());
     }
-    let mut negate = false;
-    let mut prev = I::one();
+    let mut swapped = false;
+    let mut float_sign = Sign::Positive;
+    let mut prev = N::one();
     for k in 0..n {
-        if a[k * n + k].sign().is_zero() {
-            let Some(p) = (k + 1..n).find(|&i| !a[i * n + k].sign().is_zero()) else {
-                return I::zero();
-            };
+        let mut best: Option<usize> = None;
+        for i in k..n {
+            if a[i * n + k].sign().is_zero() {
+                continue;
+            }
+            if best.is_none_or(|b| N::better_pivot(&a[i * n + k], &a[b * n + k])) {
+                best = Some(i);
+                if N::EXACT {
+                    break;
+                }
+            }
+        }
+        let Some(p) = best else {
+            return (false, N::zero());
+        };
+        if p != k {
             for j in 0..n {
                 a.swap(k * n + j, p * n + j);
             }
-            negate = !negate;
+            swapped = !swapped;
         }
         let akk = a[k * n + k].clone();
+        if !N::EXACT {
+            float_sign = float_sign * akk.sign();
+        }
         for i in k + 1..n {
             let aik = a[i * n + k].clone();
             for j in k + 1..n {
-                let v = akk
-                    .mul(&a[i * n + j])
-                    .sub(&aik.mul(&a[k * n + j]))
-                    .div(&prev);
+                let v = N::pivot_update(&a[i * n + j], &a[k * n + j], &aik, &akk, &prev);
                 a[i * n + j] = v;
             }
         }
-        prev = akk;
+        if N::EXACT {
+            prev = akk;
+        }
     }
-    let d = a[n * n - 1].clone();
-    if negate { d.neg() } else { d }
+    if N::EXACT {
+        (swapped, a[n * n - 1].clone())
+    } else {
+        let s = if float_sign.is_negative() {
+            N::one().neg()
+        } else {
+            N::one()
+        };
+        (swapped, s)
+    }
 }
 
 struct DetTask<'a> {
@@ -294,51 +330,11 @@ impl RowTask for DetSignRowTask {
 /// Gaussian elimination with partial pivoting (product of the pivots) on `f64`.
 ///
 /// Rows may be scaled by positive factors beforehand (normalisation): the sign is unchanged.
-pub fn det_sign_of<N: RowNum>(mut a: Vec<Vec<N>>) -> Sign {
+pub fn det_sign_of<N: RowNum>(a: Vec<Vec<N>>) -> Sign {
     let n = a.len();
-    if n == 0 {
-        return Sign::Positive;
-    }
-    let mut sign = Sign::Positive;
-    let mut prev = N::one();
-    for k in 0..n {
-        let mut best: Option<usize> = None;
-        for i in k..n {
-            if a[i][k].sign().is_zero() {
-                continue;
-            }
-            if best.is_none_or(|b| N::better_pivot(&a[i][k], &a[b][k])) {
-                best = Some(i);
-                if N::EXACT {
-                    break;
-                }
-            }
-        }
-        let Some(p) = best else { return Sign::Zero };
-        if p != k {
-            a.swap(p, k);
-            sign = -sign;
-        }
-        let akk = a[k][k].clone();
-        if !N::EXACT {
-            sign = sign * akk.sign();
-        }
-        for i in k + 1..n {
-            let aik = a[i][k].clone();
-            let (top, bottom) = a.split_at_mut(i);
-            for j in k + 1..n {
-                bottom[0][j] = N::pivot_update(&bottom[0][j], &top[k][j], &aik, &akk, &prev);
-            }
-        }
-        if N::EXACT {
-            prev = akk;
-        }
-    }
-    if N::EXACT {
-        sign * a[n - 1][n - 1].sign()
-    } else {
-        sign
-    }
+    let mut flat: Vec<N> = a.into_iter().flatten().collect();
+    let (swapped, last) = eliminate(&mut flat, n);
+    if swapped { -last.sign() } else { last.sign() }
 }
 
 /// The rank of a set of rows on kernel `K`.
