@@ -69,8 +69,14 @@ impl IntVec3 {
     /// The primitive vector with the direction of `v`.
     pub fn from_big(v: [BigInt; 3]) -> IntVec3 {
         let v = vec::primitive(v);
-        match vec::convert::<BigInt, i64>(&v) {
-            Some(s) if s.iter().all(|&c| small(c as i128)) => IntVec3::Small(s),
+        match (
+            i64::from_bigint(&v[0]),
+            i64::from_bigint(&v[1]),
+            i64::from_bigint(&v[2]),
+        ) {
+            (Some(a), Some(b), Some(c)) if [a, b, c].iter().all(|&x| small(x as i128)) => {
+                IntVec3::Small([a, b, c])
+            }
             _ => IntVec3::Big(Box::new(v)),
         }
     }

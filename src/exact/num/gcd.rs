@@ -40,13 +40,24 @@ binary_gcd!(gcd_u64, u64, 0u64);
 binary_gcd!(gcd_u128_slow, u128, 0u128);
 binary_gcd!(gcd_u256, ethnum::U256, ethnum::U256::ZERO);
 
-/// The gcd of two `u128`s, by the 64-bit binary gcd when both fit 64 bits.
+/// The gcd of two `u128`s: the 64-bit binary gcd when both fit 64 bits; otherwise one
+/// Euclidean remainder first (it removes the size difference of unbalanced operands — the
+/// usual case when a vector's gcd is accumulated — in one division, where the binary gcd
+/// takes a pass per bit), then the binary gcd on whatever width the pair then needs.
 #[inline]
 pub(crate) fn gcd_u128(a: u128, b: u128) -> u128 {
     if (a | b) >> 64 == 0 {
-        gcd_u64(a as u64, b as u64) as u128
+        return gcd_u64(a as u64, b as u64) as u128;
+    }
+    let (a, b) = if a < b { (b, a) } else { (a, b) };
+    if b == 0 {
+        return a;
+    }
+    let r = a % b;
+    if (b | r) >> 64 == 0 {
+        gcd_u64(b as u64, r as u64) as u128
     } else {
-        gcd_u128_slow(a, b)
+        gcd_u128_slow(b, r)
     }
 }
 
