@@ -102,20 +102,34 @@ pub struct CObstacle2 {
 /// assert!(path.len() >= 3); // up first, then across
 /// ```
 pub fn c_obstacles(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2> {
+    let pieces: Vec<&[[BigInt; 2]]> = asm
+        .parts
+        .iter()
+        .flat_map(|p| p.pieces.iter().map(Vec::as_slice))
+        .collect();
+    crate::with_exact_kernel!(fits(&pieces), c_obstacles_in, asm, moving)
+}
+
+fn c_obstacles_in<K: Kernel>(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2>
+where
+    K::Coord: Into<BigInt>,
+{
+    let pieces: Vec<Vec<Vec<[K::Coord; 2]>>> = asm
+        .parts
+        .iter()
+        .map(|p| p.pieces.iter().map(|q| on::<K>(q)).collect())
+        .collect();
     let mut out = Vec::new();
     for i in moving.iter() {
-        for (j, fixed) in asm.parts.iter().enumerate() {
-            if moving.contains(j) {
-                continue;
-            }
-            for (a, pa) in asm.parts[i].pieces.iter().enumerate() {
-                for (b, pb) in fixed.pieces.iter().enumerate() {
+        for j in (0..asm.parts.len()).filter(|&j| !moving.contains(j)) {
+            for (a, pa) in pieces[i].iter().enumerate() {
+                for (b, pb) in pieces[j].iter().enumerate() {
                     out.push(CObstacle2 {
                         moving_part: i,
                         moving_piece: a,
                         fixed_part: j,
                         fixed_piece: b,
-                        polygon: difference(pb, pa),
+                        polygon: difference::<K>(pb, pa),
                     });
                 }
             }
@@ -124,32 +138,28 @@ pub fn c_obstacles(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2> {
     out
 }
 
-/// The Minkowski difference `B ⊖ A` of two convex grid polygons, on the exact kernel the
-/// kernel table picks for their size ([`with_exact_kernel!`](crate::with_exact_kernel)).
-fn difference(fixed: &[[BigInt; 2]], moving: &[[BigInt; 2]]) -> Vec<[BigInt; 2]> {
-    let max_bits = fixed
-        .iter()
-        .chain(moving)
-        .flatten()
-        .map(bits)
-        .max()
-        .unwrap_or(0);
-    crate::with_exact_kernel!(fits_exact_i64(max_bits), difference_in, fixed, moving)
+/// Whether grid polygons fit the exact kernel on machine integers (the kernel table picks
+/// the kernel of the C-obstacles from it, [`with_exact_kernel!`](crate::with_exact_kernel)).
+fn fits(polygons: &[&[[BigInt; 2]]]) -> bool {
+    let max_bits = polygons.iter().copied().flatten().flatten().map(BigInt::bits).max();
+    fits_exact_i64(max_bits.unwrap_or(0))
 }
 
-fn difference_in<K: Kernel>(fixed: &[[BigInt; 2]], moving: &[[BigInt; 2]]) -> Vec<[BigInt; 2]> {
+/// A grid polygon in the coordinates of an exact kernel (which holds it: [`fits`]).
+fn on<K: Kernel>(pts: &[[BigInt; 2]]) -> Vec<[K::Coord; 2]> {
     let zero = BigRational::zero();
-    let on = |pts: &[[BigInt; 2]]| -> Vec<[K::Coord; 2]> {
-        pts.iter()
-            .map(|p| {
-                let c = |x: &BigInt| K::coord(x, &zero).expect("the kernel table's bound holds");
-                [c(&p[0]), c(&p[1])]
-            })
-            .collect()
-    };
-    minkowski_difference::<K>(&on(fixed), &on(moving))
+    let c = |x: &BigInt| K::coord(x, &zero).expect("the kernel table's bound holds");
+    pts.iter().map(|p| [c(&p[0]), c(&p[1])]).collect()
+}
+
+/// The Minkowski difference `B ⊖ A` of two convex polygons of an exact kernel, as grid points.
+fn difference<K: Kernel>(fixed: &[[K::Coord; 2]], moving: &[[K::Coord; 2]]) -> Vec<[BigInt; 2]>
+where
+    K::Coord: Into<BigInt>,
+{
+    minkowski_difference::<K>(fixed, moving)
         .into_iter()
-        .map(|v| v.point.map(|x| K::to_rational(&x).to_integer()))
+        .map(|v| v.point.map(Into::into))
         .collect()
 }
 
@@ -158,10 +168,23 @@ pub fn translation_obstacles(
     moving: &[Vec<[BigInt; 2]>],
     fixed: &[Vec<[BigInt; 2]>],
 ) -> Vec<Vec<[BigInt; 2]>> {
+    let all: Vec<&[[BigInt; 2]]> = moving.iter().chain(fixed).map(Vec::as_slice).collect();
+    crate::with_exact_kernel!(fits(&all), translation_obstacles_in, moving, fixed)
+}
+
+fn translation_obstacles_in<K: Kernel>(
+    moving: &[Vec<[BigInt; 2]>],
+    fixed: &[Vec<[BigInt; 2]>],
+) -> Vec<Vec<[BigInt; 2]>>
+where
+    K::Coord: Into<BigInt>,
+{
+    let fixed: Vec<Vec<[K::Coord; 2]>> = fixed.iter().map(|b| on::<K>(b)).collect();
     let mut out = Vec::with_capacity(moving.len() * fixed.len());
     for a in moving {
-        for b in fixed {
-            out.push(difference(b, a));
+        let a = on::<K>(a);
+        for b in &fixed {
+            out.push(difference::<K>(b, &a));
         }
     }
     out
