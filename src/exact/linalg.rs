@@ -9,13 +9,14 @@
 //! Bit bounds (Hadamard): if every `k × k` minor of the input is below `2^h`, every
 //! entry during elimination of a rank-`r` matrix is a minor of size at most `r`
 //! and every product formed before a division is below `2^(2h+1)`. The exact
-//! kernels pick the integer width from that bound ([`crate::exact::wide`]).
+//! kernels pick the integer width from that bound ([`crate::exact::num`]).
 //!
 //! The kernel-generic entry points are [`rank`], [`null_space`] and [`det_sign`];
 //! [`echelon`], [`det`] and [`det_chain`] are the number-type level.
 
+pub use crate::exact::num::bounds::{det_bits_i64, echelon_bits};
+use crate::exact::num::{Int, IntTask, Width, minor_bits, norms_sq};
 use crate::exact::row_kernel::{RowKernel, RowNum, RowTask};
-use crate::exact::wide::{Int, IntTask, Width, minor_bits, norms_sq};
 use crate::exact::{KernelError, RowSet, Sign};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -152,67 +153,73 @@ pub fn det<I: Int>(entries: &[I], n: usize) -> I {
 }
 
 fn det_in_place<I: Int>(a: &mut [I], n: usize) -> I {
+    let (swapped, last) = eliminate(a, n);
+    if swapped { last.neg() } else { last }
+}
+
+/// The one determinant elimination, in place on `n × n` entries in row-major order: Bareiss'
+/// fraction-free elimination on exact rings (pivot: the first nonzero entry of the column;
+/// every entry stays a minor of the input, every division is exact by Sylvester's identity),
+/// Gaussian elimination with partial pivoting on `f64` ([`RowNum::pivot_update`] is both).
+///
+/// Returns whether an odd number of row swaps was made and the last pivot: for a ring the
+/// determinant is `±` the last pivot (zero when the matrix is singular); for `f64`, the sign
+/// of the determinant is the product of the signs of the pivots, returned in place of it.
+fn eliminate<N: RowNum>(a: &mut [N], n: usize) -> (bool, N) {
     debug_assert_eq!(a.len(), n * n);
     if n == 0 {
-        return I::one();
+        return (false, N::one());
     }
-    let mut negate = false;
-    let mut prev = I::one();
+    let mut swapped = false;
+    let mut float_sign = Sign::Positive;
+    let mut prev = N::one();
     for k in 0..n {
-        if a[k * n + k].sign().is_zero() {
-            let Some(p) = (k + 1..n).find(|&i| !a[i * n + k].sign().is_zero()) else {
-                return I::zero();
-            };
+        let mut best: Option<usize> = None;
+        for i in k..n {
+            if a[i * n + k].sign().is_zero() {
+                continue;
+            }
+            if best.is_none_or(|b| N::better_pivot(&a[i * n + k], &a[b * n + k])) {
+                best = Some(i);
+                if N::EXACT {
+                    break;
+                }
+            }
+        }
+        let Some(p) = best else {
+            return (false, N::zero());
+        };
+        if p != k {
             for j in 0..n {
                 a.swap(k * n + j, p * n + j);
             }
-            negate = !negate;
+            swapped = !swapped;
         }
         let akk = a[k * n + k].clone();
+        if !N::EXACT {
+            float_sign = float_sign * akk.sign();
+        }
         for i in k + 1..n {
             let aik = a[i * n + k].clone();
             for j in k + 1..n {
-                let v = akk
-                    .mul(&a[i * n + j])
-                    .sub(&aik.mul(&a[k * n + j]))
-                    .div(&prev);
+                let v = N::pivot_update(&a[i * n + j], &a[k * n + j], &aik, &akk, &prev);
                 a[i * n + j] = v;
             }
         }
-        prev = akk;
-    }
-    let d = a[n * n - 1].clone();
-    if negate { d.neg() } else { d }
-}
-
-/// Bits needed by Bareiss on an `n × n` matrix of `i64` entries: every product is
-/// below `2^(2h+1)` with `2^h` bounding the `(n−1)`-minors (Hadamard on the rows, with the
-/// bit length of a squared norm as its logarithm: cheap, at most `n` bits loose).
-pub fn det_bits_i64(entries: &[i64], n: usize) -> u64 {
-    debug_assert_eq!(entries.len(), n * n);
-    let mut stack = [0u64; 8];
-    let mut heap = Vec::new();
-    let bits: &mut [u64] = if n <= stack.len() {
-        &mut stack[..n]
-    } else {
-        heap.resize(n, 0);
-        &mut heap
-    };
-    let mut input = 0;
-    for (i, b) in bits.iter_mut().enumerate() {
-        let mut s: u128 = 0;
-        for &x in &entries[i * n..(i + 1) * n] {
-            let a = x.unsigned_abs();
-            input = input.max(64 - a.leading_zeros() as u64);
-            s = s.saturating_add(a as u128 * a as u128);
+        if N::EXACT {
+            prev = akk;
         }
-        *b = (128 - s.leading_zeros()) as u64;
     }
-    bits.sort_unstable_by(|a, b| b.cmp(a));
-    // prod of the n-1 largest squared norms < 2^sum, so every (n-1)-minor < 2^ceil(sum/2)
-    let sum: u64 = bits.iter().take(n.saturating_sub(1)).sum();
-    let h = sum.div_ceil(2).max(1);
-    (2 * h + 1).max(input + 1)
+    if N::EXACT {
+        (swapped, a[n * n - 1].clone())
+    } else {
+        let s = if float_sign.is_negative() {
+            N::one().neg()
+        } else {
+            N::one()
+        };
+        (swapped, s)
+    }
 }
 
 struct DetTask<'a> {
@@ -263,14 +270,6 @@ pub fn det_chain(entries: &[i64], n: usize) -> BigInt {
 /// the fast path).
 pub fn det_chain_sign(entries: &[i64], n: usize) -> Sign {
     det_width(entries, n).run(DetSignTask { entries, n })
-}
-
-/// Bits needed by [`echelon`] on these rows: products of two minors of size at most the
-/// rank bound `min(m, n)`.
-pub fn echelon_bits(rows: &[Vec<BigInt>], columns: usize) -> u64 {
-    let r = rows.len().min(columns);
-    let h = minor_bits(&norms_sq(rows), r);
-    2 * h + 1
 }
 
 struct RankTask {
@@ -331,51 +330,11 @@ impl RowTask for DetSignRowTask {
 /// Gaussian elimination with partial pivoting (product of the pivots) on `f64`.
 ///
 /// Rows may be scaled by positive factors beforehand (normalisation): the sign is unchanged.
-pub fn det_sign_of<N: RowNum>(mut a: Vec<Vec<N>>) -> Sign {
+pub fn det_sign_of<N: RowNum>(a: Vec<Vec<N>>) -> Sign {
     let n = a.len();
-    if n == 0 {
-        return Sign::Positive;
-    }
-    let mut sign = Sign::Positive;
-    let mut prev = N::one();
-    for k in 0..n {
-        let mut best: Option<usize> = None;
-        for i in k..n {
-            if a[i][k].sign().is_zero() {
-                continue;
-            }
-            if best.is_none_or(|b| N::better_pivot(&a[i][k], &a[b][k])) {
-                best = Some(i);
-                if N::EXACT {
-                    break;
-                }
-            }
-        }
-        let Some(p) = best else { return Sign::Zero };
-        if p != k {
-            a.swap(p, k);
-            sign = -sign;
-        }
-        let akk = a[k][k].clone();
-        if !N::EXACT {
-            sign = sign * akk.sign();
-        }
-        for i in k + 1..n {
-            let aik = a[i][k].clone();
-            let (top, bottom) = a.split_at_mut(i);
-            for j in k + 1..n {
-                bottom[0][j] = N::pivot_update(&bottom[0][j], &top[k][j], &aik, &akk, &prev);
-            }
-        }
-        if N::EXACT {
-            prev = akk;
-        }
-    }
-    if N::EXACT {
-        sign * a[n - 1][n - 1].sign()
-    } else {
-        sign
-    }
+    let mut flat: Vec<N> = a.into_iter().flatten().collect();
+    let (swapped, last) = eliminate(&mut flat, n);
+    if swapped { -last.sign() } else { last.sign() }
 }
 
 /// The rank of a set of rows on kernel `K`.
@@ -446,7 +405,7 @@ pub fn det_sign<K: RowKernel>(rows: &RowSet) -> Result<Sign, KernelError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact::wide::I256;
+    use crate::exact::num::I256;
     use crate::exact::{Exact, ExactBig, NaiveF64, RobustF64};
 
     #[allow(clippy::needless_range_loop)] // textbook form, the oracle

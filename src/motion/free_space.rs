@@ -22,7 +22,8 @@
 //!    closure of one convex cell, so every segment is free).
 //!
 //! Arithmetic is exact: `i128` when the obstacle coordinates have at most
-//! [`super::num::I128_MAX_BITS`] bits (no predicate can overflow up to 23 bits;
+//! [`MOTION_I128_BITS`] bits (no predicate can overflow up to
+//! [`MOTION_UNCHECKED_BITS`](crate::exact::num::bounds::MOTION_UNCHECKED_BITS) bits;
 //! beyond, predicates detect overflow and recompute on big integers — see `num`),
 //! `BigInt` otherwise. Paths can be checked independently by
 //! [`super::check_translation_path`], which never looks at the arrangement.
@@ -38,23 +39,25 @@
 
 use super::graph::{Graph, build_graph};
 use super::index::Bvh;
-use super::num::{HPoint, I128_MAX_BITS, PInt};
+use super::num::HPoint;
+use crate::exact::num::Int;
+use crate::exact::num::bounds::{MOTION_I128_BITS, MOTION_QUERY_I128_BITS};
 
 /// A progress callback: `(stage, done, total)`.
 pub(crate) type Progress<'a> = &'a mut dyn FnMut(&'static str, usize, usize);
 use super::prune::{Obstacle, prune_lines};
 use super::trap::{Bound, CellRef, Decomposition, Portal, decompose};
 use crate::blocking::PartSet;
-use crate::exact::{ExactBig, Sign, bits};
+use crate::exact::{Kernel, Sign, bits, fits_exact_i64};
 use crate::geom2::{Assembly2, minkowski_difference};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::{One, Signed};
+use num_traits::{One, Signed, Zero};
 use std::collections::VecDeque;
 
-/// A point of the translation plane (exact).
-pub type RatPoint2 = [BigRational; 2];
+/// A point of the translation plane (exact): the one rational point type.
+pub use crate::exact::RatPoint as RatPoint2;
 
 /// A labelled translational C-obstacle `X/Y` (Section 4.1): the translations of piece
 /// `moving_piece` of part `moving_part` that make its interior meet piece `fixed_piece` of
@@ -99,23 +102,34 @@ pub struct CObstacle2 {
 /// assert!(path.len() >= 3); // up first, then across
 /// ```
 pub fn c_obstacles(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2> {
+    let pieces: Vec<&[[BigInt; 2]]> = asm
+        .parts
+        .iter()
+        .flat_map(|p| p.pieces.iter().map(Vec::as_slice))
+        .collect();
+    crate::with_exact_kernel!(fits(&pieces), c_obstacles_in, asm, moving)
+}
+
+fn c_obstacles_in<K: Kernel>(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2>
+where
+    K::Coord: Into<BigInt>,
+{
+    let pieces: Vec<Vec<Vec<[K::Coord; 2]>>> = asm
+        .parts
+        .iter()
+        .map(|p| p.pieces.iter().map(|q| on::<K>(q)).collect())
+        .collect();
     let mut out = Vec::new();
     for i in moving.iter() {
-        for (j, fixed) in asm.parts.iter().enumerate() {
-            if moving.contains(j) {
-                continue;
-            }
-            for (a, pa) in asm.parts[i].pieces.iter().enumerate() {
-                for (b, pb) in fixed.pieces.iter().enumerate() {
+        for j in (0..asm.parts.len()).filter(|&j| !moving.contains(j)) {
+            for (a, pa) in pieces[i].iter().enumerate() {
+                for (b, pb) in pieces[j].iter().enumerate() {
                     out.push(CObstacle2 {
                         moving_part: i,
                         moving_piece: a,
                         fixed_part: j,
                         fixed_piece: b,
-                        polygon: minkowski_difference::<ExactBig>(pb, pa)
-                            .into_iter()
-                            .map(|v| v.point)
-                            .collect(),
+                        polygon: difference::<K>(pb, pa),
                     });
                 }
             }
@@ -124,20 +138,53 @@ pub fn c_obstacles(asm: &Assembly2, moving: &PartSet) -> Vec<CObstacle2> {
     out
 }
 
+/// Whether grid polygons fit the exact kernel on machine integers (the kernel table picks
+/// the kernel of the C-obstacles from it, [`with_exact_kernel!`](crate::with_exact_kernel)).
+fn fits(polygons: &[&[[BigInt; 2]]]) -> bool {
+    let max_bits = polygons.iter().copied().flatten().flatten().map(BigInt::bits).max();
+    fits_exact_i64(max_bits.unwrap_or(0))
+}
+
+/// A grid polygon in the coordinates of an exact kernel (which holds it: [`fits`]).
+fn on<K: Kernel>(pts: &[[BigInt; 2]]) -> Vec<[K::Coord; 2]> {
+    let zero = BigRational::zero();
+    let c = |x: &BigInt| K::coord(x, &zero).expect("the kernel table's bound holds");
+    pts.iter().map(|p| [c(&p[0]), c(&p[1])]).collect()
+}
+
+/// The Minkowski difference `B ⊖ A` of two convex polygons of an exact kernel, as grid points.
+fn difference<K: Kernel>(fixed: &[[K::Coord; 2]], moving: &[[K::Coord; 2]]) -> Vec<[BigInt; 2]>
+where
+    K::Coord: Into<BigInt>,
+{
+    minkowski_difference::<K>(fixed, moving)
+        .into_iter()
+        .map(|v| v.point.map(Into::into))
+        .collect()
+}
+
 /// The C-obstacles `B ⊖ A` of convex moving pieces among convex fixed pieces.
 pub fn translation_obstacles(
     moving: &[Vec<[BigInt; 2]>],
     fixed: &[Vec<[BigInt; 2]>],
 ) -> Vec<Vec<[BigInt; 2]>> {
+    let all: Vec<&[[BigInt; 2]]> = moving.iter().chain(fixed).map(Vec::as_slice).collect();
+    crate::with_exact_kernel!(fits(&all), translation_obstacles_in, moving, fixed)
+}
+
+fn translation_obstacles_in<K: Kernel>(
+    moving: &[Vec<[BigInt; 2]>],
+    fixed: &[Vec<[BigInt; 2]>],
+) -> Vec<Vec<[BigInt; 2]>>
+where
+    K::Coord: Into<BigInt>,
+{
+    let fixed: Vec<Vec<[K::Coord; 2]>> = fixed.iter().map(|b| on::<K>(b)).collect();
     let mut out = Vec::with_capacity(moving.len() * fixed.len());
     for a in moving {
-        for b in fixed {
-            out.push(
-                minkowski_difference::<ExactBig>(b, a)
-                    .into_iter()
-                    .map(|v| v.point)
-                    .collect(),
-            );
+        let a = on::<K>(a);
+        for b in &fixed {
+            out.push(difference::<K>(b, &a));
         }
     }
     out
@@ -291,7 +338,7 @@ fn unite(parent: &mut [u32], a: u32, b: u32) {
     }
 }
 
-impl<T: PInt> Arr<T> {
+impl<T: Int> Arr<T> {
     fn build(
         obstacles: Vec<Vec<[T; 2]>>,
         stats: &mut FreeSpaceStats,
@@ -427,12 +474,12 @@ impl<T: PInt> Arr<T> {
 
     /// The cell containing a query point, `Err` when the point is inside an obstacle.
     /// Computes in `Q`, which must hold every predicate on the query (see [`FreeSpace2::locate`]).
-    fn locate<Q: PInt>(&self, q: &HPoint<Q>) -> Result<FreeCell, ()> {
+    fn locate<Q: Int>(&self, q: &HPoint<Q>) -> Result<FreeCell, ()> {
         let g = &self.graph;
         if let (Some(x), Some(y), Some(w)) = (
-            T::from_big(&q.x.to_big()),
-            T::from_big(&q.y.to_big()),
-            T::from_big(&q.w.to_big()),
+            T::from_bigint(&q.x.to_bigint()),
+            T::from_bigint(&q.y.to_bigint()),
+            T::from_bigint(&q.w.to_bigint()),
         ) && let Some(&v) = g.index.get(&HPoint::new(x, y, w))
         {
             return Ok(FreeCell::Vertex(v as usize));
@@ -623,18 +670,18 @@ impl FreeSpace2 {
         let mut stats = FreeSpaceStats {
             obstacles: obstacles.len(),
             obstacle_bits: b,
-            machine_integers: b <= I128_MAX_BITS,
+            machine_integers: b <= MOTION_I128_BITS,
             ..Default::default()
         };
-        let core = if b <= I128_MAX_BITS {
+        let core = if b <= MOTION_I128_BITS {
             let small: Vec<Vec<[i128; 2]>> = obstacles
                 .iter()
                 .map(|o| {
                     o.iter()
                         .map(|p| {
                             [
-                                i128::from_big(&p[0]).expect("bounded"),
-                                i128::from_big(&p[1]).expect("bounded"),
+                                i128::from_bigint(&p[0]).expect("bounded"),
+                                i128::from_bigint(&p[1]).expect("bounded"),
                             ]
                         })
                         .collect()
@@ -675,7 +722,9 @@ impl FreeSpace2 {
     /// and fall back to big integers), on big integers otherwise. Complexity: O(V + E + T).
     pub fn locate(&self, p: &RatPoint2) -> Result<FreeCell, NotFree> {
         let q = hpoint(p);
-        let small = q.x.bits() < 126 && q.y.bits() < 126 && q.w.bits() < 126;
+        let small = [&q.x, &q.y, &q.w]
+            .iter()
+            .all(|x| x.bits() <= MOTION_QUERY_I128_BITS);
         let r = match &self.core {
             Core::Small(a) if small => a.locate(&q.convert::<i128>()),
             Core::Small(a) => a.locate(&q),
