@@ -2,7 +2,8 @@
 //! exact numbers in JSON, cones, the 3-SAT gadget and its formula, the planners' answers
 //! (`answers`), the experiments' reports, SVG and DOT, and flag values as numbers (`flags`).
 //!
-//! May depend on every module below it; nothing here prints.
+//! May depend on every module below it; nothing here prints (but the progress bars on
+//! stderr of `progress`, drawn only for a terminal).
 
 pub mod answers;
 mod assembly2;
@@ -18,6 +19,7 @@ pub mod formula;
 pub mod gadget;
 pub mod json;
 pub mod load;
+pub mod progress;
 pub mod relational;
 pub mod rows;
 pub mod svg;
