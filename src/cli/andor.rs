@@ -35,15 +35,6 @@ pub enum Switch {
     Off,
 }
 
-/// A selection criterion.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Criterion {
-    /// Fewest operations in sequence (most parallelism): least tree depth.
-    Parallel,
-    /// Fewest reorientations of the base held in the fixture.
-    Reorientations,
-}
-
 /// Arguments of `apart andor`.
 #[derive(clap::Args, Debug)]
 pub struct AndorArgs {
@@ -86,7 +77,7 @@ pub struct AndorArgs {
     pub sequences: usize,
     /// Choose an assembly tree by a criterion.
     #[arg(long, value_enum)]
-    pub choose: Option<Criterion>,
+    pub choose: Option<andor::Criterion>,
 }
 
 fn spec_of(args: &AndorArgs, model: &Model) -> Result<FeasibilitySpec, Error> {
@@ -133,7 +124,7 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
     let trees = r.graph.count_trees();
     let outcome = Outcome::from_bool(trees > num_bigint::BigUint::from(0u32));
     if args.dot {
-        out!("{}", andor::dot(&model, &r.graph));
+        super::print_out(&andor::dot(&model, &r.graph))?;
         return Ok(outcome);
     }
     let listing = Listing {
@@ -141,10 +132,7 @@ pub fn run(args: AndorArgs) -> Result<Outcome, Error> {
         prune: args.prune,
         trees: args.trees,
         sequences: args.sequences,
-        choose: args.choose.map(|c| match c {
-            Criterion::Parallel => andor::Criterion::Parallel,
-            Criterion::Reorientations => andor::Criterion::Reorientations,
-        }),
+        choose: args.choose,
     };
     let answer = AndorAnswer::new(&model, &r, trees, &listing);
     super::print_answer(args.json, || answer.json(), || answer.text())?;

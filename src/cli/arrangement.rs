@@ -14,7 +14,6 @@
 //! bound on the faces, so the refusal comes after `O(max_faces · m · d)` work).
 
 use crate::cli::{Error, KernelChoice, Outcome, read_input};
-use crate::exact::{Exact, NaiveF64, RobustF64};
 use crate::io::answers::arrangement::{arrangement_error, build, report_json, report_text};
 use crate::io::rows::{MAX_DIMENSION, MAX_ROW_BITS, parse_rows_bounded};
 use std::path::PathBuf;
@@ -55,13 +54,8 @@ pub fn run(args: &ArrangementArgs) -> Result<Outcome, Error> {
     let text = read_input(&args.rows)?;
     let rows = parse_rows_bounded(&args.rows, &text, args.max_dimension, args.max_row_bits)
         .map_err(|e| Error::new(e.to_string()))?;
-    let (faces, max_faces) = (args.faces, args.max_faces);
-    let arrangement = match args.kernel {
-        KernelChoice::Exact => build::<Exact>(&rows, faces, max_faces),
-        KernelChoice::Robust => build::<RobustF64>(&rows, faces, max_faces),
-        KernelChoice::Naive => build::<NaiveF64>(&rows, faces, max_faces),
-    }
-    .map_err(|e| Error::file(&args.rows, arrangement_error(&e)))?;
+    let arrangement = build(args.kernel, &rows, args.faces, args.max_faces)
+        .map_err(|e| Error::file(&args.rows, arrangement_error(&e)))?;
     super::print_answer(
         args.json,
         || report_json(&arrangement, args.faces),

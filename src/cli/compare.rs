@@ -2,7 +2,6 @@
 //! how often floating-point planners give wrong answers on degenerate contacts
 //! ([`crate::experiments::compare`]; the report's forms: [`crate::io::experiments::compare`]).
 
-use super::common::Bars;
 use super::{Error, Outcome};
 use crate::experiments::compare::{
     CompareError, CompareSettings, Comparison, Generation, Hooks, Inputs,
@@ -10,31 +9,8 @@ use crate::experiments::compare::{
 use crate::families::Family;
 use crate::geom2::Assembly2;
 use crate::io::experiments::compare::{compare_error, report_json, report_text};
+use crate::io::progress::Bars;
 use std::path::{Path, PathBuf};
-
-/// The generator families, as a flag.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum FamilyChoice {
-    /// Rectangles of a grid partition.
-    Rectangles,
-    /// Outlines of connected cell sets.
-    Polyominoes,
-    /// Grid cells cut by diagonals.
-    Triangles,
-    /// Squares and triangles.
-    Mixed,
-}
-
-impl From<FamilyChoice> for Family {
-    fn from(f: FamilyChoice) -> Family {
-        match f {
-            FamilyChoice::Rectangles => Family::Rectangles,
-            FamilyChoice::Polyominoes => Family::Polyominoes,
-            FamilyChoice::Triangles => Family::Triangles,
-            FamilyChoice::Mixed => Family::Mixed,
-        }
-    }
-}
 
 /// Arguments of `apart compare`.
 #[derive(clap::Args, Debug)]
@@ -64,7 +40,7 @@ pub struct CompareArgs {
     pub offset: Option<String>,
     /// Generator families to cycle through (default: all four).
     #[arg(long, value_enum, conflicts_with = "files")]
-    pub family: Vec<FamilyChoice>,
+    pub family: Vec<Family>,
     /// Stop listing splits of one input after this many (inputs that reach it in any kernel
     /// are reported as truncated and left out of the rates).
     #[arg(long, default_value_t = 10_000, value_parser = crate::io::flags::positive_usize)]
@@ -91,7 +67,7 @@ impl CompareArgs {
                 rotate: self.rotate,
                 decimal: self.decimal,
                 offset: self.offset.clone(),
-                families: self.family.iter().map(|&f| f.into()).collect(),
+                families: self.family.clone(),
             })
         } else {
             Inputs::Files(self.files.clone())

@@ -5,7 +5,7 @@
 
 use super::{Error, Outcome};
 use crate::cone::solve;
-use crate::io::cone::{parse_normal, solution_json, solution_text};
+use crate::io::cone::{parse_normals, solution_json, solution_text};
 
 /// Arguments of `apart cone`.
 #[derive(clap::Args, Debug)]
@@ -36,13 +36,7 @@ pub fn run(mut args: ConeArgs) -> Result<Outcome, Error> {
         }
         _ => true,
     });
-    let normals = args
-        .normals
-        .iter()
-        .enumerate()
-        .map(|(i, s)| parse_normal(s, &format!("normal #{}", i + 1)))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| Error::new(e.to_string()))?;
+    let normals = parse_normals(&args.normals).map_err(|e| Error::new(e.to_string()))?;
     let sol = solve(&normals);
     super::print_answer(
         args.json,

@@ -19,7 +19,6 @@
 //! verification have different defaults ([`FormulaLimits::GENERATE`],
 //! [`FormulaLimits::VERIFY`]).
 
-use super::common::Bars;
 use super::{Error, Outcome, print_answer, print_out, write_output};
 use crate::experiments::Progress as _;
 use crate::experiments::gadget::experiment::{ExperimentSettings, experiment};
@@ -31,7 +30,10 @@ use crate::io::experiments::gadget::{
     experiment_error, experiment_json, experiment_text, sizes_error, sizes_json, sizes_text,
 };
 use crate::io::formula::{dimacs_formula, random_formula};
-use crate::io::gadget::{VerifyReport, gadget_document, verification_json, verification_text};
+use crate::io::gadget::{
+    VerifyReport, gadget_document, verification_json, verification_text, written_line,
+};
+use crate::io::progress::Bars;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -68,32 +70,9 @@ pub struct LimitArgs {
 }
 
 impl LimitArgs {
-    /// The limits with the defaults filled in.
-    fn resolve(&self, defaults: FormulaLimits) -> FormulaLimits {
-        FormulaLimits {
-            variables: self.max_variables.unwrap_or(defaults.variables),
-            clauses: self.max_clauses.unwrap_or(defaults.clauses),
-            rectangles: self.max_rectangles.unwrap_or(defaults.rectangles),
-        }
-    }
-}
-
-/// The Sidon construction of the positions.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Default)]
-pub enum SequenceChoice {
-    /// Erdős–Turán: a_k = 2pk + (k² mod p), maximum O(n²).
-    #[default]
-    ErdosTuran,
-    /// a_k = 2^k − 1: exponential.
-    PowersOfTwo,
-}
-
-impl From<SequenceChoice> for SidonKind {
-    fn from(s: SequenceChoice) -> SidonKind {
-        match s {
-            SequenceChoice::ErdosTuran => SidonKind::ErdosTuran,
-            SequenceChoice::PowersOfTwo => SidonKind::PowersOfTwo,
-        }
+    /// The limits, the defaults where no flag is given.
+    fn resolve(&self, d: FormulaLimits) -> FormulaLimits {
+        d.or(self.max_variables, self.max_clauses, self.max_rectangles)
     }
 }
 
@@ -109,8 +88,8 @@ pub struct GenerateArgs {
     #[arg(long, value_name = "out.svg")]
     pub svg: Option<PathBuf>,
     /// The Sidon sequence of the positions x_i = 8·a_i.
-    #[arg(long, value_enum, default_value_t = SequenceChoice::ErdosTuran)]
-    pub sequence: SequenceChoice,
+    #[arg(long, value_enum, default_value_t = SidonKind::ErdosTuran)]
+    pub sequence: SidonKind,
     #[command(flatten)]
     pub limits: LimitArgs,
 }
@@ -123,8 +102,8 @@ pub struct VerifyArgs {
     #[command(flatten)]
     pub limits: LimitArgs,
     /// The Sidon sequence of the positions.
-    #[arg(long, value_enum, default_value_t = SequenceChoice::ErdosTuran)]
-    pub sequence: SequenceChoice,
+    #[arg(long, value_enum, default_value_t = SidonKind::ErdosTuran)]
+    pub sequence: SidonKind,
     /// Check all 2^n assignments when n is at most this (0 to 30).
     #[arg(long, default_value_t = 5, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(0..=30))]
     pub exhaustive_up_to: usize,
@@ -235,8 +214,8 @@ fn load_source(src: &Source, limits: &FormulaLimits) -> Result<(Cnf, String), Er
     loaded.map_err(|e| Error::new(e.to_string()))
 }
 
-fn build(cnf: &Cnf, label: &str, seq: SequenceChoice) -> Result<Gadget, Error> {
-    Gadget::with_sequence(cnf, seq.into()).map_err(|e| Error::new(format!("{label}: {e}")))
+fn build(cnf: &Cnf, label: &str, seq: SidonKind) -> Result<Gadget, Error> {
+    Gadget::with_sequence(cnf, seq).map_err(|e| Error::new(format!("{label}: {e}")))
 }
 
 fn generate(args: &GenerateArgs) -> Result<Outcome, Error> {
@@ -246,7 +225,7 @@ fn generate(args: &GenerateArgs) -> Result<Outcome, Error> {
     let asm = g
         .assembly()
         .map_err(|e| Error::new(format!("{label}: {e}")))?;
-    let doc = gadget_document(&g, &asm, args.sequence.into());
+    let doc = gadget_document(&g, &asm, args.sequence);
     let text = serde_json::to_string(&doc).expect("json") + "\n";
     if let Some(svg) = &args.svg {
         write_output(svg, &crate::io::svg::gadget::picture(&g))?;
@@ -254,14 +233,7 @@ fn generate(args: &GenerateArgs) -> Result<Outcome, Error> {
     match &args.output {
         Some(p) if p.as_os_str() != "-" => {
             write_output(p, &text)?;
-            print_out(&format!(
-                "{}: {} parts, {} vertices, largest coordinate {} → {}\n",
-                g.title(),
-                g.parts.len(),
-                g.vertex_count(),
-                g.max_coordinate(),
-                p.display()
-            ))?;
+            print_out(&written_line(&g, p))?;
         }
         _ => print_out(&text)?,
     }
@@ -290,7 +262,7 @@ fn run_verify(args: &VerifyArgs) -> Result<Outcome, Error> {
         gadget: &g,
         verification: &v,
         label: &label,
-        sequence: args.sequence.into(),
+        sequence: args.sequence,
         exhaustive_up_to: args.exhaustive_up_to,
         seconds: start.elapsed().as_secs_f64(),
     };

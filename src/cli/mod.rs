@@ -4,17 +4,8 @@
 //! and the answer is printed. Exit codes: 0 answered yes, 1 answered no,
 //! 2 error (bad input, I/O) — see [`Outcome`] and [`Error`].
 
-/// `print!` through [`print_out`] (a closed pipe ends the output quietly instead of
-/// panicking); for functions returning `Result<_, Error>`.
-macro_rules! out {
-    ($($t:tt)*) => {
-        $crate::cli::print_out(&format!($($t)*))?
-    };
-}
-
 pub mod andor;
 pub mod arrangement;
-pub mod common;
 mod compare;
 pub mod cone;
 pub mod gadget;
@@ -27,7 +18,7 @@ mod scaling;
 mod sequence;
 
 use crate::io::load::{DEFAULT_MAX_INPUT_BYTES, Limits, LoadError, Loader};
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 use std::fmt;
 use std::path::Path;
 
@@ -89,27 +80,8 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// The kernel flag.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
-pub enum KernelChoice {
-    /// Exact integer arithmetic (machine integers, big integers beyond 2^60): the oracle.
-    #[default]
-    Exact,
-    /// f64 coordinates with adaptive exact predicates (Shewchuk, `robust` crate).
-    Robust,
-    /// Plain f64 with a relative epsilon of 1e-9.
-    Naive,
-}
-
-impl From<KernelChoice> for crate::exact::KernelChoice {
-    fn from(c: KernelChoice) -> crate::exact::KernelChoice {
-        match c {
-            KernelChoice::Exact => crate::exact::KernelChoice::Exact,
-            KernelChoice::Robust => crate::exact::KernelChoice::Robust,
-            KernelChoice::Naive => crate::exact::KernelChoice::Naive,
-        }
-    }
-}
+/// The kernel flag (its values and their help are the library's).
+pub use crate::exact::KernelChoice;
 
 #[derive(Parser, Debug)]
 #[command(name = "apart", version, about = "Exact assembly partitioning and sequencing", long_about = None)]

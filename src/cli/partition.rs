@@ -2,14 +2,16 @@
 //! (planar or polyhedral) by a single translation; with `--motion infinitesimal` (also on a
 //! contact model) the locally free splits, see [`super::partition_infinitesimal`].
 
-use super::common::{Bars, kernel, kernel_label, ndbg2, ndbg3};
 use super::{Error, KernelChoice, Outcome};
-use crate::exact::Kernel3;
+use crate::exact::{self, Kernel3};
 use crate::geom2::Assembly2;
 use crate::geom3::Assembly3;
 use crate::io::answers::partition::PartitionAnswer;
+use crate::io::answers::translation::{Build, Question, ask};
 use crate::io::answers::{Describe, Kernel, json_or_text};
-use crate::io::load::{Loader, Model};
+use crate::io::load::Loader;
+use crate::io::progress::Bars;
+use crate::plan::{TranslationNdbg2, TranslationNdbg3};
 use std::path::PathBuf;
 
 /// Arguments of `apart partition`.
@@ -39,7 +41,7 @@ pub struct PartitionArgs {
     /// With --motion infinitesimal: the exact search over the parts, or the paper's rays of
     /// the arrangement on S⁵.
     #[arg(long, value_enum, default_value_t)]
-    pub method: super::partition_infinitesimal::Method,
+    pub method: crate::io::answers::locally_free::Method,
     /// With --motion infinitesimal: stop the search after this many nodes (the count is then
     /// a lower bound).
     #[arg(long, default_value_t = 5_000_000)]
@@ -63,33 +65,32 @@ pub enum Motion {
     Infinitesimal,
 }
 
-fn answer<N: Describe>(
-    ndbg: &N,
-    names: &[String],
-    args: &PartitionArgs,
-    kernel: Kernel,
-) -> Result<(String, bool), Error> {
-    let all = args.all.then_some(args.cap);
-    let answer = PartitionAnswer::find(ndbg, names, all, kernel, &mut Bars::new(args.quiet))
-        .map_err(|e| Error::file(&args.file, e))?;
-    let printed = json_or_text(args.json, || answer.json(), || answer.text());
-    Ok((printed, answer.yes()))
+impl PartitionArgs {
+    fn answer<N: Describe>(&self, ndbg: &N, names: &[String], kernel: Kernel) -> Answer {
+        let all = self.all.then_some(self.cap);
+        let answer = PartitionAnswer::find(ndbg, names, all, kernel, &mut Bars::new(self.quiet))
+            .map_err(|e| Error::file(&self.file, e))?;
+        let printed = json_or_text(self.json, || answer.json(), || answer.text());
+        Ok((printed, answer.yes()))
+    }
 }
 
-fn solve2<K: crate::exact::Kernel>(
-    asm: &Assembly2,
-    args: &PartitionArgs,
-) -> Result<(String, bool), Error> {
-    let ndbg = ndbg2::<K>(asm, args.quiet, &args.file)?;
-    let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
-}
+/// The printed answer and whether it is yes.
+type Answer = Result<(String, bool), Error>;
 
-fn solve3<K: Kernel3>(asm: &Assembly3, args: &PartitionArgs) -> Result<(String, bool), Error> {
-    let phase = Some("arrangement on S² of the blocked regions");
-    let ndbg = ndbg3::<K>(asm, args.quiet, &args.file, phase)?;
-    let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
+impl Question for PartitionArgs {
+    type Answer = Answer;
+    fn planar<K: exact::Kernel>(
+        &self,
+        a: &Assembly2,
+        n: &TranslationNdbg2<K>,
+        k: Kernel,
+    ) -> Answer {
+        self.answer(n, &a.names(), k)
+    }
+    fn spatial<K: Kernel3>(&self, a: &Assembly3, n: &TranslationNdbg3<K>, k: Kernel) -> Answer {
+        self.answer(n, &a.names(), k)
+    }
 }
 
 /// Runs `apart partition`.
@@ -99,12 +100,12 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
     }
     // a contact model is refused by `load_model`, after a bounded read
     let model = super::load(&args.file, Loader::model)?;
-    let (printed, yes) = match &model {
-        Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
-        Model::Polyhedral(a) => {
-            crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve3, a, args)?
-        }
+    let build = Build {
+        kernel: args.kernel,
+        quiet: args.quiet,
+        phase: Some("arrangement on S² of the blocked regions"),
     };
+    let (printed, yes) = ask(&model, build, args).map_err(|e| Error::file(&args.file, e))??;
     super::print_out(&printed)?;
     Ok(Outcome::from_bool(yes))
 }

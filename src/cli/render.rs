@@ -5,7 +5,9 @@ use super::{Error, KernelChoice, Outcome, write_output};
 use crate::exact::{Kernel, Kernel3};
 use crate::geom2::Assembly2;
 use crate::geom3::Assembly3;
-use crate::io::load::{Loader, Model};
+use crate::io::answers::Kernel as Printed;
+use crate::io::answers::translation::{Build, Question, ask};
+use crate::io::load::Loader;
 use crate::io::svg;
 use crate::plan::{TranslationNdbg2, TranslationNdbg3};
 use std::path::PathBuf;
@@ -26,32 +28,41 @@ pub struct RenderArgs {
     pub max_splits: usize,
 }
 
-fn draw2<K: Kernel>(asm: &Assembly2, args: &RenderArgs) -> Result<String, Error> {
-    let ndbg = TranslationNdbg2::<K>::new(asm).map_err(|e| Error::file(&args.file, e))?;
-    svg::planar::planar(asm, &ndbg, &args.file, args.max_splits)
-        .map_err(|e| Error::file(&args.file, e))
-}
-
-fn draw3<K: Kernel3>(asm: &Assembly3, args: &RenderArgs) -> Result<String, Error> {
-    let ndbg = TranslationNdbg3::<K>::new(asm).map_err(|e| Error::file(&args.file, e))?;
-    Ok(svg::spatial::spatial(
-        asm,
-        &ndbg,
-        &args.file,
-        args.max_splits,
-    ))
+impl Question for RenderArgs {
+    type Answer = Result<String, Error>;
+    fn planar<K: Kernel>(
+        &self,
+        asm: &Assembly2,
+        ndbg: &TranslationNdbg2<K>,
+        _: Printed,
+    ) -> Result<String, Error> {
+        svg::planar::planar(asm, ndbg, &self.file, self.max_splits)
+            .map_err(|e| Error::file(&self.file, e))
+    }
+    fn spatial<K: Kernel3>(
+        &self,
+        asm: &Assembly3,
+        ndbg: &TranslationNdbg3<K>,
+        _: Printed,
+    ) -> Result<String, Error> {
+        Ok(svg::spatial::spatial(
+            asm,
+            ndbg,
+            &self.file,
+            self.max_splits,
+        ))
+    }
 }
 
 /// Runs `apart render`.
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
-    let svg = match super::load(&args.file, Loader::model)? {
-        Model::Planar(asm) => {
-            crate::with_kernel!(args.kernel, asm.fits_exact_i64(), draw2, &asm, args)?
-        }
-        Model::Polyhedral(asm) => {
-            crate::with_kernel!(args.kernel, asm.fits_exact_i64(), draw3, &asm, args)?
-        }
+    let model = super::load(&args.file, Loader::model)?;
+    let build = Build {
+        kernel: args.kernel,
+        quiet: true,
+        phase: None,
     };
+    let svg = ask(&model, build, args).map_err(|e| Error::file(&args.file, e))??;
     write_output(&args.output, &svg)?;
     Ok(Outcome::Yes)
 }

@@ -1,15 +1,17 @@
 //! `apart sequence FILE [--count] [--kernel K] [--json] [--dot]`: a full disassembly, and the
 //! number of assembly trees.
 
-use super::common::{Bars, kernel, kernel_label, ndbg2, ndbg3};
 use super::{Error, KernelChoice, Outcome};
-use crate::exact::Kernel3;
+use crate::exact::{self, Kernel3};
 use crate::geom2::Assembly2;
 use crate::geom3::Assembly3;
 use crate::io::answers::sequence::SequenceAnswer;
+use crate::io::answers::translation::{Build, Question, ask};
 use crate::io::answers::{Describe, Kernel, json_or_text};
-use crate::io::load::{Loader, Model};
+use crate::io::load::Loader;
+use crate::io::progress::Bars;
 use crate::plan::AndOrLimits;
+use crate::plan::{TranslationNdbg2, TranslationNdbg3};
 use std::path::PathBuf;
 
 /// Arguments of `apart sequence`.
@@ -40,50 +42,50 @@ pub struct SequenceArgs {
     pub quiet: bool,
 }
 
-fn solve2<K: crate::exact::Kernel>(
-    asm: &Assembly2,
-    args: &SequenceArgs,
-) -> Result<(String, bool), Error> {
-    let ndbg = ndbg2::<K>(asm, args.quiet, &args.file)?;
-    let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
+impl SequenceArgs {
+    fn answer<N: Describe>(&self, ndbg: &N, names: &[String], kernel: Kernel) -> Answer {
+        let count = self.count.then_some(AndOrLimits {
+            max_nodes: self.max_nodes,
+            max_splits_per_node: self.max_splits,
+        });
+        let answer = SequenceAnswer::find(ndbg, names, count, kernel, &mut Bars::new(self.quiet))
+            .map_err(|e| Error::file(&self.file, e))?;
+        let printed = if self.dot {
+            answer.dot()
+        } else {
+            json_or_text(self.json, || answer.json(), || answer.text())
+        };
+        Ok((printed, answer.yes()))
+    }
 }
 
-fn solve3<K: Kernel3>(asm: &Assembly3, args: &SequenceArgs) -> Result<(String, bool), Error> {
-    let ndbg = ndbg3::<K>(asm, args.quiet, &args.file, None)?;
-    let label = kernel_label(args.kernel, asm.fits_exact_i64());
-    answer(&ndbg, &asm.names(), args, kernel::<K>(label))
-}
+/// The printed answer and whether it is yes.
+type Answer = Result<(String, bool), Error>;
 
-fn answer<N: Describe>(
-    ndbg: &N,
-    names: &[String],
-    args: &SequenceArgs,
-    kernel: Kernel,
-) -> Result<(String, bool), Error> {
-    let count = args.count.then_some(AndOrLimits {
-        max_nodes: args.max_nodes,
-        max_splits_per_node: args.max_splits,
-    });
-    let answer = SequenceAnswer::find(ndbg, names, count, kernel, &mut Bars::new(args.quiet))
-        .map_err(|e| Error::file(&args.file, e))?;
-    let printed = if args.dot {
-        answer.dot()
-    } else {
-        json_or_text(args.json, || answer.json(), || answer.text())
-    };
-    Ok((printed, answer.yes()))
+impl Question for SequenceArgs {
+    type Answer = Answer;
+    fn planar<K: exact::Kernel>(
+        &self,
+        a: &Assembly2,
+        n: &TranslationNdbg2<K>,
+        k: Kernel,
+    ) -> Answer {
+        self.answer(n, &a.names(), k)
+    }
+    fn spatial<K: Kernel3>(&self, a: &Assembly3, n: &TranslationNdbg3<K>, k: Kernel) -> Answer {
+        self.answer(n, &a.names(), k)
+    }
 }
 
 /// Runs `apart sequence`.
 pub fn run(args: &SequenceArgs) -> Result<Outcome, Error> {
     let model = super::load(&args.file, Loader::model)?;
-    let (printed, yes) = match &model {
-        Model::Planar(a) => crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve2, a, args)?,
-        Model::Polyhedral(a) => {
-            crate::with_kernel!(args.kernel, a.fits_exact_i64(), solve3, a, args)?
-        }
+    let build = Build {
+        kernel: args.kernel,
+        quiet: args.quiet,
+        phase: None,
     };
+    let (printed, yes) = ask(&model, build, args).map_err(|e| Error::file(&args.file, e))??;
     super::print_out(&printed)?;
     Ok(Outcome::from_bool(yes))
 }

@@ -19,15 +19,20 @@
 //! Rows (the infinitesimal planner, hyperplane arrangements) need no such choice: the exact
 //! kernels widen by themselves there, from a bound proven on the input ([`super::num`]).
 
-/// The kernel asked for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+/// The kernel asked for (the values of the `--kernel` flag, with their help).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum KernelChoice {
     /// Exact integer arithmetic: the oracle.
     #[default]
+    #[value(
+        help = "Exact integer arithmetic (machine integers, big integers beyond 2^60): the oracle"
+    )]
     Exact,
     /// `f64` coordinates with Shewchuk's adaptive predicates.
+    #[value(help = "f64 coordinates with adaptive exact predicates (Shewchuk, `robust` crate)")]
     Robust,
     /// Plain `f64` with a relative epsilon.
+    #[value(help = "Plain f64 with a relative epsilon of 1e-9")]
     Naive,
 }
 

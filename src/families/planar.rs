@@ -59,18 +59,23 @@ impl fmt::Display for GenerateError {
 impl std::error::Error for GenerateError {}
 
 /// The four random families of [`random_assembly`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// (The values of `apart compare --family`, with their help.)
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
 pub enum Family {
     /// Rectangles of a (not necessarily guillotine) partition of a grid rectangle, some left
     /// empty: shared edges, T-junctions, channels of exactly one part's width.
+    #[value(help = "Rectangles of a grid partition")]
     Rectangles,
     /// Connected sets of unit cells grown from random seeds, each given by the outline of
     /// its cells: interlocking non-convex parts, slots, collinear contacts.
+    #[value(help = "Outlines of connected cell sets")]
     Polyominoes,
     /// Every cell cut by a random diagonal, the triangles grown into parts: slanted
     /// contacts and diagonal slots.
+    #[value(help = "Grid cells cut by diagonals")]
     Triangles,
     /// Some cells whole, some cut by a diagonal: squares and triangles in one part.
+    #[value(help = "Squares and triangles")]
     Mixed,
 }
 

@@ -63,6 +63,17 @@ impl fmt::Display for NormalError {
 
 impl std::error::Error for NormalError {}
 
+/// Parses the normals of `apart cone`, each named `normal #k` (from 1) in errors
+/// ([`parse_normal`]).
+pub fn parse_normals(texts: &[String]) -> Result<Vec<V3<BigInt>>, NormalError> {
+    let what = |i: usize| format!("normal #{}", i + 1);
+    texts
+        .iter()
+        .enumerate()
+        .map(|(i, s)| parse_normal(s, &what(i)))
+        .collect()
+}
+
 /// Parses "x y z" (exact: integers, p/q, decimals; commas allowed) into an exact vector,
 /// scaled to a primitive integer vector; `what` names it in errors.
 pub fn parse_normal(text: &str, what: &str) -> Result<V3<BigInt>, NormalError> {

@@ -56,6 +56,19 @@ pub fn gadget_json(g: &Gadget, sequence: SidonKind) -> Value {
     })
 }
 
+/// The line `apart gadget -o FILE` prints once the document is written to `path`: the
+/// gadget's title, parts, vertices and largest coordinate.
+pub fn written_line(g: &Gadget, path: &std::path::Path) -> String {
+    format!(
+        "{}: {} parts, {} vertices, largest coordinate {} → {}\n",
+        g.title(),
+        g.parts.len(),
+        g.vertex_count(),
+        g.max_coordinate(),
+        path.display()
+    )
+}
+
 /// The gadget as a planar assembly document (readable by every planar subcommand), each
 /// part with its role, and the metadata under `"gadget"`.
 pub fn gadget_document(g: &Gadget, asm: &crate::geom2::Assembly2, sequence: SidonKind) -> Value {

@@ -141,7 +141,13 @@ where
 /// Whether grid polygons fit the exact kernel on machine integers (the kernel table picks
 /// the kernel of the C-obstacles from it, [`with_exact_kernel!`](crate::with_exact_kernel)).
 fn fits(polygons: &[&[[BigInt; 2]]]) -> bool {
-    let max_bits = polygons.iter().copied().flatten().flatten().map(BigInt::bits).max();
+    let max_bits = polygons
+        .iter()
+        .copied()
+        .flatten()
+        .flatten()
+        .map(BigInt::bits)
+        .max();
     fits_exact_i64(max_bits.unwrap_or(0))
 }
 

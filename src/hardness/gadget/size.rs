@@ -50,6 +50,19 @@ pub struct FormulaLimits {
 }
 
 impl FormulaLimits {
+    /// These limits with each given bound in place of its own.
+    pub fn or(
+        self,
+        variables: Option<usize>,
+        clauses: Option<usize>,
+        rectangles: Option<usize>,
+    ) -> FormulaLimits {
+        FormulaLimits {
+            variables: variables.unwrap_or(self.variables),
+            clauses: clauses.unwrap_or(self.clauses),
+            rectangles: rectangles.unwrap_or(self.rectangles),
+        }
+    }
     /// The defaults for generating gadgets: 20,000 variables take about 8 s; 100,000
     /// estimated rectangles about 3 s and 300 MB (3 variables and 10,000 clauses, 180,000
     /// rectangles: 5 s, 480 MB).

@@ -23,13 +23,15 @@ pub struct Sidon {
     pub prime: Option<u64>,
 }
 
-/// Which construction to use.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+/// Which construction to use (the values of `apart gadget --sequence`, with their help).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum SidonKind {
     /// Erdős–Turán, maximum O(n²).
     #[default]
+    #[value(help = "Erdős–Turán: a_k = 2pk + (k² mod p), maximum O(n²)")]
     ErdosTuran,
     /// `2^k − 1`, maximum exponential.
+    #[value(help = "a_k = 2^k − 1: exponential")]
     PowersOfTwo,
 }
 

@@ -10,8 +10,8 @@ use num_bigint::BigUint;
 use serde_json::{Value, json};
 use std::fmt::Write;
 
-/// How an assembly tree is chosen.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// How an assembly tree is chosen (the values of `apart andor --choose`, with their help).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Criterion {
     /// Fewest operations in sequence (most parallelism): least tree depth.
     Parallel,

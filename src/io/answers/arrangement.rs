@@ -3,7 +3,7 @@
 //! and `cells`, the full-dimensional faces; these names are a contract) and as text.
 
 use crate::arrangement::hyperplane::{Arrangement, ArrangementError, Options, SignVector};
-use crate::exact::{RowKernel, RowSet, format_rational};
+use crate::exact::{Exact, KernelChoice, NaiveF64, RobustF64, RowSet, format_rational};
 use crate::io::json::rational_json;
 use serde_json::{Map, Value, json};
 use std::collections::HashMap;
@@ -73,9 +73,11 @@ fn vector(v: &[num_rational::BigRational]) -> String {
     format!("({})", parts.join(", "))
 }
 
-/// The arrangement of `rows` on kernel `K` with its faces (and a direction for each ray when
-/// `faces`), refusing more than `max_faces` faces during the search.
-pub fn build<K: RowKernel>(
+/// The arrangement of `rows` on the kernel asked for (exact rows widen by themselves) with
+/// its faces (and a direction for each ray when `faces`), refusing more than `max_faces`
+/// faces during the search.
+pub fn build(
+    kernel: KernelChoice,
     rows: &RowSet,
     faces: bool,
     max_faces: usize,
@@ -85,7 +87,11 @@ pub fn build<K: RowKernel>(
     if faces {
         options = options.with_directions();
     }
-    Arrangement::build::<K>(rows, &options)
+    match kernel {
+        KernelChoice::Exact => Arrangement::build::<Exact>(rows, &options),
+        KernelChoice::Robust => Arrangement::build::<RobustF64>(rows, &options),
+        KernelChoice::Naive => Arrangement::build::<NaiveF64>(rows, &options),
+    }
 }
 
 /// Why an arrangement was refused, naming `--max-faces` for its limit.

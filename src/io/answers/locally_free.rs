@@ -4,17 +4,81 @@
 //! each giving the splits with their JSON fields and summary
 //! ([`super::infinitesimal`]).
 
-use super::infinitesimal::{self as answers, RaysReport};
+use super::infinitesimal::{self as answers, Header, InfinitesimalAnswer, RaysReport};
 use crate::blocking::{Ndbg, PartSet};
 use crate::contact::ContactRows;
-use crate::exact::RowKernel;
+use crate::contact::simplify;
+use crate::exact::{Exact, Kernel, KernelChoice, NaiveF64, RobustF64, RowKernel};
 use crate::experiments::Progress;
+use crate::io::load::{LoadedContacts, Source};
+use crate::io::progress::Bars;
 use crate::plan::{
     AllSplits, FirstFree, FreeSplit, Infinitesimal, InfinitesimalError, InfinitesimalNdbg,
     LocallyFree, RaysError, SearchOptions, partition_all, partition_one,
 };
 use serde_json::Value;
 use std::fmt;
+use std::path::Path;
+
+/// How the locally free splits are found (the values of `--method`, with their help).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Default)]
+pub enum Method {
+    /// Exact branch-and-prune search over the parts (fast; default).
+    #[default]
+    Search,
+    /// The paper's method: one blocking graph per ray of the arrangement on S⁵ (O(m·c⁵)).
+    Rays,
+}
+
+/// `partition --motion infinitesimal` on a loaded file: the model's rows (a contact model
+/// as read, contacts computed from geometry simplified first), the splits found by
+/// `method` on the kernel asked for (a progress bar over the search nodes unless `quiet`),
+/// and the answer as JSON and text with whether it is yes.
+///
+/// # Errors
+/// [`LocallyFreeError`] when the method gives no answer.
+pub fn answer(
+    loaded: &LoadedContacts,
+    file: &Path,
+    (method, kernel): (Method, KernelChoice),
+    settings: &MotionSettings,
+    quiet: bool,
+) -> Result<(Value, String, bool), LocallyFreeError> {
+    let model = if loaded.source == Source::ContactModel {
+        loaded.model.clone()
+    } else {
+        simplify(&loaded.model)
+    };
+    let rows = model.rows();
+    let bar = || Bars::with_stage(quiet, "search nodes");
+    let (splits, method, summary) = match (method, kernel) {
+        (Method::Search, KernelChoice::Exact) => search::<Exact>(&rows, settings, &mut bar()),
+        (Method::Search, KernelChoice::Robust) => search::<RobustF64>(&rows, settings, &mut bar()),
+        (Method::Search, KernelChoice::Naive) => search::<NaiveF64>(&rows, settings, &mut bar()),
+        (Method::Rays, KernelChoice::Exact) => rays::<Exact>(&rows, settings),
+        (Method::Rays, KernelChoice::Robust) => rays::<RobustF64>(&rows, settings),
+        (Method::Rays, KernelChoice::Naive) => rays::<NaiveF64>(&rows, settings),
+    }?;
+    let answer = InfinitesimalAnswer {
+        rows: &rows,
+        header: Header {
+            file,
+            source: loaded.source,
+            input_contacts: loaded.model.contacts.len(),
+            kernel: match kernel {
+                KernelChoice::Exact => Exact::NAME,
+                KernelChoice::Robust => RobustF64::NAME,
+                KernelChoice::Naive => NaiveF64::NAME,
+            },
+            exact: kernel == KernelChoice::Exact,
+        },
+        splits: &splits,
+        method,
+        summary,
+    };
+    let (json, text) = answer.render();
+    Ok((json, text, answer.yes()))
+}
 
 /// What is asked (`partition --motion infinitesimal`'s flags).
 #[derive(Clone, Copy, Debug)]
