@@ -12,6 +12,7 @@ mod free_space;
 mod graph;
 mod index;
 mod num;
+mod obstacles;
 mod prune;
 mod trap;
 
@@ -20,6 +21,6 @@ pub use check::{
     interiors_disjoint, rotate90,
 };
 pub use free_space::{
-    CObstacle2, FreeCell, FreeSpace2, FreeSpaceError, FreeSpaceStats, NotFree, RatPoint2,
-    c_obstacles, is_convex_ccw_polygon, translation_obstacles,
+    FreeCell, FreeSpace2, FreeSpaceError, FreeSpaceStats, NotFree, RatPoint2, is_convex_ccw_polygon,
 };
+pub use obstacles::{CObstacle2, c_obstacles, translation_obstacles};
