@@ -25,15 +25,7 @@
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 
-fn primitive(v: Vec<BigInt>) -> Vec<BigInt> {
-    let g = v
-        .iter()
-        .fold(BigInt::zero(), |g, x| crate::exact::wide::gcd_big(&g, x));
-    if g.is_zero() || g == BigInt::from(1) {
-        return v;
-    }
-    v.into_iter().map(|x| x / &g).collect()
-}
+use crate::exact::num::vec::primitive_vec as primitive;
 
 fn dot(a: &[BigInt], b: &[BigInt]) -> BigInt {
     a.iter().zip(b).map(|(x, y)| x * y).sum()

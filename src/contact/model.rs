@@ -126,11 +126,7 @@ pub fn twist_names(dimension: usize) -> &'static [&'static str] {
 }
 
 fn cross(a: &[BigRational], b: &[BigRational]) -> Vector {
-    vec![
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
+    crate::exact::num::vec::cross_rational(a, b).to_vec()
 }
 
 /// The row of a point-plane contact: `[n, p × n]` in space, `[n_x, n_y, p_x n_y − p_y n_x]`
@@ -544,20 +540,10 @@ impl ContactModel {
 /// assert_eq!(primitive_ints(&v), vec![2.into(), (-3).into()]);
 /// ```
 pub fn primitive_ints(v: &[BigRational]) -> Vec<BigInt> {
-    let den = v.iter().fold(BigInt::from(1), |d, x| {
-        num_integer::Integer::lcm(&d, x.denom())
-    });
-    let ints: Vec<BigInt> = v.iter().map(|x| x.numer() * (&den / x.denom())).collect();
-    primitive_bigints(&ints)
+    crate::exact::num::vec::primitive_rational_vec(v)
 }
 
 /// An integer vector divided by the gcd of its entries (zero stays zero).
 pub fn primitive_bigints(v: &[BigInt]) -> Vec<BigInt> {
-    let g = v
-        .iter()
-        .fold(BigInt::zero(), |g, x| crate::exact::wide::gcd_big(&g, x));
-    if g.is_zero() {
-        return v.to_vec();
-    }
-    v.iter().map(|x| x / &g).collect()
+    crate::exact::num::vec::primitive_vec(v.to_vec())
 }

@@ -42,6 +42,7 @@ use super::cone::blocked_generators;
 use super::error::PolyhedralContactError;
 use super::local::{BlockedCone, point_contacts};
 use super::model::{Contact, ContactModel};
+use crate::exact::num::vec::{content, cross, cross_rational};
 use crate::exact::{ExactBig, Kernel3};
 use crate::geom3::{Assembly3, Hull};
 use num_bigint::BigInt;
@@ -56,14 +57,6 @@ fn dot(a: &[BigInt], b: &[BigInt]) -> BigInt {
 
 fn sub(a: &V3, b: &V3) -> V3 {
     [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
-}
-
-fn cross(a: &V3, b: &V3) -> V3 {
-    [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
 }
 
 fn is_zero(v: &V3) -> bool {
@@ -157,9 +150,7 @@ impl HPoint {
             w = -w;
             c = [-&c[0], -&c[1], -&c[2]];
         }
-        let g = c
-            .iter()
-            .fold(w.clone(), |g, x| crate::exact::wide::gcd_big(&g, x));
+        let g = crate::exact::num::gcd_big(&w, &content(&c));
         if !g.is_one() && !g.is_zero() {
             c = [&c[0] / &g, &c[1] / &g, &c[2] / &g];
             w /= &g;
@@ -249,14 +240,6 @@ fn rsub(a: &[BigRational; 3], b: &[BigRational; 3]) -> [BigRational; 3] {
     [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
 }
 
-fn rcross(a: &[BigRational; 3], b: &[BigRational; 3]) -> [BigRational; 3] {
-    [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
-}
-
 fn rdot(a: &[BigRational; 3], b: &[BigRational; 3]) -> BigRational {
     &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
 }
@@ -278,7 +261,7 @@ pub(crate) fn coplanar_hull(r: &[[BigRational; 3]]) -> Option<Vec<[BigRational; 
     };
     let u = rsub(&r[k], o);
     let normal = (1..r.len())
-        .map(|m| rcross(&u, &rsub(&r[m], o)))
+        .map(|m| cross_rational(&u, &rsub(&r[m], o)))
         .find(|c| c.iter().any(|x| !x.is_zero()));
     let Some(normal) = normal else {
         // collinear: the two extreme points

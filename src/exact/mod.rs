@@ -5,7 +5,7 @@
 //! [`Kernel`]s the planners are generic over. Depends on nothing else in the crate.
 //!
 //! Rows of linear forms ([`RowSet`]) and the algorithms on them: the widening chain of
-//! exact integers ([`wide`]), fraction-free linear algebra ([`linalg`]), the exact LP with
+//! exact integers ([`num`]), fraction-free linear algebra ([`linalg`]), the exact LP with
 //! certificates ([`lp`]) and its independent checker ([`certificate`]), all generic over
 //! the kernel extension [`RowKernel`] ([`row_kernel`]).
 //!
@@ -28,8 +28,6 @@ mod sign;
 pub mod text;
 /// The number layer under its former name, for `parse.rs` (kept until its owner moves it to
 /// [`num`]).
-pub(crate) use num as wide;
-
 pub use dispatch::{KernelChoice, KernelId};
 pub use grid::{
     DEFAULT_MAX_GRID_BITS, Grid, GridTooLarge, ModelGrid, RatPoint, bits, fits_exact_i64,

@@ -127,7 +127,7 @@ pub fn parse_rational(text: &str) -> Result<BigRational, NumberError> {
         if den.is_zero() {
             return Err(NumberError::ZeroDenominator(s.to_string()));
         }
-        return Ok(super::wide::ratio_big(num, den));
+        return Ok(super::num::ratio_big(num, den));
     }
     parse_decimal(s)
 }
@@ -233,7 +233,7 @@ fn parse_decimal(s: &str) -> Result<BigRational, NumberError> {
     Ok(if exp >= 0 {
         BigRational::from_integer(num * scale)
     } else {
-        super::wide::ratio_big(num, scale)
+        super::num::ratio_big(num, scale)
     })
 }
 

@@ -24,11 +24,7 @@ pub(super) fn qv(v: &[i64]) -> Vector {
 }
 
 fn cross(a: [i64; 3], b: [i64; 3]) -> [i64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    crate::exact::num::vec::cross(&a, &b)
 }
 
 fn small(rng: &mut SplitMix64, lo: i64, hi: i64) -> i64 {

@@ -7,9 +7,7 @@ use num_traits::{Signed, Zero};
 
 pub use crate::exact::RatPoint;
 
-fn cross(o: &RatPoint, a: &RatPoint, b: &RatPoint) -> BigRational {
-    (&a[0] - &o[0]) * (&b[1] - &o[1]) - (&a[1] - &o[1]) * (&b[0] - &o[0])
-}
+use crate::exact::num::vec::orient2_rational as cross;
 
 /// The intersection of two convex counter-clockwise polygons (possibly empty or degenerate).
 pub fn convex_intersection(subject: &[RatPoint], clip: &[RatPoint]) -> Vec<RatPoint> {

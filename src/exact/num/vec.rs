@@ -154,6 +154,52 @@ pub fn primitive_rational<const N: usize>(v: &[BigRational; N]) -> [BigInt; N] {
     primitive(integers(v))
 }
 
+/// `v` divided by the gcd of its entries, for a vector of any length (zero stays zero).
+///
+/// ```
+/// use apart::exact::num::vec::primitive_vec;
+/// use num_bigint::BigInt;
+/// let v: Vec<BigInt> = [4, -6, 0].map(BigInt::from).to_vec();
+/// assert_eq!(primitive_vec(v), [2, -3, 0].map(BigInt::from).to_vec());
+/// ```
+pub fn primitive_vec<T: Int>(mut v: Vec<T>) -> Vec<T> {
+    super::int_normalize(&mut v);
+    v
+}
+
+/// The gcd of the entries (zero for the zero vector): what [`primitive_vec`] divides by.
+pub fn content<T: Int>(v: &[T]) -> T {
+    v.iter().fold(T::zero(), |g, x| Int::gcd(&g, x))
+}
+
+/// Rationals of any length scaled to integers by the lcm of their denominators, made
+/// primitive: the primitive integer vector with the direction of `v`.
+pub fn primitive_rational_vec(v: &[BigRational]) -> Vec<BigInt> {
+    let d = v
+        .iter()
+        .fold(BigInt::from(1), |d, x| super::lcm_big(&d, x.denom()));
+    primitive_vec(v.iter().map(|x| x.numer() * (&d / x.denom())).collect())
+}
+
+/// `a × b` of rational vectors of R³ (the first three entries of each): the one cross
+/// product on rationals, for the contact rows and the fitted twist frame.
+pub fn cross_rational(a: &[BigRational], b: &[BigRational]) -> [BigRational; 3] {
+    [
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+/// `(a − o) × (b − o)` of rational points of the plane: twice the signed area of `o a b`.
+pub fn orient2_rational(
+    o: &[BigRational; 2],
+    a: &[BigRational; 2],
+    b: &[BigRational; 2],
+) -> BigRational {
+    (&a[0] - &o[0]) * (&b[1] - &o[1]) - (&a[1] - &o[1]) * (&b[0] - &o[0])
+}
+
 /// `u × v` in the plane.
 #[inline]
 pub fn cross2<T: Int>(u: &[T; 2], v: &[T; 2]) -> T {

@@ -22,9 +22,7 @@ pub use free_sets::{Diff, Tally};
 
 use super::Progress;
 use crate::blocking::{Ndbg, PartSet};
-use crate::exact::{
-    Exact, ExactBig, Kernel, KernelError, NaiveF64, NumberError, RobustF64, parse_rational,
-};
+use crate::exact::{Kernel, KernelError, NaiveF64, NumberError, RobustF64, parse_rational};
 use crate::families::{Family, Placement, SplitMix64, random_assembly, series_seed};
 use crate::geom2::{Assembly2, AssemblyError};
 use crate::plan::{FreeDirections, TranslationNdbg2, partition_all};
@@ -270,15 +268,11 @@ impl Comparison {
                 Inputs::Generated(g) => self.generated(g, i)?,
                 Inputs::Files(files) => (files[i].display().to_string(), hooks.load(&files[i])?),
             };
-            let exact = if asm.fits_exact_i64() {
-                answer::<Exact>(&asm, cap)
-            } else {
-                answer::<ExactBig>(&asm, cap)
-            }
-            .map_err(|error| CompareError::Kernel {
-                input: label.clone(),
-                error,
-            })?;
+            let exact = crate::with_exact_kernel!(asm.fits_exact_i64(), answer, &asm, cap)
+                .map_err(|error| CompareError::Kernel {
+                    input: label.clone(),
+                    error,
+                })?;
             let floats = [
                 answer::<RobustF64>(&asm, cap),
                 answer::<NaiveF64>(&asm, cap),

@@ -38,6 +38,7 @@
 use crate::contact::ContactRows;
 use crate::contact::model::primitive_ints;
 use crate::exact::linalg::null_space;
+use crate::exact::num::vec::{content, cross_rational};
 use crate::exact::{Exact, RowSet};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -72,11 +73,7 @@ fn cross_ca(c: &[BigRational], a: &[BigRational]) -> Vec<BigRational> {
     if c.len() == 2 {
         vec![&c[0] * &a[1] - &c[1] * &a[0]]
     } else {
-        vec![
-            &c[1] * &a[2] - &c[2] * &a[1],
-            &c[2] * &a[0] - &c[0] * &a[2],
-            &c[0] * &a[1] - &c[1] * &a[0],
-        ]
+        cross_rational(c, a).to_vec()
     }
 }
 
@@ -85,11 +82,7 @@ fn cross_wc(w: &[BigRational], c: &[BigRational]) -> Vec<BigRational> {
     if c.len() == 2 {
         vec![-(&w[0] * &c[1]), &w[0] * &c[0]]
     } else {
-        vec![
-            &w[1] * &c[2] - &w[2] * &c[1],
-            &w[2] * &c[0] - &w[0] * &c[2],
-            &w[0] * &c[1] - &w[1] * &c[0],
-        ]
+        cross_rational(w, c).to_vec()
     }
 }
 
@@ -294,9 +287,7 @@ fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
     let mut r = vec![BigRational::zero(); k];
     let mut any = false;
     for l in lines {
-        let g = l[..k]
-            .iter()
-            .fold(BigInt::zero(), |g, x| crate::exact::wide::gcd_big(&g, x));
+        let g = content(&l[..k]);
         if g.is_zero() {
             continue;
         }
@@ -379,7 +370,7 @@ fn exact_centre(lines: &[Vec<BigInt>], k: usize) -> Option<Vec<BigRational>> {
 fn largest_distance_log2(lines: &[Vec<BigInt>], k: usize, c: &[BigRational]) -> Option<i64> {
     // c = C / D, D > 0 the common denominator
     let big_d = c.iter().fold(BigInt::one(), |d, x| {
-        crate::exact::wide::lcm_big(&d, x.denom())
+        crate::exact::num::lcm_big(&d, x.denom())
     });
     let big_c: Vec<BigInt> = c.iter().map(|x| x.numer() * (&big_d / x.denom())).collect();
     let dot = |x: &[BigInt], y: &[BigInt]| -> BigInt { x.iter().zip(y).map(|(p, q)| p * q).sum() };
