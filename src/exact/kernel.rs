@@ -431,26 +431,34 @@ fn f64_to_rational(c: f64) -> BigRational {
     BigRational::from_f64(c).unwrap_or_else(BigRational::zero)
 }
 
+/// The coordinate methods the two float kernels share: `f64` coordinates, the exact value
+/// rounded to the nearest double ([`f64_coord`]), and plain `f64` arithmetic.
+macro_rules! f64_coordinates {
+    () => {
+        fn coord(_grid: &BigInt, value: &BigRational) -> Result<f64, KernelError> {
+            f64_coord(Self::NAME, value)
+        }
+        fn to_rational(c: &f64) -> BigRational {
+            f64_to_rational(*c)
+        }
+        fn sub(a: &f64, b: &f64) -> f64 {
+            a - b
+        }
+        fn add(a: &f64, b: &f64) -> f64 {
+            a + b
+        }
+        fn neg(a: &f64) -> f64 {
+            -a
+        }
+    };
+}
+
 impl Kernel for RobustF64 {
     type Coord = f64;
     const NAME: &'static str = "robust";
     const EXACT: bool = false;
 
-    fn coord(_grid: &BigInt, value: &BigRational) -> Result<f64, KernelError> {
-        f64_coord(Self::NAME, value)
-    }
-    fn to_rational(c: &f64) -> BigRational {
-        f64_to_rational(*c)
-    }
-    fn sub(a: &f64, b: &f64) -> f64 {
-        a - b
-    }
-    fn add(a: &f64, b: &f64) -> f64 {
-        a + b
-    }
-    fn neg(a: &f64) -> f64 {
-        -a
-    }
+    f64_coordinates!();
     fn sign(a: &f64) -> Sign {
         Sign::of(a)
     }
@@ -482,21 +490,7 @@ impl Kernel for NaiveF64 {
     const NAME: &'static str = "naive";
     const EXACT: bool = false;
 
-    fn coord(_grid: &BigInt, value: &BigRational) -> Result<f64, KernelError> {
-        f64_coord(Self::NAME, value)
-    }
-    fn to_rational(c: &f64) -> BigRational {
-        f64_to_rational(*c)
-    }
-    fn sub(a: &f64, b: &f64) -> f64 {
-        a - b
-    }
-    fn add(a: &f64, b: &f64) -> f64 {
-        a + b
-    }
-    fn neg(a: &f64) -> f64 {
-        -a
-    }
+    f64_coordinates!();
     fn sign(a: &f64) -> Sign {
         if a.abs() <= NAIVE_EPS {
             Sign::Zero
