@@ -163,6 +163,25 @@ fn f64_cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// The constructions the two float kernels share: directions, cross products, sums and
+/// negations in plain `f64` (rounded; only the predicates differ).
+macro_rules! f64_constructions {
+    () => {
+        fn dir_between(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+            [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
+        }
+        fn cross3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+            f64_cross(a, b)
+        }
+        fn add3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+            [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+        }
+        fn neg3(a: &[f64; 3]) -> [f64; 3] {
+            [-a[0], -a[1], -a[2]]
+        }
+    };
+}
+
 impl Kernel3 for RobustF64 {
     type Dir = [f64; 3];
     type DirKey = [BigInt; 3];
@@ -176,18 +195,7 @@ impl Kernel3 for RobustF64 {
         // robust::orient3d(a, b, c, d) = det(a − d, b − d, c − d) = −det(b − a, c − a, d − a)
         -Sign::of(&robust::orient3d(p(a), p(b), p(c), p(d)))
     }
-    fn dir_between(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-        [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
-    }
-    fn cross3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-        f64_cross(a, b)
-    }
-    fn add3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-        [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-    }
-    fn neg3(a: &[f64; 3]) -> [f64; 3] {
-        [-a[0], -a[1], -a[2]]
-    }
+    f64_constructions!();
     fn dot3(a: &[f64; 3], b: &[f64; 3]) -> Sign {
         exact_dot_sign(a, b)
     }
@@ -235,18 +243,7 @@ impl Kernel3 for NaiveF64 {
         let w = [d[0] - a[0], d[1] - a[1], d[2] - a[2]];
         Self::det3(&u, &v, &w)
     }
-    fn dir_between(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-        [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
-    }
-    fn cross3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-        f64_cross(a, b)
-    }
-    fn add3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-        [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-    }
-    fn neg3(a: &[f64; 3]) -> [f64; 3] {
-        [-a[0], -a[1], -a[2]]
-    }
+    f64_constructions!();
     fn dot3(a: &[f64; 3], b: &[f64; 3]) -> Sign {
         let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
         if d.abs() <= NAIVE_EPS * norm_inf(a) * norm_inf(b) {
