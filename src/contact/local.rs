@@ -200,17 +200,7 @@ fn classify(cones: &[&BlockedCone]) -> Option<Local> {
         rows.extend(c.facets.iter().cloned());
         range.push(start..rows.len());
     }
-    let set = RowSet::new(
-        d,
-        rows.iter()
-            .map(|r| {
-                r.iter()
-                    .map(|x| BigRational::from_integer(x.clone()))
-                    .collect()
-            })
-            .collect(),
-    )
-    .expect("facet normals of one dimension");
+    let set = RowSet::from_bigints(d, &rows).expect("facet normals of one dimension");
     let arr = Arrangement::build::<Exact>(&set, &Options::faces())
         .expect("a few planes in R^2 or R^3 have few faces");
     let faces: &[Face] = arr.faces().expect("faces were asked for");

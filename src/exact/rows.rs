@@ -69,6 +69,22 @@ pub struct RowSet {
     scales: Vec<BigRational>,
 }
 
+/// The shape [`RowSet::new`] and [`RowSet::new_bounded`] require: a dimension `d ≥ 1`, and
+/// `d` entries in every row (the first row of another length is the error).
+fn check_shape(dimension: usize, rows: &[Vec<BigRational>]) -> Result<(), RowError> {
+    if dimension == 0 {
+        return Err(RowError::ZeroDimension);
+    }
+    if let Some((row, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != dimension) {
+        return Err(RowError::WrongLength {
+            row,
+            found: r.len(),
+            expected: dimension,
+        });
+    }
+    Ok(())
+}
+
 impl RowSet {
     /// Rows from exact rationals.
     ///
@@ -84,16 +100,7 @@ impl RowSet {
     /// assert_eq!(rows.integer(1), &[0.into(), 0.into()]);
     /// ```
     pub fn new(dimension: usize, rows: Vec<Vec<BigRational>>) -> Result<RowSet, RowError> {
-        if dimension == 0 {
-            return Err(RowError::ZeroDimension);
-        }
-        if let Some((row, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != dimension) {
-            return Err(RowError::WrongLength {
-                row,
-                found: r.len(),
-                expected: dimension,
-            });
-        }
+        check_shape(dimension, &rows)?;
         let mut integers = Vec::with_capacity(rows.len());
         let mut scales = Vec::with_capacity(rows.len());
         for r in &rows {
@@ -127,16 +134,7 @@ impl RowSet {
         rows: Vec<Vec<BigRational>>,
         max_bits: u64,
     ) -> Result<RowSet, RowError> {
-        if dimension == 0 {
-            return Err(RowError::ZeroDimension);
-        }
-        if let Some((row, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != dimension) {
-            return Err(RowError::WrongLength {
-                row,
-                found: r.len(),
-                expected: dimension,
-            });
-        }
+        check_shape(dimension, &rows)?;
         for (i, r) in rows.iter().enumerate() {
             if let Some(bits) = primitive_bits_beyond(r, max_bits) {
                 return Err(RowError::TooManyBits {
