@@ -198,6 +198,12 @@ impl<M> AndOrGraph<M> {
     ///
     /// Complexity: O(nodes + hyperarcs) big-integer multiplications.
     pub fn tree_counts(&self) -> Vec<BigUint> {
+        self.counts_bottom_up(|count, [a, b]| &count[a] * &count[b])
+    }
+
+    /// A count for every node, bottom up: one for a single part, otherwise the sum over the
+    /// node's hyperarcs of `term(count, children)` (the children's counts already known).
+    fn counts_bottom_up(&self, term: impl Fn(&[BigUint], [usize; 2]) -> BigUint) -> Vec<BigUint> {
         let mut count = vec![BigUint::zero(); self.nodes.len()];
         for i in self.bottom_up() {
             if self.nodes[i].len() <= 1 {
@@ -206,8 +212,7 @@ impl<M> AndOrGraph<M> {
             }
             let mut c = BigUint::zero();
             for &h in &self.out[i] {
-                let [a, b] = self.hyperarcs[h].children;
-                c += &count[a] * &count[b];
+                c += term(&count, self.hyperarcs[h].children);
             }
             count[i] = c;
         }
@@ -441,21 +446,10 @@ impl<M> AndOrGraph<M> {
     /// Complexity: O(nodes + hyperarcs) big-integer operations, plus `O(n)` for the binomial
     /// coefficient of each hyperarc (`n` parts).
     pub fn sequence_counts(&self) -> Vec<BigUint> {
-        let mut count = vec![BigUint::zero(); self.nodes.len()];
-        for i in self.bottom_up() {
-            if self.nodes[i].len() <= 1 {
-                count[i] = BigUint::one();
-                continue;
-            }
-            let mut c = BigUint::zero();
-            for &h in &self.out[i] {
-                let [a, b] = self.hyperarcs[h].children;
-                let (oa, ob) = (self.nodes[a].len() - 1, self.nodes[b].len() - 1);
-                c += binomial(oa + ob, oa) * &count[a] * &count[b];
-            }
-            count[i] = c;
-        }
-        count
+        self.counts_bottom_up(|count, [a, b]| {
+            let (oa, ob) = (self.nodes[a].len() - 1, self.nodes[b].len() - 1);
+            binomial(oa + ob, oa) * &count[a] * &count[b]
+        })
     }
 
     /// The exact number of linear assembly sequences of the root.
