@@ -72,38 +72,28 @@ pub(super) fn validate(name: Option<String>, mut raw: Raw) -> Result<Model, Mode
                 )
             })
         };
+        // the entity a field names, of one of the kinds it wants
+        let field = |f: &'static str, want: &'static [Kind]| lookup(need(f)?, want, &who, f);
         let (kind, used): (RelationshipKind, &[&str]) = match r.kind.as_str() {
             "part-contact" => (
                 RelationshipKind::PartContact {
-                    part: lookup(need("part")?, &[Kind::Part], &who, "part")?.1,
-                    contact: lookup(need("contact")?, &[Kind::Contact], &who, "contact")?.1,
+                    part: field("part", &[Kind::Part])?.1,
+                    contact: field("contact", &[Kind::Contact])?.1,
                 },
                 &["part", "contact"],
             ),
             "target-attachment" => (
                 RelationshipKind::TargetAttachment {
-                    attachment: lookup(
-                        need("attachment")?,
-                        &[Kind::Attachment],
-                        &who,
-                        "attachment",
-                    )?
-                    .1,
-                    target: lookup(need("target")?, &[Kind::Contact], &who, "target")?.1,
+                    attachment: field("attachment", &[Kind::Attachment])?.1,
+                    target: field("target", &[Kind::Contact])?.1,
                 },
                 &["attachment", "target"],
             ),
             "agent-attachment" => {
-                let (k, i) = lookup(need("agent")?, &[Kind::Part, Kind::Contact], &who, "agent")?;
+                let (k, i) = field("agent", &[Kind::Part, Kind::Contact])?;
                 (
                     RelationshipKind::AgentAttachment {
-                        attachment: lookup(
-                            need("attachment")?,
-                            &[Kind::Attachment],
-                            &who,
-                            "attachment",
-                        )?
-                        .1,
+                        attachment: field("attachment", &[Kind::Attachment])?.1,
                         agent: if k == Kind::Part {
                             Agent::Part(i)
                         } else {
@@ -115,14 +105,8 @@ pub(super) fn validate(name: Option<String>, mut raw: Raw) -> Result<Model, Mode
             }
             "blocking-part-attachment" => (
                 RelationshipKind::BlockingPartAttachment {
-                    attachment: lookup(
-                        need("attachment")?,
-                        &[Kind::Attachment],
-                        &who,
-                        "attachment",
-                    )?
-                    .1,
-                    part: lookup(need("blocking_part")?, &[Kind::Part], &who, "blocking_part")?.1,
+                    attachment: field("attachment", &[Kind::Attachment])?.1,
+                    part: field("blocking_part", &[Kind::Part])?.1,
                 },
                 &["attachment", "blocking_part"],
             ),
