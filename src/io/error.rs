@@ -202,24 +202,36 @@ pub enum Assembly2JsonError {
     },
 }
 
-fn polygon_vertex(f: &mut fmt::Formatter<'_>, at: &VertexAt) -> fmt::Result {
-    write!(
-        f,
-        "part {}: polygon {} vertex {}",
-        quote(&at.part),
-        at.ring,
-        at.vertex
-    )
+/// What is wrong with a vertex, in either JSON format (the vertex variants of
+/// [`Assembly2JsonError`] and [`Assembly3JsonError`]).
+enum BadVertex<'a> {
+    NotArray(&'a str),
+    Length(usize),
+    Coordinate(&'a NumberError),
 }
 
-fn piece_vertex(f: &mut fmt::Formatter<'_>, at: &VertexAt) -> fmt::Result {
-    write!(
-        f,
-        "part {}: piece {} vertex {}",
-        quote(&at.part),
-        at.ring,
-        at.vertex
-    )
+/// The message of a bad vertex with `dim` coordinates: in a polygon of a planar part
+/// (`dim` 2) or in a piece of a polyhedral one (`dim` 3).
+fn vertex_message(
+    f: &mut fmt::Formatter<'_>,
+    dim: usize,
+    at: &VertexAt,
+    bad: BadVertex<'_>,
+) -> fmt::Result {
+    let (ring, xyz) = if dim == 2 {
+        ("polygon", "[x, y]")
+    } else {
+        ("piece", "[x, y, z]")
+    };
+    let (part, i, v) = (quote(&at.part), at.ring, at.vertex);
+    write!(f, "part {part}: {ring} {i} vertex {v}: ")?;
+    match bad {
+        BadVertex::NotArray(found) => write!(f, "a vertex must be {xyz}, found {found}"),
+        BadVertex::Length(found) => {
+            write!(f, "a vertex must have {dim} coordinates, found {found}")
+        }
+        BadVertex::Coordinate(source) => write!(f, "{source}"),
+    }
 }
 
 impl fmt::Display for Assembly2JsonError {
@@ -263,18 +275,9 @@ impl fmt::Display for Assembly2JsonError {
                 "part {}: polygon {polygon} must be an array of vertices, found {found}",
                 quote(part)
             ),
-            E::VertexNotArray { at, found } => {
-                polygon_vertex(f, at)?;
-                write!(f, ": a vertex must be [x, y], found {found}")
-            }
-            E::VertexLength { at, found } => {
-                polygon_vertex(f, at)?;
-                write!(f, ": a vertex must have 2 coordinates, found {found}")
-            }
-            E::Coordinate { at, source } => {
-                polygon_vertex(f, at)?;
-                write!(f, ": {source}")
-            }
+            E::VertexNotArray { at, found } => vertex_message(f, 2, at, BadVertex::NotArray(found)),
+            E::VertexLength { at, found } => vertex_message(f, 2, at, BadVertex::Length(*found)),
+            E::Coordinate { at, source } => vertex_message(f, 2, at, BadVertex::Coordinate(source)),
         }
     }
 }
@@ -357,18 +360,9 @@ impl fmt::Display for Assembly3JsonError {
                 "part {}: piece {piece} has no \"vertices\" array",
                 quote(part)
             ),
-            E::VertexNotArray { at, found } => {
-                piece_vertex(f, at)?;
-                write!(f, ": a vertex must be [x, y, z], found {found}")
-            }
-            E::VertexLength { at, found } => {
-                piece_vertex(f, at)?;
-                write!(f, ": a vertex must have 3 coordinates, found {found}")
-            }
-            E::Coordinate { at, source } => {
-                piece_vertex(f, at)?;
-                write!(f, ": {source}")
-            }
+            E::VertexNotArray { at, found } => vertex_message(f, 3, at, BadVertex::NotArray(found)),
+            E::VertexLength { at, found } => vertex_message(f, 3, at, BadVertex::Length(*found)),
+            E::Coordinate { at, source } => vertex_message(f, 3, at, BadVertex::Coordinate(source)),
         }
     }
 }
