@@ -12,6 +12,9 @@
 //!
 //! These helpers live at the bottom of the crate (in `exact`, which everything may use) so
 //! that the geometry, contact and relational modules can quote names in their own errors.
+//!
+//! [`check_parts`] is the check of a model's parts and their names that the planar and the
+//! polyhedral assemblies share (at least two parts, names non-empty and distinct).
 
 use std::fmt::Write as _;
 
@@ -219,6 +222,60 @@ pub fn one_line(message: &str) -> String {
 /// ```
 pub fn strip_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// The first problem of a model's list of parts ([`check_parts`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PartsProblem<'a> {
+    /// Fewer than two parts (their number).
+    TooFew(usize),
+    /// A part whose name is empty (its index).
+    EmptyName(usize),
+    /// A name an earlier part already has.
+    DuplicateName(&'a str),
+    /// A part without geometry (its name).
+    NoGeometry(&'a str),
+}
+
+/// The check every assembly starts with, before any geometry: at least two parts, then part
+/// by part, in order, a name that is not empty, a name no earlier part has, and some
+/// geometry (`empty` is whether the part has none). The planar and the polyhedral
+/// assemblies share it ([`Assembly2::new`](crate::geom2::Assembly2::new),
+/// [`Assembly3::new`](crate::geom3::Assembly3::new)).
+///
+/// ```
+/// use apart::exact::text::{PartsProblem, check_parts};
+/// fn check<'a>(parts: &'a [(&'static str, usize)]) -> Result<(), PartsProblem<'a>> {
+///     check_parts(parts, |p| p.0, |p| p.1 == 0) // (name, pieces)
+/// }
+/// assert_eq!(check(&[("A", 1)]), Err(PartsProblem::TooFew(1)));
+/// assert_eq!(check(&[("A", 1), ("", 1), ("A", 0)]), Err(PartsProblem::EmptyName(1)));
+/// assert_eq!(check(&[("A", 1), ("A", 0)]), Err(PartsProblem::DuplicateName("A")));
+/// assert_eq!(check(&[("A", 0), ("", 1)]), Err(PartsProblem::NoGeometry("A")));
+/// assert_eq!(check(&[("A", 1), ("B", 2)]), Ok(()));
+/// ```
+pub fn check_parts<'a, T>(
+    parts: &'a [T],
+    name: impl Fn(&'a T) -> &'a str,
+    empty: impl Fn(&T) -> bool,
+) -> Result<(), PartsProblem<'a>> {
+    if parts.len() < 2 {
+        return Err(PartsProblem::TooFew(parts.len()));
+    }
+    let mut seen = std::collections::HashSet::new();
+    for (i, p) in parts.iter().enumerate() {
+        let n = name(p);
+        if n.is_empty() {
+            return Err(PartsProblem::EmptyName(i));
+        }
+        if !seen.insert(n) {
+            return Err(PartsProblem::DuplicateName(n));
+        }
+        if empty(p) {
+            return Err(PartsProblem::NoGeometry(n));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -12,10 +12,10 @@ use super::clip::{RatPoint, interior_witness};
 use super::convex::convex_pieces;
 use super::polygon::{P2, PolygonError, normalize_ring};
 use super::{blocked_arc, minkowski_difference};
+use crate::exact::text::{PartsProblem, check_parts};
 use crate::exact::{Grid, Kernel, KernelError, ModelGrid, fits_exact_i64};
 use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
-use std::collections::HashSet;
 use std::fmt;
 
 /// A part as read from a file: a name and one or more vertex rings with exact coordinates.
@@ -127,21 +127,12 @@ impl Assembly2 {
     /// assert!(Assembly2::new(None, vec![a, c]).is_err()); // overlap
     /// ```
     pub fn new(name: Option<String>, parts: Vec<PartInput>) -> Result<Assembly2, AssemblyError> {
-        if parts.len() < 2 {
-            return Err(AssemblyError::TooFewParts(parts.len()));
-        }
-        let mut seen = HashSet::new();
-        for (i, p) in parts.iter().enumerate() {
-            if p.name.is_empty() {
-                return Err(AssemblyError::EmptyName(i));
-            }
-            if !seen.insert(p.name.as_str()) {
-                return Err(AssemblyError::DuplicateName(p.name.clone()));
-            }
-            if p.polygons.is_empty() {
-                return Err(AssemblyError::NoPolygon(p.name.clone()));
-            }
-        }
+        check_parts(&parts, |p| &p.name, |p| p.polygons.is_empty()).map_err(|e| match e {
+            PartsProblem::TooFew(n) => AssemblyError::TooFewParts(n),
+            PartsProblem::EmptyName(i) => AssemblyError::EmptyName(i),
+            PartsProblem::DuplicateName(n) => AssemblyError::DuplicateName(n.to_string()),
+            PartsProblem::NoGeometry(n) => AssemblyError::NoPolygon(n.to_string()),
+        })?;
         let ModelGrid { grid, max_bits } = ModelGrid::of(
             parts
                 .iter()

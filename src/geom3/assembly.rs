@@ -9,11 +9,11 @@
 
 use super::blocked::{OriginPosition3, blocked_region};
 use super::hull::{Hull, HullError, P3};
+use crate::exact::text::{PartsProblem, check_parts};
 use crate::exact::{Exact, Grid, Kernel, Kernel3, ModelGrid, Sign, fits_exact_i64};
 use num_bigint::{BigInt, ToBigInt};
 use num_rational::BigRational;
 use num_traits::Zero;
-use std::collections::HashSet;
 use std::fmt;
 
 /// A rational point of R³ (the one rational point type, [`crate::exact::RatPoint`], in three
@@ -186,21 +186,12 @@ pub struct Assembly3 {
 impl Assembly3 {
     /// Validates and builds a polyhedral assembly.
     pub fn new(name: Option<String>, parts: Vec<PartInput3>) -> Result<Assembly3, Assembly3Error> {
-        if parts.len() < 2 {
-            return Err(Assembly3Error::TooFewParts(parts.len()));
-        }
-        let mut seen = HashSet::new();
-        for (i, p) in parts.iter().enumerate() {
-            if p.name.is_empty() {
-                return Err(Assembly3Error::EmptyName(i));
-            }
-            if !seen.insert(p.name.as_str()) {
-                return Err(Assembly3Error::DuplicateName(p.name.clone()));
-            }
-            if p.pieces.is_empty() {
-                return Err(Assembly3Error::NoPiece(p.name.clone()));
-            }
-        }
+        check_parts(&parts, |p| &p.name, |p| p.pieces.is_empty()).map_err(|e| match e {
+            PartsProblem::TooFew(n) => Assembly3Error::TooFewParts(n),
+            PartsProblem::EmptyName(i) => Assembly3Error::EmptyName(i),
+            PartsProblem::DuplicateName(n) => Assembly3Error::DuplicateName(n.to_string()),
+            PartsProblem::NoGeometry(n) => Assembly3Error::NoPiece(n.to_string()),
+        })?;
         let ModelGrid { grid, max_bits } = ModelGrid::of(
             parts
                 .iter()
