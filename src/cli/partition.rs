@@ -3,15 +3,11 @@
 //! contact model) the locally free splits, see [`super::partition_infinitesimal`].
 
 use super::{Error, KernelChoice, Outcome};
-use crate::exact::{self, Kernel3};
-use crate::geom2::Assembly2;
-use crate::geom3::Assembly3;
 use crate::io::answers::partition::PartitionAnswer;
-use crate::io::answers::translation::{Build, Question, ask};
+use crate::io::answers::translation::{Build, Describing, ask};
 use crate::io::answers::{Describe, Kernel, json_or_text};
 use crate::io::load::Loader;
 use crate::io::progress::Bars;
-use crate::plan::{TranslationNdbg2, TranslationNdbg3};
 use std::path::PathBuf;
 
 /// Arguments of `apart partition`.
@@ -65,31 +61,17 @@ pub enum Motion {
     Infinitesimal,
 }
 
-impl PartitionArgs {
-    fn answer<N: Describe>(&self, ndbg: &N, names: &[String], kernel: Kernel) -> Answer {
+/// The printed answer and whether it is yes.
+type Answer = Result<(String, bool), Error>;
+
+impl Describing for PartitionArgs {
+    type Answer = Answer;
+    fn describe<N: Describe>(&self, ndbg: &N, names: &[String], kernel: Kernel) -> Answer {
         let all = self.all.then_some(self.cap);
         let answer = PartitionAnswer::find(ndbg, names, all, kernel, &mut Bars::new(self.quiet))
             .map_err(|e| Error::file(&self.file, e))?;
         let printed = json_or_text(self.json, || answer.json(), || answer.text());
         Ok((printed, answer.yes()))
-    }
-}
-
-/// The printed answer and whether it is yes.
-type Answer = Result<(String, bool), Error>;
-
-impl Question for PartitionArgs {
-    type Answer = Answer;
-    fn planar<K: exact::Kernel>(
-        &self,
-        a: &Assembly2,
-        n: &TranslationNdbg2<K>,
-        k: Kernel,
-    ) -> Answer {
-        self.answer(n, &a.names(), k)
-    }
-    fn spatial<K: Kernel3>(&self, a: &Assembly3, n: &TranslationNdbg3<K>, k: Kernel) -> Answer {
-        self.answer(n, &a.names(), k)
     }
 }
 

@@ -2,16 +2,12 @@
 //! number of assembly trees.
 
 use super::{Error, KernelChoice, Outcome};
-use crate::exact::{self, Kernel3};
-use crate::geom2::Assembly2;
-use crate::geom3::Assembly3;
 use crate::io::answers::sequence::SequenceAnswer;
-use crate::io::answers::translation::{Build, Question, ask};
+use crate::io::answers::translation::{Build, Describing, ask};
 use crate::io::answers::{Describe, Kernel, json_or_text};
 use crate::io::load::Loader;
 use crate::io::progress::Bars;
 use crate::plan::AndOrLimits;
-use crate::plan::{TranslationNdbg2, TranslationNdbg3};
 use std::path::PathBuf;
 
 /// Arguments of `apart sequence`.
@@ -42,8 +38,12 @@ pub struct SequenceArgs {
     pub quiet: bool,
 }
 
-impl SequenceArgs {
-    fn answer<N: Describe>(&self, ndbg: &N, names: &[String], kernel: Kernel) -> Answer {
+/// The printed answer and whether it is yes.
+type Answer = Result<(String, bool), Error>;
+
+impl Describing for SequenceArgs {
+    type Answer = Answer;
+    fn describe<N: Describe>(&self, ndbg: &N, names: &[String], kernel: Kernel) -> Answer {
         let count = self.count.then_some(AndOrLimits {
             max_nodes: self.max_nodes,
             max_splits_per_node: self.max_splits,
@@ -56,24 +56,6 @@ impl SequenceArgs {
             json_or_text(self.json, || answer.json(), || answer.text())
         };
         Ok((printed, answer.yes()))
-    }
-}
-
-/// The printed answer and whether it is yes.
-type Answer = Result<(String, bool), Error>;
-
-impl Question for SequenceArgs {
-    type Answer = Answer;
-    fn planar<K: exact::Kernel>(
-        &self,
-        a: &Assembly2,
-        n: &TranslationNdbg2<K>,
-        k: Kernel,
-    ) -> Answer {
-        self.answer(n, &a.names(), k)
-    }
-    fn spatial<K: Kernel3>(&self, a: &Assembly3, n: &TranslationNdbg3<K>, k: Kernel) -> Answer {
-        self.answer(n, &a.names(), k)
     }
 }
 

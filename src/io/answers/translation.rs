@@ -4,7 +4,7 @@
 //! kernel flag and the model's size pick ([`with_kernel!`](crate::with_kernel)), built once
 //! with a progress bar over the pairs of pieces, and handed to a [`Question`].
 
-use super::Kernel as Printed;
+use super::{Describe, Kernel as Printed};
 use crate::exact::{Kernel, Kernel3, KernelChoice, KernelError};
 use crate::geom2::Assembly2;
 use crate::geom3::Assembly3;
@@ -30,6 +30,41 @@ pub trait Question {
         ndbg: &TranslationNdbg3<K>,
         kernel: Printed<'_>,
     ) -> Self::Answer;
+}
+
+/// A question that asks the same of a planar and a polyhedral NDBG: only what
+/// [`Describe`] says of its splits and motions, with the part names (`partition` and
+/// `sequence`); every such question is a [`Question`].
+pub trait Describing {
+    /// The answer.
+    type Answer;
+    /// The answer for an NDBG, its part names and its kernel as printed.
+    fn describe<N: Describe>(
+        &self,
+        ndbg: &N,
+        names: &[String],
+        kernel: Printed<'_>,
+    ) -> Self::Answer;
+}
+
+impl<D: Describing> Question for D {
+    type Answer = D::Answer;
+    fn planar<K: Kernel>(
+        &self,
+        a: &Assembly2,
+        n: &TranslationNdbg2<K>,
+        k: Printed<'_>,
+    ) -> D::Answer {
+        self.describe(n, &a.names(), k)
+    }
+    fn spatial<K: Kernel3>(
+        &self,
+        a: &Assembly3,
+        n: &TranslationNdbg3<K>,
+        k: Printed<'_>,
+    ) -> D::Answer {
+        self.describe(n, &a.names(), k)
+    }
 }
 
 /// How the NDBG is built: the kernel asked for, and its progress bar on stderr.
