@@ -320,7 +320,9 @@ macro_rules! fixed_width_row_num {
             fn group_parallel(rows: &[&[Self]]) -> Classes {
                 int_group_parallel(rows)
             }
-            #[inline]
+            // always: a call per update (its `I256` products do not inline by themselves)
+            // costs a quarter more instructions in a 6×6 elimination (callgrind, det6/i256)
+            #[inline(always)]
             fn pivot_update(
                 x: &Self,
                 x_r: &Self,
