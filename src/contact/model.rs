@@ -22,6 +22,7 @@
 
 use super::error::{ContactError, ContactProblem, ContactVector};
 pub use super::rows::{ContactRows, PairConstraint, Suggestion, TwistCheck};
+use crate::exact::text::{NameProblem, check_names};
 use crate::exact::{Exact, RowSet, linalg};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -190,15 +191,12 @@ impl ContactModel {
         if parts.len() < 2 {
             return Err(ContactError::TooFewParts { found: parts.len() });
         }
-        let mut seen = std::collections::HashSet::new();
-        for (i, p) in parts.iter().enumerate() {
-            if p.is_empty() {
-                return Err(ContactError::EmptyPartName { part: i });
-            }
-            if !seen.insert(p.as_str()) {
-                return Err(ContactError::DuplicatePartName { name: p.clone() });
-            }
-        }
+        check_names(&parts).map_err(|e| match e {
+            NameProblem::EmptyName(part) => ContactError::EmptyPartName { part },
+            NameProblem::DuplicateName(name) => ContactError::DuplicatePartName {
+                name: name.to_string(),
+            },
+        })?;
         let model = ContactModel {
             name,
             dimension,

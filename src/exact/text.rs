@@ -16,6 +16,7 @@
 //! [`check_parts`] is the check of a model's parts and their names that the planar and the
 //! polyhedral assemblies share (at least two parts, names non-empty and distinct).
 
+use std::collections::HashSet;
 use std::fmt::Write as _;
 
 /// Longest user text echoed in a message, in characters (longer text is cut, with an
@@ -262,20 +263,67 @@ pub fn check_parts<'a, T>(
     if parts.len() < 2 {
         return Err(PartsProblem::TooFew(parts.len()));
     }
-    let mut seen = std::collections::HashSet::new();
+    let mut seen = HashSet::new();
     for (i, p) in parts.iter().enumerate() {
         let n = name(p);
-        if n.is_empty() {
-            return Err(PartsProblem::EmptyName(i));
-        }
-        if !seen.insert(n) {
-            return Err(PartsProblem::DuplicateName(n));
-        }
+        fresh_name(&mut seen, i, n)?;
         if empty(p) {
             return Err(PartsProblem::NoGeometry(n));
         }
     }
     Ok(())
+}
+
+/// A problem of a model's part names ([`check_names`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NameProblem<'a> {
+    /// A part whose name is empty (its index).
+    EmptyName(usize),
+    /// A name an earlier part already has.
+    DuplicateName(&'a str),
+}
+
+impl<'a> From<NameProblem<'a>> for PartsProblem<'a> {
+    fn from(p: NameProblem<'a>) -> PartsProblem<'a> {
+        match p {
+            NameProblem::EmptyName(i) => PartsProblem::EmptyName(i),
+            NameProblem::DuplicateName(n) => PartsProblem::DuplicateName(n),
+        }
+    }
+}
+
+/// The name half of [`check_parts`] (no count, no geometry), for a model whose parts are
+/// only names, or a reader that checks the names before anything else: none empty, none
+/// twice, in order.
+///
+/// ```
+/// use apart::exact::text::{NameProblem, check_names};
+/// let names = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+/// assert_eq!(check_names(&names(&["A"])), Ok(()));
+/// assert_eq!(check_names(&names(&["A", "B", "A"])), Err(NameProblem::DuplicateName("A")));
+/// assert_eq!(check_names(&names(&["A", ""])), Err(NameProblem::EmptyName(1)));
+/// ```
+pub fn check_names(names: &[String]) -> Result<(), NameProblem<'_>> {
+    let mut seen = HashSet::new();
+    names
+        .iter()
+        .enumerate()
+        .try_for_each(|(i, n)| fresh_name(&mut seen, i, n))
+}
+
+/// Part `i`'s name `n`, not empty and not in `seen` (then added to it).
+fn fresh_name<'a>(
+    seen: &mut HashSet<&'a str>,
+    i: usize,
+    n: &'a str,
+) -> Result<(), NameProblem<'a>> {
+    if n.is_empty() {
+        Err(NameProblem::EmptyName(i))
+    } else if !seen.insert(n) {
+        Err(NameProblem::DuplicateName(n))
+    } else {
+        Ok(())
+    }
 }
 
 #[cfg(test)]

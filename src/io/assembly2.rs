@@ -14,7 +14,7 @@
 //! of the common grid ([`crate::exact::max_grid_bits`]).
 
 use super::error::{Assembly2JsonError, InputError, VertexAt};
-use super::json::{check_grid, json_kind, number_from_json};
+use super::json::{check_grid, json_kind, vertex_from_json};
 use crate::exact::text::strip_bom;
 use crate::geom2::{Assembly2, PartInput, RatPoint};
 use serde_json::Value;
@@ -26,23 +26,7 @@ pub fn parse_json(text: &str) -> Result<Value, InputError> {
 }
 
 fn point(v: &Value, at: &dyn Fn() -> VertexAt) -> Result<RatPoint, Assembly2JsonError> {
-    let a = v
-        .as_array()
-        .ok_or_else(|| Assembly2JsonError::VertexNotArray {
-            at: at(),
-            found: json_kind(v),
-        })?;
-    if a.len() != 2 {
-        return Err(Assembly2JsonError::VertexLength {
-            at: at(),
-            found: a.len(),
-        });
-    }
-    let c = |k: usize| {
-        number_from_json(&a[k])
-            .map_err(|source| Assembly2JsonError::Coordinate { at: at(), source })
-    };
-    Ok([c(0)?, c(1)?])
+    vertex_from_json(v, at).map_err(Assembly2JsonError::Vertex)
 }
 
 fn ring(v: &Value, part: &str, k: usize) -> Result<Vec<RatPoint>, Assembly2JsonError> {
@@ -130,14 +114,18 @@ fn parts2(doc: &Value) -> Result<(Option<String>, Vec<PartInput>), Assembly2Json
 /// Reads and validates a planar assembly from JSON text.
 ///
 /// ```
-/// use apart::io::{Assembly2JsonError, InputError, VertexAt, read_assembly2};
+/// use apart::io::{Assembly2JsonError, InputError, VertexAt, VertexError, VertexProblem, read_assembly2};
 /// let a = read_assembly2(r#"{"parts": [{"name": "A", "polygon": [[0,0],[1,0],[1,1],[0,1]]},
 ///                                      {"name": "B", "polygon": [[1,0],["2",0],[2,"1"],[1,1]]}]}"#).unwrap();
 /// assert_eq!(a.names(), vec!["A", "B"]);
 /// let e = read_assembly2(r#"{"parts": [{"name": "A", "polygon": [[0,0],[1,"x"],[1,1]]}]}"#).unwrap_err();
 /// assert!(matches!(
 ///     e,
-///     InputError::Assembly2Json(Assembly2JsonError::Coordinate { at: VertexAt { ring: 0, vertex: 1, .. }, .. })
+///     InputError::Assembly2Json(Assembly2JsonError::Vertex(VertexError {
+///         at: VertexAt { ring: 0, vertex: 1, .. },
+///         problem: VertexProblem::Coordinate(_),
+///         ..
+///     }))
 /// ));
 /// ```
 pub fn read_assembly2(text: &str) -> Result<Assembly2, InputError> {

@@ -29,7 +29,7 @@
 //!   without a word.
 
 use super::error::{Assembly3JsonError, InputError, ObjError, VertexAt};
-use super::json::{check_grid, json_kind, number_from_json};
+use super::json::{check_grid, json_kind, vertex_from_json};
 use crate::exact::parse_rational;
 use crate::exact::text::strip_bom;
 use crate::geom3::{Assembly3, PartInput3, PieceInput, RatPoint3};
@@ -82,20 +82,7 @@ fn parts3(doc: &Value) -> Result<(Option<String>, Vec<PartInput3>), Assembly3Jso
                     ring: k,
                     vertex: vi,
                 };
-                let a = v.as_array().ok_or_else(|| E::VertexNotArray {
-                    at: at(),
-                    found: json_kind(v),
-                })?;
-                if a.len() != 3 {
-                    return Err(E::VertexLength {
-                        at: at(),
-                        found: a.len(),
-                    });
-                }
-                let c = |j: usize| {
-                    number_from_json(&a[j]).map_err(|source| E::Coordinate { at: at(), source })
-                };
-                vs.push([c(0)?, c(1)?, c(2)?]);
+                vs.push(vertex_from_json(v, at).map_err(E::Vertex)?);
             }
             let pname_k = piece
                 .get("name")

@@ -103,7 +103,7 @@ impl From<Assembly3Error> for InputError {
     }
 }
 
-/// A vertex of a planar JSON assembly: the part's name, the polygon and the vertex.
+/// A vertex in a JSON assembly: the part's name, the polygon (or piece) and the vertex.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct VertexAt {
     /// The part's name.
@@ -179,58 +179,70 @@ pub enum Assembly2JsonError {
         /// The kind of value found.
         found: &'static str,
     },
-    /// A vertex that is not an array.
-    VertexNotArray {
-        /// The vertex.
-        at: VertexAt,
-        /// The kind of value found.
+    /// A vertex that is not a point.
+    Vertex(VertexError),
+}
+
+/// A vertex of either JSON format that is not a point: where it is, how many coordinates a
+/// vertex has there, and what is wrong (the [`Assembly2JsonError::Vertex`] and
+/// [`Assembly3JsonError::Vertex`] variants; the one reader is `io::json::vertex_from_json`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct VertexError {
+    /// The vertex.
+    pub at: VertexAt,
+    /// The coordinates a vertex has here: 2 in a polygon of a planar part, 3 in a piece of a
+    /// polyhedral one.
+    pub dim: usize,
+    /// What is wrong.
+    pub problem: VertexProblem,
+}
+
+/// What is wrong with a vertex ([`VertexError`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum VertexProblem {
+    /// Not an array.
+    NotArray {
+        /// The kind of value found ([`crate::io::json::json_kind`]).
         found: &'static str,
     },
-    /// A vertex without exactly two coordinates.
-    VertexLength {
-        /// The vertex.
-        at: VertexAt,
+    /// An array of another length than [`VertexError::dim`].
+    Length {
         /// The number of coordinates found.
         found: usize,
     },
     /// A coordinate that is not an exact number.
-    Coordinate {
-        /// The vertex.
-        at: VertexAt,
-        /// Why the coordinate is not a number.
-        source: NumberError,
-    },
+    Coordinate(NumberError),
 }
 
-/// What is wrong with a vertex, in either JSON format (the vertex variants of
-/// [`Assembly2JsonError`] and [`Assembly3JsonError`]).
-enum BadVertex<'a> {
-    NotArray(&'a str),
-    Length(usize),
-    Coordinate(&'a NumberError),
-}
-
-/// The message of a bad vertex with `dim` coordinates: in a polygon of a planar part
-/// (`dim` 2) or in a piece of a polyhedral one (`dim` 3).
-fn vertex_message(
-    f: &mut fmt::Formatter<'_>,
-    dim: usize,
-    at: &VertexAt,
-    bad: BadVertex<'_>,
-) -> fmt::Result {
-    let (ring, xyz) = if dim == 2 {
-        ("polygon", "[x, y]")
-    } else {
-        ("piece", "[x, y, z]")
-    };
-    let (part, i, v) = (quote(&at.part), at.ring, at.vertex);
-    write!(f, "part {part}: {ring} {i} vertex {v}: ")?;
-    match bad {
-        BadVertex::NotArray(found) => write!(f, "a vertex must be {xyz}, found {found}"),
-        BadVertex::Length(found) => {
-            write!(f, "a vertex must have {dim} coordinates, found {found}")
+impl fmt::Display for VertexError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (ring, xyz) = if self.dim == 2 {
+            ("polygon", "[x, y]")
+        } else {
+            ("piece", "[x, y, z]")
+        };
+        let (part, i, v) = (quote(&self.at.part), self.at.ring, self.at.vertex);
+        write!(f, "part {part}: {ring} {i} vertex {v}: ")?;
+        match &self.problem {
+            VertexProblem::NotArray { found } => write!(f, "a vertex must be {xyz}, found {found}"),
+            VertexProblem::Length { found } => {
+                write!(
+                    f,
+                    "a vertex must have {} coordinates, found {found}",
+                    self.dim
+                )
+            }
+            VertexProblem::Coordinate(source) => write!(f, "{source}"),
         }
-        BadVertex::Coordinate(source) => write!(f, "{source}"),
+    }
+}
+
+impl Error for VertexError {
+    fn source(&self) -> Option<&(dyn Error + 'static)> {
+        match &self.problem {
+            VertexProblem::Coordinate(source) => Some(source),
+            _ => None,
+        }
     }
 }
 
@@ -275,9 +287,7 @@ impl fmt::Display for Assembly2JsonError {
                 "part {}: polygon {polygon} must be an array of vertices, found {found}",
                 quote(part)
             ),
-            E::VertexNotArray { at, found } => vertex_message(f, 2, at, BadVertex::NotArray(found)),
-            E::VertexLength { at, found } => vertex_message(f, 2, at, BadVertex::Length(*found)),
-            E::Coordinate { at, source } => vertex_message(f, 2, at, BadVertex::Coordinate(source)),
+            E::Vertex(e) => e.fmt(f),
         }
     }
 }
@@ -285,7 +295,7 @@ impl fmt::Display for Assembly2JsonError {
 impl Error for Assembly2JsonError {
     fn source(&self) -> Option<&(dyn Error + 'static)> {
         match self {
-            Assembly2JsonError::Coordinate { source, .. } => Some(source),
+            Assembly2JsonError::Vertex(e) => e.source(),
             _ => None,
         }
     }
@@ -318,27 +328,8 @@ pub enum Assembly3JsonError {
         /// The piece's index in the part.
         piece: usize,
     },
-    /// A vertex that is not an array (`at.ring` is the piece).
-    VertexNotArray {
-        /// The vertex.
-        at: VertexAt,
-        /// The kind of value found.
-        found: &'static str,
-    },
-    /// A vertex without exactly three coordinates.
-    VertexLength {
-        /// The vertex.
-        at: VertexAt,
-        /// The number of coordinates found.
-        found: usize,
-    },
-    /// A coordinate that is not an exact number.
-    Coordinate {
-        /// The vertex.
-        at: VertexAt,
-        /// Why the coordinate is not a number.
-        source: NumberError,
-    },
+    /// A vertex that is not a point (`at.ring` is the piece).
+    Vertex(VertexError),
 }
 
 impl fmt::Display for Assembly3JsonError {
@@ -360,9 +351,7 @@ impl fmt::Display for Assembly3JsonError {
                 "part {}: piece {piece} has no \"vertices\" array",
                 quote(part)
             ),
-            E::VertexNotArray { at, found } => vertex_message(f, 3, at, BadVertex::NotArray(found)),
-            E::VertexLength { at, found } => vertex_message(f, 3, at, BadVertex::Length(*found)),
-            E::Coordinate { at, source } => vertex_message(f, 3, at, BadVertex::Coordinate(source)),
+            E::Vertex(e) => e.fmt(f),
         }
     }
 }
@@ -370,7 +359,7 @@ impl fmt::Display for Assembly3JsonError {
 impl Error for Assembly3JsonError {
     fn source(&self) -> Option<&(dyn Error + 'static)> {
         match self {
-            Assembly3JsonError::Coordinate { source, .. } => Some(source),
+            Assembly3JsonError::Vertex(e) => e.source(),
             _ => None,
         }
     }

@@ -5,6 +5,7 @@
 //! number (read through its source text, so `0.1` is 1/10) or a string in any
 //! form [`crate::exact::parse_rational`] accepts.
 
+use super::error::{VertexAt, VertexError, VertexProblem};
 use crate::exact::{Grid, NumberError, format_rational, max_grid_bits, parse_rational};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -49,6 +50,33 @@ pub fn number_from_json(v: &Value) -> Result<BigRational, NumberError> {
 
 /// Checks that the common grid of a model's numbers stays within
 /// [`crate::exact::max_grid_bits`] ([`Grid::common_bounded`]); the readers call it before
+/// A vertex of `D` exact coordinates: an array of `D` numbers as [`number_from_json`] reads
+/// them, the planar (`D` = 2) and the polyhedral (`D` = 3) JSON formats alike; `at` names the
+/// vertex in the error.
+pub fn vertex_from_json<const D: usize>(
+    v: &Value,
+    at: impl Fn() -> VertexAt,
+) -> Result<[BigRational; D], VertexError> {
+    let err = |problem| VertexError {
+        at: at(),
+        dim: D,
+        problem,
+    };
+    let a = v.as_array().ok_or_else(|| {
+        err(VertexProblem::NotArray {
+            found: json_kind(v),
+        })
+    })?;
+    if a.len() != D {
+        return Err(err(VertexProblem::Length { found: a.len() }));
+    }
+    let coords = a
+        .iter()
+        .map(|c| number_from_json(c).map_err(|e| err(VertexProblem::Coordinate(e))))
+        .collect::<Result<Vec<_>, _>>()?;
+    <[BigRational; D]>::try_from(coords).map_err(|c| err(VertexProblem::Length { found: c.len() }))
+}
+
 /// validating a model, so no predicate ever runs on an exploding grid.
 pub fn check_grid<'a, I>(values: I) -> Result<(), crate::exact::GridTooLarge>
 where
@@ -73,6 +101,32 @@ pub fn json_kind(v: &Value) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn vertices_of_either_dimension() {
+        let at = || VertexAt {
+            part: "A".into(),
+            ring: 1,
+            vertex: 2,
+        };
+        let v = |t: &str| serde_json::from_str::<Value>(t).unwrap();
+        let r = |x: i64| BigRational::from_integer(x.into());
+        assert_eq!(
+            vertex_from_json::<3>(&v("[1, \"2\", 3]"), at),
+            Ok([r(1), r(2), r(3)])
+        );
+        let e = vertex_from_json::<2>(&v("[1, 2, 3]"), at).unwrap_err();
+        assert_eq!(
+            (e.dim, &e.problem),
+            (2, &VertexProblem::Length { found: 3 })
+        );
+        assert_eq!(e.at, at());
+        let e = vertex_from_json::<3>(&v("{}"), at).unwrap_err();
+        assert_eq!(e.problem, VertexProblem::NotArray { found: "an object" });
+        let e = vertex_from_json::<2>(&v("[1, true]"), at).unwrap_err();
+        assert!(matches!(e.problem, VertexProblem::Coordinate(_)));
+        assert!(std::error::Error::source(&e).is_some());
+    }
 
     #[test]
     fn exact_json_numbers() {

@@ -32,4 +32,7 @@ pub use assembly3::{
     OBJ_FREE_FORM, OBJ_IGNORED, assembly3_from_json, is_assembly3_json, parts3_from_json,
     parts3_from_obj, read_obj,
 };
-pub use error::{Assembly2JsonError, Assembly3JsonError, InputError, ObjError, VertexAt};
+pub use error::{
+    Assembly2JsonError, Assembly3JsonError, InputError, ObjError, VertexAt, VertexError,
+    VertexProblem,
+};

@@ -31,6 +31,7 @@ pub use error::{
 use crate::contact::model::Vector;
 use crate::contact::{Contact, ContactModel};
 use crate::exact::NumberError;
+use crate::exact::text::{NameProblem, check_names};
 use num_rational::BigRational;
 use serde_json::{Map, Value, json};
 
@@ -276,15 +277,12 @@ pub fn contact_model_from_json(doc: &Value) -> Result<ContactModel, ContactJsonE
         })
         .collect::<Result<_, _>>()?;
     // names checked here, before the model's own validation
-    let mut seen = std::collections::HashSet::new();
-    for (i, n) in names.iter().enumerate() {
-        if n.is_empty() {
-            return Err(E::EmptyPartName { part: i });
-        }
-        if !seen.insert(n.as_str()) {
-            return Err(E::DuplicatePartName { name: n.clone() });
-        }
-    }
+    check_names(&names).map_err(|e| match e {
+        NameProblem::EmptyName(part) => E::EmptyPartName { part },
+        NameProblem::DuplicateName(name) => E::DuplicatePartName {
+            name: name.to_string(),
+        },
+    })?;
     let contacts = obj.get("contacts").ok_or(E::MissingContacts)?;
     let contacts = contacts.as_array().ok_or_else(|| E::ContactsNotArray {
         found: kind(contacts),
