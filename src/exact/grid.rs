@@ -235,7 +235,12 @@ impl Grid {
 
     /// The grid integer of `x` (exact: `D` is a multiple of `x`'s denominator).
     pub fn scale(&self, x: &BigRational) -> BigInt {
-        x.numer() * (&self.denominator / x.denom())
+        // the common cases without a division (or a product): integer coordinates, a grid of 1
+        match (x.denom().is_one(), self.denominator.is_one()) {
+            (true, true) => x.numer().clone(),
+            (true, false) => x.numer() * &self.denominator,
+            _ => x.numer() * (&self.denominator / x.denom()),
+        }
     }
 
     /// The rational a grid integer stands for.
@@ -246,7 +251,7 @@ impl Grid {
 
 /// Number of bits of `|x|` (0 for 0).
 pub fn bits(x: &BigInt) -> u64 {
-    x.abs().bits()
+    x.bits() // of the magnitude: no copy of |x|
 }
 
 #[cfg(test)]
