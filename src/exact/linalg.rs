@@ -174,8 +174,11 @@ fn eliminate<N: RowNum>(a: &mut [N], n: usize) -> (bool, N) {
     let mut float_sign = Sign::Positive;
     let mut prev = N::one();
     for k in 0..n {
-        let mut best: Option<usize> = None;
-        for i in k..n {
+        // a ring takes the diagonal entry whenever it is nonzero (the common case: no
+        // search), else the first nonzero entry below it; a float the largest of the column
+        let diagonal = N::EXACT && !a[k * n + k].sign().is_zero();
+        let mut best: Option<usize> = diagonal.then_some(k);
+        for i in (k..n).take(if diagonal { 0 } else { n }) {
             if a[i * n + k].sign().is_zero() {
                 continue;
             }
