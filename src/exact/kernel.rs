@@ -441,12 +441,15 @@ macro_rules! f64_coordinates {
         fn to_rational(c: &f64) -> BigRational {
             f64_to_rational(*c)
         }
+        #[inline]
         fn sub(a: &f64, b: &f64) -> f64 {
             a - b
         }
+        #[inline]
         fn add(a: &f64, b: &f64) -> f64 {
             a + b
         }
+        #[inline]
         fn neg(a: &f64) -> f64 {
             -a
         }
@@ -459,9 +462,11 @@ impl Kernel for RobustF64 {
     const EXACT: bool = false;
 
     f64_coordinates!();
+    #[inline]
     fn sign(a: &f64) -> Sign {
         Sign::of(a)
     }
+    #[inline]
     fn cross_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
         let o = robust::Coord { x: 0.0, y: 0.0 };
         Sign::of(&robust::orient2d(
@@ -470,6 +475,7 @@ impl Kernel for RobustF64 {
             robust::Coord { x: v[0], y: v[1] },
         ))
     }
+    #[inline]
     fn orient2d(a: &[f64; 2], b: &[f64; 2], c: &[f64; 2]) -> Sign {
         Sign::of(&robust::orient2d(
             robust::Coord { x: a[0], y: a[1] },
@@ -480,6 +486,7 @@ impl Kernel for RobustF64 {
 }
 
 impl NaiveF64 {
+    #[inline]
     fn angle(u: &[f64; 2]) -> f64 {
         u[1].atan2(u[0])
     }
@@ -491,6 +498,7 @@ impl Kernel for NaiveF64 {
     const EXACT: bool = false;
 
     f64_coordinates!();
+    #[inline]
     fn sign(a: &f64) -> Sign {
         if a.abs() <= NAIVE_EPS {
             Sign::Zero
@@ -498,6 +506,7 @@ impl Kernel for NaiveF64 {
             Sign::of(a)
         }
     }
+    #[inline]
     fn cross_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
         let det = u[0] * v[1] - u[1] * v[0];
         let scale = u[0].abs().max(u[1].abs()) * v[0].abs().max(v[1].abs());
@@ -507,6 +516,7 @@ impl Kernel for NaiveF64 {
             Sign::of(&det)
         }
     }
+    #[inline]
     fn dot_sign(u: &[f64; 2], v: &[f64; 2]) -> Sign {
         let dot = u[0] * v[0] + u[1] * v[1];
         let scale = u[0].abs().max(u[1].abs()) * v[0].abs().max(v[1].abs());
@@ -517,6 +527,7 @@ impl Kernel for NaiveF64 {
         }
     }
     /// Orders directions by `atan2` (what typical planners do).
+    #[inline]
     fn dir_cmp(u: &[f64; 2], v: &[f64; 2]) -> Ordering {
         Self::angle(u).total_cmp(&Self::angle(v))
     }
@@ -528,6 +539,7 @@ impl Kernel for NaiveF64 {
         });
     }
     /// Two directions are the same when their angles differ by at most the epsilon.
+    #[inline]
     fn dir_same(u: &[f64; 2], v: &[f64; 2]) -> bool {
         let d = (Self::angle(u) - Self::angle(v)).abs();
         d <= NAIVE_EPS || d >= 2.0 * std::f64::consts::PI - NAIVE_EPS
