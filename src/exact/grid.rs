@@ -21,7 +21,7 @@ use super::format_rational;
 use super::text::quote;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Signed};
+use num_traits::One;
 use std::fmt;
 use std::sync::atomic::{AtomicU64, Ordering};
 
