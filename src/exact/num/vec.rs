@@ -6,7 +6,7 @@
 //! components: a positive scaling, which keeps every sign). The bounds that make a width
 //! hold these values are in [`super::bounds`]; each caller proves its inputs within one.
 
-use super::Int;
+use super::{I256, Int};
 use super::filter::filtered;
 use crate::exact::Sign;
 use num_bigint::BigInt;
@@ -218,13 +218,20 @@ pub fn sub2<T: Int>(a: &[T; 2], b: &[T; 2]) -> [T; 2] {
     [a[0].sub(&b[0]), a[1].sub(&b[1])]
 }
 
-/// `a·b` compared with `c·d`, exactly: in `T` when neither product overflows, else in big
-/// integers ([`filtered`], the overflow-checked stage first).
+/// `a·b` compared with `c·d`, exactly: in `T` when neither product overflows, else in
+/// [`I256`] when the four fit `i128` (a product of two `i128` has at most 254 bits of
+/// magnitude), else in big integers ([`filtered`], the overflow-checked stage first).
 #[inline]
 pub fn cmp_prod<T: Int>(a: &T, b: &T, c: &T, d: &T) -> Ordering {
     filtered(
         || Some(a.checked_mul(b)?.cmp(&c.checked_mul(d)?)),
-        || (a.to_bigint() * b.to_bigint()).cmp(&(c.to_bigint() * d.to_bigint())),
+        || match (a.try_i128(), b.try_i128(), c.try_i128(), d.try_i128()) {
+            (Some(a), Some(b), Some(c), Some(d)) => {
+                let w = I256::from;
+                (w(a) * w(b)).cmp(&(w(c) * w(d)))
+            }
+            _ => (a.to_bigint() * b.to_bigint()).cmp(&(c.to_bigint() * d.to_bigint())),
+        },
     )
 }
 
@@ -250,6 +257,31 @@ pub fn sign_prod3<T: Int>(a: &T, b: &T, c: &T, d: &T, e: &T, f: &T) -> Sign {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cmp_prod_in_every_stage() {
+        // products within i128, beyond i128 (the I256 stage), and of operands beyond i128
+        // (the BigInt stage), each against BigInt
+        let big = |x: i128| BigInt::from(x);
+        let m = i128::MAX;
+        let cases: [[i128; 4]; 6] = [
+            [3, 4, 2, 6],
+            [m, m, m, m - 1],
+            [m, -m, -m, m],
+            [m, 2, 3, m / 2 + 1],
+            [-(m / 3), m, m / 3, -m],
+            [i128::MIN, i128::MIN, m, m],
+        ];
+        for [a, b, c, d] in cases {
+            let want = (big(a) * big(b)).cmp(&(big(c) * big(d)));
+            assert_eq!(cmp_prod(&a, &b, &c, &d), want, "{a}·{b} vs {c}·{d}");
+            let w = I256::from;
+            assert_eq!(cmp_prod(&w(a), &w(b), &w(c), &w(d)), want);
+        }
+        let huge = BigInt::from(m) * BigInt::from(m);
+        let one = BigInt::from(1);
+        assert_eq!(cmp_prod(&huge, &huge, &huge, &one), Ordering::Greater);
+    }
 
     #[test]
     fn vector_algebra() {
