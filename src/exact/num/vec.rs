@@ -6,8 +6,8 @@
 //! components: a positive scaling, which keeps every sign). The bounds that make a width
 //! hold these values are in [`super::bounds`]; each caller proves its inputs within one.
 
-use super::{I256, Int};
 use super::filter::filtered;
+use super::{I256, Int};
 use crate::exact::Sign;
 use num_bigint::BigInt;
 use num_rational::BigRational;
