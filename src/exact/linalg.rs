@@ -178,14 +178,16 @@ fn eliminate<N: RowNum>(a: &mut [N], n: usize) -> (bool, N) {
         // search), else the first nonzero entry below it; a float the largest of the column
         let diagonal = N::EXACT && !a[k * n + k].sign().is_zero();
         let mut best: Option<usize> = diagonal.then_some(k);
-        for i in (k..n).take(if diagonal { 0 } else { n }) {
-            if a[i * n + k].sign().is_zero() {
-                continue;
-            }
-            if best.is_none_or(|b| N::better_pivot(&a[i * n + k], &a[b * n + k])) {
-                best = Some(i);
-                if N::EXACT {
-                    break;
+        if !diagonal {
+            for i in k..n {
+                if a[i * n + k].sign().is_zero() {
+                    continue;
+                }
+                if best.is_none_or(|b| N::better_pivot(&a[i * n + k], &a[b * n + k])) {
+                    best = Some(i);
+                    if N::EXACT {
+                        break;
+                    }
                 }
             }
         }
