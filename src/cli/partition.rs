@@ -3,7 +3,9 @@
 //! contact model) the locally free splits, see [`super::partition_infinitesimal`].
 
 use super::{Error, KernelChoice, Outcome};
+use crate::exact::num::stats;
 use crate::io::answers::partition::PartitionAnswer;
+use crate::io::answers::stats::{stats_json, stats_text};
 use crate::io::answers::translation::{Build, Describing, ask};
 use crate::io::answers::{Describe, Kernel, json_or_text};
 use crate::io::load::Loader;
@@ -30,6 +32,11 @@ pub struct PartitionArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Also print the filter statistics of the run: per exact predicate, the signs asked,
+    /// how many the floating-point filter could not decide, and how many needed big
+    /// integers (in --json: the field "stats").
+    #[arg(long)]
+    pub stats: bool,
     /// The motions: single translations to infinity, or infinitesimal rigid motions (twists;
     /// the file may then also be a contact model).
     #[arg(long, value_enum, default_value_t = Motion::Translation)]
@@ -70,7 +77,24 @@ impl Describing for PartitionArgs {
         let all = self.all.then_some(self.cap);
         let answer = PartitionAnswer::find(ndbg, names, all, kernel, &mut Bars::new(self.quiet))
             .map_err(|e| Error::file(&self.file, e))?;
-        let printed = json_or_text(self.json, || answer.json(), || answer.text());
+        let filter = self.stats.then(stats::take);
+        let printed = json_or_text(
+            self.json,
+            || {
+                let mut v = answer.json();
+                if let Some(f) = &filter {
+                    v["stats"] = stats_json(f);
+                }
+                v
+            },
+            || {
+                let mut t = answer.text();
+                if let Some(f) = &filter {
+                    t.push_str(&stats_text(f));
+                }
+                t
+            },
+        );
         Ok((printed, answer.yes()))
     }
 }
@@ -80,6 +104,7 @@ pub fn run(args: &PartitionArgs) -> Result<Outcome, Error> {
     if args.motion == Motion::Infinitesimal {
         return super::partition_infinitesimal::run(args);
     }
+    stats::take(); // the statistics count from here
     // a contact model is refused by `load_model`, after a bounded read
     let model = super::load(&args.file, Loader::model)?;
     let build = Build {

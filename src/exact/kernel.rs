@@ -23,6 +23,7 @@ use crate::exact::IntVec3;
 use crate::exact::Sign;
 use crate::exact::intvec::det3_sign_i64;
 use crate::exact::num::bounds::EXACT_I64_BITS;
+use crate::exact::num::stats::{self, Predicate};
 use crate::exact::num::{Int, Width, vec};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -324,7 +325,7 @@ impl ExactCoord for i64 {
     #[inline]
     fn det3_sign(a: &[i64; 3], b: &[i64; 3], c: &[i64; 3]) -> Sign {
         // grid coordinates below 2^60: the differences are below 2^61
-        det3_sign_i64(a, b, c)
+        det3_sign_i64(Predicate::Orient3, a, b, c)
     }
     #[inline]
     fn direction(v: [i64; 3]) -> IntVec3 {
@@ -340,6 +341,7 @@ impl ExactCoord for BigInt {
         self * o
     }
     fn det3_sign(a: &[BigInt; 3], b: &[BigInt; 3], c: &[BigInt; 3]) -> Sign {
+        stats::big(Predicate::Orient3);
         vec::triple_sign(a, b, c)
     }
     fn direction(v: [BigInt; 3]) -> IntVec3 {

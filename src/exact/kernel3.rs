@@ -6,7 +6,7 @@
 //!
 //! | kernel | `Dir` | predicates |
 //! |---|---|---|
-//! | [`Exact`] (every coordinate width) | [`IntVec3`], primitive, `i64`/`i128` fast paths, `BigInt` beyond | exact |
+//! | [`Exact`] (every coordinate width) | [`IntVec3`], exact, not normalised (the key is the primitive vector), `f64` filter, then `i128`/`I256`, `BigInt` beyond | exact |
 //! | [`RobustF64`] | `[f64; 3]`, constructions rounded | exact signs of the rounded values (expansion arithmetic; `robust::orient3d` for determinants) |
 //! | [`NaiveF64`] | `[f64; 3]` | plain `f64`, relative epsilon [`NAIVE_EPS`] |
 //!
@@ -17,6 +17,7 @@
 use super::Sign;
 use super::intvec::IntVec3;
 use super::kernel::{ExactCoord, ExactOn, Kernel, NAIVE_EPS, NaiveF64, RobustF64};
+use super::num::stats::{self, Predicate};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{FromPrimitive, Zero};
@@ -54,6 +55,17 @@ pub trait Kernel3: Kernel {
     fn is_zero3(a: &Self::Dir) -> bool;
     /// The identity of a direction.
     fn key3(a: &Self::Dir) -> Self::DirKey;
+    /// The same direction in its smallest exact representation (the primitive integer
+    /// vector, for the exact kernels; the direction itself otherwise): worth it for
+    /// directions that are stored and used many times.
+    fn reduce3(a: &Self::Dir) -> Self::Dir {
+        a.clone()
+    }
+    /// Whether two directions have the same identity (`key3(a) == key3(b)`, which is what
+    /// this does unless a kernel has a cheaper exact test).
+    fn same_key3(a: &Self::Dir, b: &Self::Dir) -> bool {
+        Self::key3(a) == Self::key3(b)
+    }
     /// The direction as a primitive integer vector (exact value of the kernel's representation).
     fn ints3(a: &Self::Dir) -> [BigInt; 3];
     /// A direction given by integers (e.g. the axes).
@@ -70,6 +82,7 @@ impl<C: ExactCoord> Kernel3 for ExactOn<C> {
     type DirKey = IntVec3;
 
     fn orient3d(a: &[C; 3], b: &[C; 3], c: &[C; 3], d: &[C; 3]) -> Sign {
+        stats::call(Predicate::Orient3);
         let s = |p: &[C; 3]| [p[0].sub(&a[0]), p[1].sub(&a[1]), p[2].sub(&a[2])];
         C::det3_sign(&s(b), &s(c), &s(d))
     }
@@ -95,16 +108,22 @@ impl<C: ExactCoord> Kernel3 for ExactOn<C> {
         a.is_zero()
     }
     fn key3(a: &IntVec3) -> IntVec3 {
-        a.clone()
+        a.primitive()
+    }
+    fn reduce3(a: &IntVec3) -> IntVec3 {
+        a.primitive()
+    }
+    fn same_key3(a: &IntVec3, b: &IntVec3) -> bool {
+        a.same_direction(b)
     }
     fn ints3(a: &IntVec3) -> [BigInt; 3] {
-        a.to_big()
+        a.to_primitive_big()
     }
     fn from_ints3(v: [i64; 3]) -> IntVec3 {
         IntVec3::from_i128([v[0] as i128, v[1] as i128, v[2] as i128])
     }
     fn same3(a: &IntVec3, b: &IntVec3) -> bool {
-        a == b
+        a.same_direction(b)
     }
 }
 

@@ -118,10 +118,10 @@ pub fn blocked_region<K: Kernel3>(
     let mut normals: Vec<K::Dir> = Vec::new();
     let mut keys = HashSet::new();
     for (a, b) in hull.edges() {
-        let h = K::cross3(
+        let h = K::reduce3(&K::cross3(
             &K::dir_between(&o, &hull.points[a]),
             &K::dir_between(&o, &hull.points[b]),
-        );
+        ));
         if K::is_zero3(&h) {
             continue;
         }
@@ -190,15 +190,27 @@ mod tests {
         let (_, b) = blocked_region::<Exact>(&cube(1, 1, 1, 1), &cube(0, 0, 0, 1));
         let Blocked3::Region(h) = b else { panic!() };
         assert_eq!(h.len(), 3);
-        assert!(region_contains::<Exact>(&h, &IntVec3::Small([1, 1, 1])));
-        assert!(!region_contains::<Exact>(&h, &IntVec3::Small([1, 1, 0])));
+        assert!(region_contains::<Exact>(
+            &h,
+            &IntVec3::from_i64_exact([1, 1, 1])
+        ));
+        assert!(!region_contains::<Exact>(
+            &h,
+            &IntVec3::from_i64_exact([1, 1, 0])
+        ));
         // far: a small cone around the direction towards the other piece
         let (p, b) = blocked_region::<Exact>(&cube(10, 0, 0, 1), &cube(0, 0, 0, 1));
         let Blocked3::Region(h) = b else { panic!() };
         assert_eq!(p, OriginPosition3::Outside);
         assert!(h.len() >= 3);
-        assert!(region_contains::<Exact>(&h, &IntVec3::Small([1, 0, 0])));
-        assert!(!region_contains::<Exact>(&h, &IntVec3::Small([0, 0, 1])));
+        assert!(region_contains::<Exact>(
+            &h,
+            &IntVec3::from_i64_exact([1, 0, 0])
+        ));
+        assert!(!region_contains::<Exact>(
+            &h,
+            &IntVec3::from_i64_exact([0, 0, 1])
+        ));
         // overlap
         let (p, _) = blocked_region::<Exact>(&cube(0, 0, 0, 2), &cube(1, 1, 1, 2));
         assert_eq!(p, OriginPosition3::Inside);

@@ -21,6 +21,7 @@
 //! large enough to stay in a cell adjacent to `f`); an isolated point or a free arc bounds
 //! no free face (the perturbations off it are blocked).
 
+mod filter;
 mod oracle;
 mod regressions;
 

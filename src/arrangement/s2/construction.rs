@@ -7,14 +7,20 @@ use super::geometry::{Leftover, arc_midpoint, boundary_arc, ccw_cmp_on_circle, o
 use super::topology::{self, UnionFind};
 use super::{CircleArc, S2Arrangement, S2Edge, S2Vertex, SphericalRegion};
 use crate::arrangement::sort::merge_sort_by;
+use crate::exact::row_kernel::FxHasher;
 use crate::exact::{Kernel3, Sign};
 use std::collections::HashMap;
+use std::hash::BuildHasherDefault;
+
+/// The identities of circles and points: a fast hash (the keys are exact integers of the
+/// kernel, no adversary chooses them).
+type Index<K> = HashMap<<K as Kernel3>::DirKey, usize, BuildHasherDefault<FxHasher>>;
 
 pub(super) struct Builder<K: Kernel3> {
     circles: Vec<K::Dir>,
-    circle_index: HashMap<K::DirKey, usize>,
+    circle_index: Index<K>,
     points: Vec<K::Dir>,
-    point_index: HashMap<K::DirKey, usize>,
+    point_index: Index<K>,
     consistent: bool,
 }
 
@@ -22,15 +28,16 @@ impl<K: Kernel3> Builder<K> {
     fn new() -> Builder<K> {
         Builder {
             circles: Vec::new(),
-            circle_index: HashMap::new(),
+            circle_index: Index::<K>::default(),
             points: Vec::new(),
-            point_index: HashMap::new(),
+            point_index: Index::<K>::default(),
             consistent: true,
         }
     }
 
     /// The circle of normal `h`, and whether `h` is its canonical normal.
     fn circle(&mut self, h: &K::Dir) -> (usize, bool) {
+        let h = &K::reduce3(h);
         let (k, nk) = (K::key3(h), K::key3(&K::neg3(h)));
         let positive = k <= nk;
         let key = if positive { k } else { nk };
@@ -45,6 +52,7 @@ impl<K: Kernel3> Builder<K> {
     }
 
     fn point(&mut self, d: K::Dir) -> usize {
+        let d = K::reduce3(&d);
         let key = K::key3(&d);
         if let Some(&p) = self.point_index.get(&key) {
             return p;

@@ -43,7 +43,7 @@ pub fn in_set<K: Kernel3>(set: &SphericalRegion<K::Dir>, d: &K::Dir) -> bool {
 /// A direction strictly inside the arc from `a` to `b` around `n` (or, for `a == b`, the
 /// point opposite `a`).
 pub fn arc_midpoint<K: Kernel3>(n: &K::Dir, a: &K::Dir, b: &K::Dir) -> K::Dir {
-    if K::key3(a) == K::key3(b) {
+    if K::same_key3(a, b) {
         return K::neg3(a);
     }
     match K::det3(n, a, b) {
@@ -74,17 +74,19 @@ pub(super) fn boundary_arc<K: Kernel3>(
             }
             continue;
         }
-        candidates.push((K::neg3(&s), false));
-        candidates.push((s, true));
+        candidates.push((K::neg3(&s), false, j));
+        candidates.push((s, true, j));
     }
     if candidates.is_empty() {
         return Some(None);
     }
-    for (x, is_start) in candidates {
+    for (x, is_start, j) in candidates {
+        // x = ±(hⱼ × hₖ) is orthogonal to hⱼ and hₖ: on an exact kernel those two signs are
+        // zero and not asked (a float kernel's rounded cross product is asked, as it always was)
         let ok = normals
             .iter()
             .enumerate()
-            .all(|(i, h)| i == k || K::dot3(h, &x) != Sign::Negative);
+            .all(|(i, h)| i == k || (K::EXACT && i == j) || K::dot3(h, &x) != Sign::Negative);
         if ok {
             if is_start {
                 starts.push(x);
@@ -103,7 +105,7 @@ pub(super) fn boundary_arc<K: Kernel3>(
     let end = ends
         .iter()
         .find(|y| all.iter().all(|z| K::det3(hk, z, y) != Sign::Negative))?;
-    if K::key3(start) == K::key3(end) {
+    if K::same_key3(start, end) {
         return None;
     }
     Some(Some((start.clone(), end.clone())))
@@ -167,7 +169,7 @@ pub(super) fn uncovered<K: Kernel3>(
         pts.push(e.clone());
     }
     merge_sort_by(&mut pts, |a, b| ccw_cmp_on_circle::<K>(n, &base, a, b));
-    pts.dedup_by(|a, b| K::key3(a) == K::key3(b));
+    pts.dedup_by(|a, b| K::same_key3(a, b));
     let closed = end.is_none();
     let m = pts.len();
     let pieces = if closed { m } else { m - 1 };

@@ -167,13 +167,19 @@ impl<K: Kernel3> S2Arrangement<K> {
         }
         let e = &self.edges[h / 2];
         let n = &self.circles[e.circle];
-        let m = arc_midpoint::<K>(n, &self.vertices[e.from].dir, &self.vertices[e.to].dir);
+        // the constructions reduced (primitive, on the exact kernels): the direction printed
+        // does not depend on how its inputs were scaled
+        let m = K::reduce3(&arc_midpoint::<K>(
+            n,
+            &self.vertices[e.from].dir,
+            &self.vertices[e.to].dir,
+        ));
         let side = if h.is_multiple_of(2) {
             n.clone()
         } else {
             K::neg3(n)
         };
-        let g = K::cross3(&m, &side);
+        let g = K::reduce3(&K::cross3(&m, &side));
         let mut closest = side.clone();
         // strictly between m and the current closest point, on the way towards `side`
         let ahead = |p: &K::Dir, closest: &K::Dir| {
@@ -214,6 +220,6 @@ impl<K: Kernel3> S2Arrangement<K> {
                 closest = p.clone();
             }
         }
-        K::add3(&m, &closest)
+        K::reduce3(&K::add3(&m, &K::reduce3(&closest)))
     }
 }

@@ -13,6 +13,8 @@
 //! |---|---|---|---|
 //! | [`EXACT_I64_BITS`] `= 60` | grid coordinates of a model on [`Exact`](crate::exact::Exact) | `i64` values, `i128` predicates | a Minkowski-difference vertex `q − p` is `< 2^61`, an edge (difference of two vertices) `< 2^62`, a sum of two edges `< 2^63` (`i64`); a 2×2 determinant of two edges `< 2·2^124 = 2^125` (`i128`); in R³, `orient3d`'s differences are `< 2^61`, within [`DIR_I64_BITS`] |
 //! | [`DIR_I64_BITS`] `= 62` | components of a primitive S² direction ([`IntVec3`](crate::exact::IntVec3)) stored in `i64` | `i128` dot and cross, `I256` det | dot: three products `< 2^124`, sum `< 2^126`; cross: two products `< 2^124`, difference `< 2^125`; det: six products of three `< 2^186`, sum `< 2^189` |
+//! | [`DIR_I128_BITS`] `= 126`, [`DIR_I256_BITS`] `= 254` | a direction's components stored in `i128` / [`I256`]; the bit bound of an exact sign or construction of directions (`bits(a) + bits(b) + 1` for `a × b`, `+ 2` for `a · b`, `bits(a) + bits(b) + bits(c) + 3` for `det(a, b, c)`) | `i128` below `2^126`, `I256` below `2^254`, else `BigInt` | a product of values below `2^p` and `2^q` is below `2^(p+q)`; a sum of `k ≤ 2` (cross), `3` (dot) or `6` (det, `< 2^3`) such terms gains at most 1, 2 or 3 bits; `i128` holds `< 2^127`, `I256` `< 2^255` |
+//! | [`DIR_DOT3_F64_ERROR`] `= 2·10^-15`, [`DIR_DET3_F64_ERROR`] `= 4·10^-15`, [`DIR_F64_ABS_ERROR`] `= 10^-300` | the `f64` images `ã = fl(a · 2^-e)` of directions (`e` the bits of the largest component, so `|ã| ≤ 1`) | (filter) | each image component has relative error `δ ≤ 2^-53 + 2^-62 < 2u` (`u = 2^-53`; the rounding of the top 63 bits and the bits dropped) plus `η ≤ 2^-1074` absolute (underflow). Dot: the inputs move each product by `≤ (2δ + δ²)|ãᵢb̃ᵢ|` + `O(η)`, the evaluation of a 3-term sum errs by `≤ γ₃ Σ|ãᵢb̃ᵢ|` (Higham, Thm 3.1; `γₙ = nu/(1−nu)`): in all `≤ 7.01u · Σ|ãᵢb̃ᵢ|`, and the computed `Σ` is within `γ₃` of the true one: `< 8u < 9·10^-16`, doubled. Det: each triple product moves by `≤ ((1+δ)³−1) < 6.01u` of its magnitude, the evaluation (three 2×2 minors, three products, two sums) errs by `≤ γ₅` of the permanent: `< 11.1u < 1.3·10^-15`, tripled. Underflow: at most 20 operations each adding `≤ 2^-1075`, and the `η` terms times factors `≤ 1`: `< 2^-1060 < 10^-300`. Scaling by `2^-e` keeps every sign |
 //! | [`DET3_I128_BITS`] `= 40` | components of a 3×3 determinant evaluated directly in `i128` | `i128` | six products of three `< 2^120`, sum `< 6·2^120 < 2^123` |
 //! | [`DET3_F64_ERROR`] `= 10^-14` | the `f64` stage of a 3×3 determinant of components `< 2^62` | (filter) | each component rounds with relative error `≤ 2^-53`; Shewchuk's `orient3d` error bound (`≈ 7.8·10^-16` of the permanent) widened for the input rounding stays below `10^-14` of the permanent |
 //! | [`CONE_I128_BITS`] `= 40` | coordinates of the normals of a cone ([`crate::cone`]) | `i128` | SOLVE and INTER evaluate polynomials of degree at most 3 with at most 6 terms: `6·(2^40)^3 < 2^123` |
@@ -40,6 +42,28 @@ pub const EXACT_I64_BITS: u64 = 60;
 /// A primitive direction of S² ([`IntVec3`](crate::exact::IntVec3)) is stored in `i64` when
 /// every component is below `2^DIR_I64_BITS` in absolute value.
 pub const DIR_I64_BITS: u64 = 62;
+
+/// A direction of S² ([`IntVec3`](crate::exact::IntVec3)) is stored in `i128` when every
+/// component is below `2^DIR_I128_BITS`, and an exact sign or construction whose bit bound
+/// is at most `DIR_I128_BITS` is computed in `i128`.
+pub const DIR_I128_BITS: u64 = 126;
+
+/// The same for [`I256`]: directions below `2^DIR_I256_BITS` are stored in `I256`, and
+/// exact signs and constructions whose bound is at most `DIR_I256_BITS` run in `I256`.
+pub const DIR_I256_BITS: u64 = 254;
+
+/// The relative error bound of the `f64` stage of the sign of a dot product (and of a 2×2
+/// minor) of two directions' scaled images: `|d̃ − d| ≤ DIR_DOT3_F64_ERROR · Σ|ãᵢ b̃ᵢ| +
+/// DIR_F64_ABS_ERROR` (derivation in the table above).
+pub const DIR_DOT3_F64_ERROR: f64 = 2e-15;
+
+/// The relative error bound of the `f64` stage of a 3×3 determinant of three directions'
+/// scaled images: `|d̃ − d| ≤ DIR_DET3_F64_ERROR · permanent + DIR_F64_ABS_ERROR`.
+pub const DIR_DET3_F64_ERROR: f64 = 4e-15;
+
+/// The absolute error term of the direction filters: what gradual underflow of the scaled
+/// images can add (`< 2^-1060`), widened.
+pub const DIR_F64_ABS_ERROR: f64 = 1e-300;
 
 /// A 3×3 determinant whose components are all below `2^DET3_I128_BITS` is evaluated directly
 /// in `i128`.
@@ -154,6 +178,10 @@ const _: () = {
     assert!(2 * DIR_I64_BITS + 2 <= w128);
     assert!(DIR_I64_BITS + 1 <= w64);
     assert!(3 * DIR_I64_BITS + 3 <= w256);
+    // directions stored in i128 / I256, and exact stages up to these bounds
+    assert!(DIR_I128_BITS < w128);
+    assert!(DIR_I256_BITS < w256);
+    assert!(DIR_I64_BITS < DIR_I128_BITS);
     // the direct i128 determinant: six products of three
     assert!(3 * DET3_I128_BITS + 3 <= w128);
     assert!(DET3_I128_BITS <= DIR_I64_BITS);

@@ -32,6 +32,7 @@
 pub mod bounds;
 pub mod filter;
 pub mod gcd;
+pub mod stats;
 pub mod vec;
 
 pub use bounds::{minor_bits, norms_sq};

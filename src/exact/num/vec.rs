@@ -7,6 +7,7 @@
 //! hold these values are in [`super::bounds`]; each caller proves its inputs within one.
 
 use super::filter::filtered;
+use super::stats::{self, Predicate};
 use super::{I256, Int};
 use crate::exact::Sign;
 use num_bigint::BigInt;
@@ -223,14 +224,21 @@ pub fn sub2<T: Int>(a: &[T; 2], b: &[T; 2]) -> [T; 2] {
 /// magnitude), else in big integers ([`filtered`], the overflow-checked stage first).
 #[inline]
 pub fn cmp_prod<T: Int>(a: &T, b: &T, c: &T, d: &T) -> Ordering {
+    stats::call(Predicate::CmpProd);
     filtered(
         || Some(a.checked_mul(b)?.cmp(&c.checked_mul(d)?)),
-        || match (a.try_i128(), b.try_i128(), c.try_i128(), d.try_i128()) {
-            (Some(a), Some(b), Some(c), Some(d)) => {
-                let w = I256::from;
-                (w(a) * w(b)).cmp(&(w(c) * w(d)))
+        || {
+            stats::failure(Predicate::CmpProd);
+            match (a.try_i128(), b.try_i128(), c.try_i128(), d.try_i128()) {
+                (Some(a), Some(b), Some(c), Some(d)) => {
+                    let w = I256::from;
+                    (w(a) * w(b)).cmp(&(w(c) * w(d)))
+                }
+                _ => {
+                    stats::big(Predicate::CmpProd);
+                    (a.to_bigint() * b.to_bigint()).cmp(&(c.to_bigint() * d.to_bigint()))
+                }
             }
-            _ => (a.to_bigint() * b.to_bigint()).cmp(&(c.to_bigint() * d.to_bigint())),
         },
     )
 }
@@ -239,6 +247,7 @@ pub fn cmp_prod<T: Int>(a: &T, b: &T, c: &T, d: &T) -> Ordering {
 /// integers ([`filtered`], the overflow-checked stage first).
 #[inline]
 pub fn sign_prod3<T: Int>(a: &T, b: &T, c: &T, d: &T, e: &T, f: &T) -> Sign {
+    stats::call(Predicate::SignProd3);
     filtered(
         || {
             let v = a
@@ -248,6 +257,8 @@ pub fn sign_prod3<T: Int>(a: &T, b: &T, c: &T, d: &T, e: &T, f: &T) -> Sign {
             Some(v.sign())
         },
         || {
+            stats::failure(Predicate::SignProd3);
+            stats::big(Predicate::SignProd3);
             let big = |x: &T| x.to_bigint();
             Sign::of(&(big(a) * big(b) - big(c) * big(d) - big(e) * big(f)))
         },

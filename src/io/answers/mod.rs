@@ -11,6 +11,7 @@ pub mod infinitesimal;
 pub mod locally_free;
 pub mod partition;
 pub mod sequence;
+pub mod stats;
 pub mod translation;
 
 use crate::blocking::PartSet;

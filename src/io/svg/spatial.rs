@@ -148,7 +148,7 @@ pub fn spatial<K: Kernel3>(
         let pts = match &ends {
             Some((a, b)) => sample(
                 ints(a),
-                if K::key3(a) == K::key3(b) {
+                if K::same_key3(a, b) {
                     None
                 } else {
                     Some(ints(b))
