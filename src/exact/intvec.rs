@@ -319,7 +319,7 @@ impl IntVec3 {
             Repr::Small(v) => Repr::Small(vec::neg(v)),
             Repr::Mid(v) => Repr::Mid(vec::neg(v)),
             Repr::Wide(v) => Repr::Wide(Box::new(vec::neg(v))),
-            Repr::Big(b) => Repr::Big(Box::new(vec::neg(&**b))),
+            Repr::Big(b) => Repr::Big(Box::new(vec::neg(b))),
         };
         IntVec3 {
             repr,
