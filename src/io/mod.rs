@@ -1,4 +1,5 @@
-//! Input and output formats: loading input files once (`load`), JSON and OBJ models, rows,
+//! Input and output formats: loading input files once (`load`), JSON and OBJ models (and
+//! writing OBJ: `obj_writer`), rows,
 //! exact numbers in JSON, cones, the 3-SAT gadget and its formula, the planners' answers
 //! (`answers`), the experiments' reports, SVG and DOT, and flag values as numbers (`flags`).
 //!
@@ -19,6 +20,7 @@ pub mod formula;
 pub mod gadget;
 pub mod json;
 pub mod load;
+mod obj_writer;
 pub mod progress;
 pub mod relational;
 pub mod rows;
@@ -36,3 +38,4 @@ pub use error::{
     Assembly2JsonError, Assembly3JsonError, InputError, ObjError, VertexAt, VertexError,
     VertexProblem,
 };
+pub use obj_writer::{ObjWriteError, obj_number, write_obj};
