@@ -11,6 +11,9 @@
 //! - `contacts.rs`: random contact models (degenerate on purpose), cube grids, boxes with
 //!   holes, exact rigid motions of a model; `engine.rs`: the 40-part engine, as boxes and as
 //!   a contact model (both committed as fixtures and checked against these generators);
+//! - `sticks.rs`: the SGAL stick maze with round pins of any number of segments, SGAL's
+//!   15-digit decimals reproduced exactly (`sticks/float.rs`) or exactly rational circles
+//!   (`sticks/rational_circle.rs`);
 //! - `cnf.rs`: seeded random k-SAT formulas;
 //! - `bounded.rs`: the planar generators of `apart generate` within their bounds.
 //!
@@ -24,6 +27,7 @@ mod placement;
 mod planar;
 mod rng;
 mod spatial;
+pub mod sticks;
 
 pub use bounded::{BoundsError, MAX_RANDOM_PARTS, MAX_WALL_BRICKS, bounded_random, bounded_wall};
 pub use cnf::random_ksat;
