@@ -1,9 +1,12 @@
 //! `apart generate wall|random …`: the planar assemblies the benches and experiments use,
-//! written in the planar JSON format (exact coordinates).
+//! written in the planar JSON format (exact coordinates); `apart generate sticks …`: the
+//! SGAL stick maze with round pins of N segments, written as OBJ.
 
 use super::{Error, Outcome, write_output};
-use crate::families::{bounded_random, bounded_wall};
-use crate::io::assembly2_text;
+use crate::families::sticks::{Circle, StickMaze};
+use crate::families::{BoundsError, Generated, bounded_random, bounded_wall};
+use crate::geom3::Assembly3;
+use crate::io::{assembly2_text, write_obj};
 use std::path::PathBuf;
 
 /// Arguments of `apart generate`.
@@ -45,24 +48,81 @@ enum What {
         #[arg(long)]
         decimal: bool,
     },
+    /// The SGAL stick maze (Fogel & Halperin's benchmark: 18 square sticks with round pins),
+    /// its pins tessellated by N segments, as OBJ. N = 4, 8, 16, 32 are SGAL's
+    /// stick_maze_N files, vertex for vertex.
+    Sticks {
+        /// Segments of each pin's circle (3 to 256).
+        #[arg(long)]
+        segments: usize,
+        /// Keep every pin (no split); without it, PART_15 lacks one pin and slides out
+        /// along +y.
+        #[arg(long)]
+        interlocked: bool,
+        /// Pin vertices exactly on their circles (rational points of one denominator),
+        /// instead of SGAL's doubles rounded to 15 significant digits.
+        #[arg(long)]
+        exact_circle: bool,
+    },
 }
 
 /// Runs `apart generate`.
 pub fn run(args: &GenerateArgs) -> Result<Outcome, Error> {
-    let g = match &args.what {
-        What::Wall { rows, cols } => bounded_wall(*rows, *cols),
+    let text = match &args.what {
+        What::Wall { rows, cols } => planar(bounded_wall(*rows, *cols))?,
         What::Random {
             family,
             parts,
             seed,
             rotate,
             decimal,
-        } => bounded_random(family, *parts, *seed, *rotate, *decimal),
-    }
-    .map_err(|e| Error::new(e.to_string()))?;
+        } => planar(bounded_random(family, *parts, *seed, *rotate, *decimal))?,
+        What::Sticks {
+            segments,
+            interlocked,
+            exact_circle,
+        } => {
+            let circle = if *exact_circle {
+                Circle::Rational
+            } else {
+                Circle::Sgal
+            };
+            let maze = StickMaze::new(*segments, *interlocked, circle)
+                .map_err(|e| Error::new(e.to_string()))?;
+            sticks_obj(&maze)?
+        }
+    };
+    write_output(&args.output, &text)?;
+    Ok(Outcome::Yes)
+}
+
+/// The planar JSON of a generated planar assembly, after validating it.
+fn planar(g: Result<Generated, BoundsError>) -> Result<String, Error> {
     let asm = g
+        .map_err(|e| Error::new(e.to_string()))?
         .assembly()
         .map_err(|e| Error::new(format!("generate: {e}")))?;
-    write_output(&args.output, &assembly2_text(&asm))?;
-    Ok(Outcome::Yes)
+    Ok(assembly2_text(&asm))
+}
+
+/// The OBJ text of a stick maze, after checking that it is a valid assembly.
+fn sticks_obj(maze: &StickMaze) -> Result<String, Error> {
+    let parts = maze.parts();
+    Assembly3::new(None, parts.clone()).map_err(|e| Error::new(format!("generate sticks: {e}")))?;
+    let numbers = match maze.circle {
+        Circle::Sgal => "SGAL's doubles rounded to 15 significant digits",
+        Circle::Rational => "exactly on their circles (rational points)",
+    };
+    let comment = format!(
+        "{}\nthe SGAL stick maze (Fogel & Halperin; efifogel/sgal, LGPL-2.1), {}: \
+         round pins of {} segments, {numbers}",
+        maze.command(),
+        if maze.interlocked {
+            "interlocked"
+        } else {
+            "separable"
+        },
+        maze.segments
+    );
+    write_obj(&comment, &parts).map_err(|e| Error::new(format!("generate sticks: {e}")))
 }
