@@ -17,6 +17,8 @@ use num_bigint::BigInt;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
+mod sticks;
+
 fn ints(v: &[BigInt; 3]) -> Value {
     json!(
         v.iter()
