@@ -21,7 +21,7 @@
 //! | [`motion`] | the planar free space of a rigid subassembly, exact swept checks | `000` §4.1 |
 //! | [`relational`] | the relational model and GENERATE-AND-OR-GRAPH | `001` §3–6 |
 //! | [`hardness`] | 3-SAT → planar partitioning: CNF, Sidon sequences, the gadget | `000` §3, Appendix |
-//! | [`families`] | generated inputs (planar, spatial, contact models, the engine, CNF), one RNG | — |
+//! | [`families`] | generated inputs (planar, spatial, contact models, the engine, CNF, the SGAL stick maze), one RNG | — |
 //! | [`experiments`] | compare, scaling, reproduce, gadget sizes and experiment: settings in, typed reports out | — |
 //! | [`io`] | file formats, and the reports as JSON, text and SVG | — |
 //! | [`cli`] | the command line | — |
