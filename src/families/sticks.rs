@@ -39,10 +39,10 @@
 //! (`sticks/float.rs`) — for N = 4, 8, 16, 32 exactly the digits of the SGAL files. Their
 //! polygons are regular only up to the rounding (a vertex is off its circle by up to
 //! about `10⁻¹⁴`, mirrored pins are not exact mirror images), and the grid of a file is
-//! `10^14` or `10^15`, 51–53-bit grid integers. [`Circle::Rational`] puts every vertex
-//! exactly on its circle, at rational points of one common denominator
-//! (`sticks/rational_circle.rs`), symmetric in the axes, 50-bit grid integers; for N = 4 the
-//! two are the same maze.
+//! `2.5·10^14` (N = 8) or `10^15` (N ≥ 16): 51- and 53-bit grid integers. [`Circle::Rational`]
+//! puts every vertex exactly on its circle, at rational points of one common denominator
+//! (`sticks/rational_circle.rs`), symmetric in the axes: 46-bit grid integers for N = 8, 50
+//! from N = 16 on. For N = 4 the two are the same maze (7-bit grid integers, tenths).
 
 mod float;
 mod rational_circle;

@@ -114,12 +114,15 @@ fn generated_square_mazes_partition_as_sgal() {
 }
 
 /// Valid assemblies (each piece convex as declared, interiors of parts disjoint) on both
-/// circles up to the bound, with the grids the family documents: SGAL's rounding needs 51–53
-/// bits, the rational circle 50.
+/// circles up to the bound, with the grids the family documents (bits of the largest grid
+/// coordinate): SGAL's rounding needs 51 bits for N = 8 and 53 beyond, the rational circle 46
+/// and 50; the square pins are tenths either way.
 #[test]
 fn generated_mazes_are_valid_up_to_the_bound() {
     for (n, circle, bits) in [
+        (4, Circle::Sgal, 7),
         (8, Circle::Sgal, 51),
+        (8, Circle::Rational, 46),
         (16, Circle::Sgal, 53),
         (32, Circle::Sgal, 53),
         (16, Circle::Rational, 50),

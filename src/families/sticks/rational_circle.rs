@@ -20,9 +20,11 @@
 //! circle) and within `7·10⁻⁵` of the regular N-gon at the pins' radius 0.3 (at most
 //! `2.25·10⁻⁴` rad off).
 //!
-//! The grid of a maze on these points is `10·D` (`0.3·a/D` over tenths), ≈ 2^46.7, so its
-//! largest coordinate (7) is a 50-bit grid integer: the size of the SGAL files' grids
-//! (51–53 bits), but with every contact exact by construction.
+//! The grid of a maze on these points divides `10·D` (`0.3·a/D` over tenths), ≈ 2^46.7, so
+//! its largest coordinate (7) is at most a 50-bit grid integer (50 from N = 16 on, 46 for
+//! N = 8, whose few distinct points need only some of the primes): the size of the SGAL
+//! files' grids (51 bits for N = 8, 53 from N = 16 on), but with every contact exact by
+//! construction.
 
 use super::float::cos_sin;
 use std::sync::OnceLock;
