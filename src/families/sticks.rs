@@ -18,7 +18,9 @@
 //! `b₀ = 1`, on the face `b = b₀` reaching to `b₀ − 0.4` otherwise. The pins of the sticks
 //! `b₀ = 1` and `b₀ = 3` face each other across the gap `2.4 < b < 2.6`; a pin's vertex at
 //! angle 0 or π touches the side of the neighbouring stick of the next family (`a = 6` or
-//! `a = 1`). Nothing is cut: a stick and each of its pins is one convex piece, so a part has
+//! `a = 1`) along an edge — for odd N half of the pins (those whose touching vertex would
+//! be at angle π) have no vertex there and stand clear by `0.3·(1 − cos(π/N))`, so odd N is
+//! a neighbouring family rather than a finer maze. Nothing is cut: a stick and each of its pins is one convex piece, so a part has
 //! three pieces and `8 + 2·2N` vertices.
 //!
 //! **Pin vertices**: vertex `j` of a pin is at angle `θ_j = 2πj/N` about its axis, at
@@ -29,7 +31,8 @@
 //!
 //! **Separable and interlocked**: identical but for one pin: the separable maze leaves out
 //! the pin of `PART_15` at `y = 0.7` (the SGAL scene switches it off), which lets `PART_15`
-//! slide out along `+y` — exactly along `(0, 1, 0)`, the only split. 53 pieces and
+//! slide out along `+y` — exactly along `(0, 1, 0)`, the only split (the exact planner's
+//! answer for N = 4 and 8 on both circles, SGAL's for 16 and 32). 53 pieces and
 //! `144 + 35·2N` vertices (424, 704, 1,264, 2,384 for N = 4, 8, 16, 32) separable, 54 and
 //! `144 + 36·2N` interlocked.
 //!
