@@ -65,5 +65,33 @@ fn bench_ndbg3(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_ndbg3);
+/// The finer stick mazes (`ndbg3/{exact,naive}/stick_maze_8`, `…/stick_maze_16`): the
+/// exact kernel against the naive one, whose answer is wrong on both (robust takes half a
+/// minute per run on the 8-segment maze and is left out).
+fn bench_ndbg3_fine(c: &mut Criterion) {
+    let mut g = c.benchmark_group("ndbg3");
+    g.sample_size(10).measurement_time(Duration::from_secs(20));
+    let cases = [
+        (
+            "stick_maze_8",
+            "fixtures/3d/sgal/stick_maze_8_separable.obj",
+        ),
+        (
+            "stick_maze_16",
+            "fixtures/3d/sgal/generated/stick_maze_16_separable.obj",
+        ),
+    ];
+    for (name, file) in cases {
+        let asm = load(file);
+        g.bench_with_input(BenchmarkId::new("exact", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<Exact>(a)))
+        });
+        g.bench_with_input(BenchmarkId::new("naive", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<NaiveF64>(a)))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_ndbg3, bench_ndbg3_fine);
 criterion_main!(benches);

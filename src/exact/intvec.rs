@@ -450,6 +450,12 @@ impl IntVec3 {
         parallel && self.dot_sign(o).is_positive()
     }
 
+    /// The components times `2^-bits`, each within `2^-52` relative (`2^-1074` absolute):
+    /// the image the filter works on.
+    pub fn approx(&self) -> [f64; 3] {
+        self.approx
+    }
+
     /// Bits of the largest component.
     pub fn bits(&self) -> u64 {
         self.bits as u64

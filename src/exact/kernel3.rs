@@ -70,6 +70,10 @@ pub trait Kernel3: Kernel {
     fn ints3(a: &Self::Dir) -> [BigInt; 3];
     /// A direction given by integers (e.g. the axes).
     fn from_ints3(v: [i64; 3]) -> Self::Dir;
+    /// A unit vector within `10^-14` (per component) of the direction, for spatial indexes
+    /// (bounding boxes that only prune; every decision stays with the predicates). The zero
+    /// vector gives zero.
+    fn approx3(a: &Self::Dir) -> [f64; 3];
 
     /// Whether two nonzero directions are equal (parallel, same sense).
     fn same3(a: &Self::Dir, b: &Self::Dir) -> bool {
@@ -121,6 +125,9 @@ impl<C: ExactCoord> Kernel3 for ExactOn<C> {
     }
     fn from_ints3(v: [i64; 3]) -> IntVec3 {
         IntVec3::from_i128([v[0] as i128, v[1] as i128, v[2] as i128])
+    }
+    fn approx3(a: &IntVec3) -> [f64; 3] {
+        unit(a.approx())
     }
     fn same3(a: &IntVec3, b: &IntVec3) -> bool {
         a.same_direction(b)
@@ -238,6 +245,9 @@ impl Kernel3 for RobustF64 {
     fn from_ints3(v: [i64; 3]) -> [f64; 3] {
         [v[0] as f64, v[1] as f64, v[2] as f64]
     }
+    fn approx3(a: &[f64; 3]) -> [f64; 3] {
+        unit(*a)
+    }
     fn same3(a: &[f64; 3], b: &[f64; 3]) -> bool {
         // exact: parallel (every 2×2 minor zero) and same sense
         let m = |i: usize, j: usize| exact_dot_sign(&[a[i], -a[j]], &[b[j], b[i]]);
@@ -246,6 +256,17 @@ impl Kernel3 for RobustF64 {
             && m(1, 2).is_zero()
             && exact_dot_sign(a, b).is_positive()
     }
+}
+
+/// `a / |a|` (scaled first by its largest component, so that no square overflows).
+fn unit(a: [f64; 3]) -> [f64; 3] {
+    let m = norm_inf(&a);
+    if m == 0.0 || !m.is_finite() {
+        return [0.0; 3];
+    }
+    let b = a.map(|x| x / m);
+    let n = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+    b.map(|x| x / n)
 }
 
 fn norm_inf(a: &[f64; 3]) -> f64 {
@@ -297,6 +318,9 @@ impl Kernel3 for NaiveF64 {
     }
     fn from_ints3(v: [i64; 3]) -> [f64; 3] {
         [v[0] as f64, v[1] as f64, v[2] as f64]
+    }
+    fn approx3(a: &[f64; 3]) -> [f64; 3] {
+        unit(*a)
     }
     fn same3(a: &[f64; 3], b: &[f64; 3]) -> bool {
         let c = f64_cross(a, b);

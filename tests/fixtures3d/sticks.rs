@@ -171,3 +171,20 @@ fn generate_sticks_command_line() {
         );
     }
 }
+
+/// N = 8, SGAL's own files (47-bit grid denominators, 51-bit grid integers): the exact
+/// answers — `PART_15` alone along exactly (0, 1, 0), and no split for the interlocked maze
+/// — which the naive kernel misses (it finds no split on either). Seconds on the filtered
+/// exact kernel (two minutes before the filter).
+#[test]
+fn eight_segment_mazes_exactly() {
+    let load = |interlocked: bool| {
+        Assembly3::new(None, maze(8, interlocked, Circle::Sgal).parts()).unwrap()
+    };
+    let a = exact_answer(&load(false));
+    assert_eq!(a["splits"].as_array().map(|s| s.len()), Some(1), "{a}");
+    assert_eq!(a["splits"][0]["moving"], json!(["PART_15"]));
+    assert_eq!(a["splits"][0]["vertices"], json!([[0, 1, 0]]));
+    let b = exact_answer(&load(true));
+    assert_eq!(b["splits"], json!([]), "{b}");
+}

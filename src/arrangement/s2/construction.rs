@@ -4,6 +4,7 @@
 //! [`super::topology`], the sets containing every cell [`super::membership`].
 
 use super::geometry::{Leftover, arc_midpoint, boundary_arc, ccw_cmp_on_circle, on_arc, uncovered};
+use super::index;
 use super::topology::{self, UnionFind};
 use super::{CircleArc, S2Arrangement, S2Edge, S2Vertex, SphericalRegion};
 use crate::arrangement::sort::merge_sort_by;
@@ -411,8 +412,10 @@ impl<K: Kernel3> S2Arrangement<K> {
             })
         };
         let with_arcs: Vec<usize> = (0..nc).filter(|&c| !arcs_on[c].is_empty()).collect();
-        for (i, &ca) in with_arcs.iter().enumerate() {
-            for &cb in &with_arcs[i + 1..] {
+        // the pairs of circles whose arcs' boxes overlap (a superset of the crossing pairs),
+        // in the order of the pairs of the direct loop
+        for (ca, cb) in index::candidate_pairs::<K>(&b.circles, &b.points, arcs) {
+            {
                 let x = K::cross3(&b.circles[ca], &b.circles[cb]);
                 if K::is_zero3(&x) {
                     continue;

@@ -44,6 +44,7 @@
 
 mod construction;
 mod geometry;
+mod index;
 mod membership;
 mod sanity;
 mod topology;
