@@ -156,7 +156,8 @@ enum Command {
     Reproduce(reproduce::ReproduceArgs),
     /// How often float kernels give wrong answers on degenerate contacts (exact is the oracle).
     Compare(compare::CompareArgs),
-    /// Generated planar assemblies (walls, random degenerate families) as JSON.
+    /// Generated assemblies: planar (walls, random degenerate families) as JSON, voxel puzzles
+    /// (polycubes, six-piece burrs) as OBJ.
     Generate(generate::GenerateArgs),
     /// How the NDBG grows with the assembly: sizes, times and fitted exponents beside the papers' bounds.
     Scaling(scaling::ScalingArgs),

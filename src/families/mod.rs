@@ -12,7 +12,9 @@
 //!   holes, exact rigid motions of a model; `engine.rs`: the 40-part engine, as boxes and as
 //!   a contact model (both committed as fixtures and checked against these generators);
 //! - `cnf.rs`: seeded random k-SAT formulas;
-//! - `bounded.rs`: the planar generators of `apart generate` within their bounds.
+//! - `bounded.rs`: the planar generators of `apart generate` within their bounds;
+//! - `voxels.rs`: voxel puzzles (random polycube partitions of a cube, six-piece burrs) and
+//!   `apart generate polycube` / `burr` within their bounds.
 //!
 //! May depend on `exact`, `geom2`, `geom3`, `contact`, `hardness::cnf`; nothing here prints.
 
@@ -24,6 +26,7 @@ mod placement;
 mod planar;
 mod rng;
 mod spatial;
+mod voxels;
 
 pub use bounded::{BoundsError, MAX_RANDOM_PARTS, MAX_WALL_BRICKS, bounded_random, bounded_wall};
 pub use cnf::random_ksat;
@@ -38,4 +41,9 @@ pub use spatial::{
     BoxGridParams, GridBox, box_stack, brick_wall, cube_slab, is_axis_permutation,
     parts_from_boxes, quaternion_matrix, random_box_assembly, random_box_layout, random_quaternion,
     scale_parts, transform_parts,
+};
+pub use voxels::{
+    BURR_DESIGNS, BurrDesign, BurrError, MAX_BURR_DRAWS, MAX_POLYCUBE_SIDE, UNIT_CUBE_FACES,
+    VoxelBoundsError, VoxelPart, VoxelPuzzle, bounded_burr, bounded_polycube, burr6,
+    random_polycube, unit_cube_piece,
 };

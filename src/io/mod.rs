@@ -19,6 +19,7 @@ pub mod formula;
 pub mod gadget;
 pub mod json;
 pub mod load;
+mod obj;
 pub mod progress;
 pub mod relational;
 pub mod rows;
@@ -36,3 +37,4 @@ pub use error::{
     Assembly2JsonError, Assembly3JsonError, InputError, ObjError, VertexAt, VertexError,
     VertexProblem,
 };
+pub use obj::obj_text;
