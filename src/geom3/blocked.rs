@@ -86,10 +86,27 @@ pub fn blocked_region<K: Kernel3>(
     fixed: &[P3<K>],
     moving: &[P3<K>],
 ) -> (OriginPosition3, Blocked3<K::Dir>) {
+    let (pos, blocked, _) = blocked_cone::<K>(fixed, moving);
+    (pos, blocked)
+}
+
+/// [`blocked_region`] and the generators of its closure: the vertices `w` of
+/// `fixed ⊖ moving` as directions, so that the closed cone `{Σ λ·w, λ ≥ 0}` is the closure of
+/// the region (empty when the region is [`Blocked3::Full`]).
+///
+/// A region `{h · d > 0}` of another pair contains this one iff `h · w ≥ 0` for all its `h`
+/// and all these `w` (the cone is full-dimensional, so a linear form non-negative on it is
+/// positive on its interior unless it vanishes on the whole cone, which it cannot).
+///
+/// Complexity: as [`blocked_region`].
+pub fn blocked_cone<K: Kernel3>(
+    fixed: &[P3<K>],
+    moving: &[P3<K>],
+) -> (OriginPosition3, Blocked3<K::Dir>, Vec<K::Dir>) {
     let pts = minkowski_points::<K>(fixed, moving);
     let hull = match Hull::<K>::new(pts) {
         Ok(h) => h,
-        Err(_) => return (OriginPosition3::Inside, Blocked3::Full),
+        Err(_) => return (OriginPosition3::Inside, Blocked3::Full, Vec::new()),
     };
     let o = origin::<K>();
     let mut outside = false;
@@ -108,7 +125,7 @@ pub fn blocked_region<K: Kernel3>(
         }
     }
     if !outside && !boundary {
-        return (OriginPosition3::Inside, Blocked3::Full);
+        return (OriginPosition3::Inside, Blocked3::Full, Vec::new());
     }
     let verts: Vec<K::Dir> = hull
         .vertices
@@ -147,14 +164,14 @@ pub fn blocked_region<K: Kernel3>(
         }
     }
     if normals.is_empty() {
-        return (OriginPosition3::Inside, Blocked3::Full);
+        return (OriginPosition3::Inside, Blocked3::Full, Vec::new());
     }
     let pos = if outside {
         OriginPosition3::Outside
     } else {
         OriginPosition3::Boundary
     };
-    (pos, Blocked3::Region(normals))
+    (pos, Blocked3::Region(normals), verts)
 }
 
 /// Whether direction `d` is in the open region `{h · d > 0}`.

@@ -1,5 +1,6 @@
-//! Three-dimensional geometry: exact convex hulls, parts made of convex pieces,
-//! blocked regions of directions on S² (generated assemblies are in [`crate::families`]).
+//! Three-dimensional geometry: exact convex hulls, parts made of convex pieces, merging a
+//! part's pieces into fewer convex pieces (`merge.rs`), blocked regions of directions on S²
+//! (generated assemblies are in [`crate::families`]).
 //!
 //! Generic over [`crate::exact::Kernel3`]; validation runs on an exact kernel.
 //! Depends on `exact` only.
@@ -7,12 +8,15 @@
 mod assembly;
 mod blocked;
 mod hull;
+mod merge;
 
 pub use assembly::{
     Assembly3, Assembly3Error, FaceProblem, Part3, PartInput3, PieceInput, RatPoint3,
     interior_witness3,
 };
 pub use blocked::{
-    Blocked3, OriginPosition3, blocked_region, minkowski_points, origin, region_contains,
+    Blocked3, OriginPosition3, blocked_cone, blocked_region, minkowski_points, origin,
+    region_contains,
 };
 pub use hull::{Hull, HullError, HullFacet, P3};
+pub use merge::{MAX_GENERAL_TESTS, MergeCounts, Piece, merge_pieces};
