@@ -25,6 +25,6 @@ pub use infinitesimal::{
 };
 pub use partition::{AllSplits, CellSplit, partition_all, partition_one};
 pub use translation::{
-    FreeCell3, FreeDirections, S1Cell, S1FreeSet, S2Cell, S2FreeSet, TranslationNdbg2,
-    TranslationNdbg3,
+    FreeCell3, FreeDirections, PiecePreparation, PreparationCounts, PreparedRegions, S1Cell,
+    S1FreeSet, S2Cell, S2FreeSet, TranslationNdbg2, TranslationNdbg3, prepare_regions,
 };

@@ -11,10 +11,11 @@
 //! subassembly visits the vertices of its own (coarser) arrangement, those
 //! where its own arcs end or cross.
 
+use super::pieces::{PiecePreparation, prepare_regions};
 use crate::arrangement::{S2Arrangement, SphericalRegion, arc_midpoint, in_region, in_set};
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::exact::{Kernel3, KernelError};
-use crate::geom3::{Assembly3, Blocked3, blocked_region};
+use crate::geom3::Assembly3;
 use num_bigint::BigInt;
 use std::convert::Infallible;
 use std::ops::ControlFlow;
@@ -90,68 +91,30 @@ impl<K: Kernel3> TranslationNdbg3<K> {
         Self::with_progress(asm, &mut |_, _| {})
     }
 
-    /// Builds the NDBG, reporting `(pairs done, pairs)` of parts.
+    /// Builds the NDBG, reporting `(pairs done, pairs)` of parts: the blocked sets of every
+    /// pair of parts from their merged pieces, contained regions pruned
+    /// ([`prepare_regions`]), then their arrangement.
     pub fn with_progress(
         asm: &Assembly3,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<TranslationNdbg3<K>, KernelError> {
-        let pieces = asm.pieces_in::<K>()?;
-        let n = pieces.len();
-        let total = n * (n - 1) / 2;
-        let mut regions: Vec<SphericalRegion<K::Dir>> = Vec::new();
-        let mut full = Vec::new();
-        let mut piece_pairs = 0;
-        let mut done = 0;
-        for i in 0..n {
-            for j in i + 1..n {
-                let mut is_full = false;
-                let mut fwd = SphericalRegion {
-                    label: (i * n + j) as u32,
-                    regions: Vec::new(),
-                };
-                let mut back = SphericalRegion {
-                    label: (j * n + i) as u32,
-                    regions: Vec::new(),
-                };
-                // a blocked region repeated (pieces repeated in a part) adds nothing to the
-                // union: kept once, or 300 copies of a piece made 4,800 pairs of one
-                // arrangement (175 s; fuzz) where 16 distinct ones take milliseconds
-                let mut distinct = std::collections::HashSet::new();
-                for pa in &pieces[i] {
-                    for pb in &pieces[j] {
-                        piece_pairs += 1;
-                        match blocked_region::<K>(pb, pa).1 {
-                            Blocked3::Region(h) => {
-                                let mut key: Vec<K::DirKey> = h.iter().map(K::key3).collect();
-                                key.sort_unstable();
-                                if !distinct.insert(key) {
-                                    continue;
-                                }
-                                back.regions.push(h.iter().map(|x| K::neg3(x)).collect());
-                                fwd.regions.push(h);
-                            }
-                            Blocked3::Full => is_full = true,
-                        }
-                    }
-                }
-                if !fwd.regions.is_empty() {
-                    regions.push(fwd);
-                    regions.push(back);
-                }
-                if is_full {
-                    full.push((i as u32, j as u32));
-                    full.push((j as u32, i as u32));
-                }
-                done += 1;
-                progress(done, total);
-            }
-        }
-        let arrangement = S2Arrangement::<K>::new(regions);
+        Self::with_preparation(asm, PiecePreparation::default(), progress)
+    }
+
+    /// [`TranslationNdbg3::with_progress`] with the piece reductions chosen (both by default;
+    /// the answers are the same without them, only slower).
+    pub fn with_preparation(
+        asm: &Assembly3,
+        prep: PiecePreparation,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<TranslationNdbg3<K>, KernelError> {
+        let prepared = prepare_regions::<K>(asm, prep, progress)?;
+        let arrangement = S2Arrangement::<K>::new(prepared.regions);
         Ok(TranslationNdbg3 {
-            n,
+            n: asm.parts.len(),
             arrangement,
-            full,
-            piece_pairs,
+            full: prepared.full,
+            piece_pairs: prepared.counts.piece_pairs,
         })
     }
 
