@@ -103,11 +103,30 @@ pub fn blocked_cone<K: Kernel3>(
     fixed: &[P3<K>],
     moving: &[P3<K>],
 ) -> (OriginPosition3, Blocked3<K::Dir>, Vec<K::Dir>) {
-    let pts = minkowski_points::<K>(fixed, moving);
-    let hull = match Hull::<K>::new(pts) {
-        Ok(h) => h,
-        Err(_) => return (OriginPosition3::Inside, Blocked3::Full, Vec::new()),
-    };
+    blocked_cone_of::<K>(minkowski_points::<K>(fixed, moving))
+}
+
+/// [`blocked_cone`] from points whose hull is the Minkowski difference `fixed ⊖ moving`
+/// (for two boxes, the eight corners of the box `[lo_f − hi_m, hi_f − lo_m]`, instead of the
+/// 64 differences of their corners).
+///
+/// Complexity: the hull of the points, plus O(E·V) for its E edges and V vertices.
+pub fn blocked_cone_of<K: Kernel3>(
+    pts: Vec<P3<K>>,
+) -> (OriginPosition3, Blocked3<K::Dir>, Vec<K::Dir>) {
+    match Hull::<K>::new(pts) {
+        Ok(h) => blocked_cone_of_hull(&h),
+        Err(_) => (OriginPosition3::Inside, Blocked3::Full, Vec::new()),
+    }
+}
+
+/// [`blocked_cone`] from the exact hull of `fixed ⊖ moving` (for two boxes,
+/// [`Hull::of_box`] of the difference box, which needs no hull construction).
+///
+/// Complexity: O(F + E·V) for its F facets, E edges and V vertices.
+pub fn blocked_cone_of_hull<K: Kernel3>(
+    hull: &Hull<K>,
+) -> (OriginPosition3, Blocked3<K::Dir>, Vec<K::Dir>) {
     let o = origin::<K>();
     let mut outside = false;
     let mut boundary = false;

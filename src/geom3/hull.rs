@@ -165,6 +165,45 @@ impl<K: Kernel3> Hull<K> {
         merge_coplanar::<K>(points, live)
     }
 
+    /// The hull of a solid axis-aligned box given by its eight corners, point `k` having the
+    /// high coordinate on axis `t` iff bit `t` of `k` is set (`lo < hi` on every axis): its
+    /// six facets are known, no predicate is evaluated.
+    ///
+    /// ```
+    /// use apart::exact::Exact;
+    /// use apart::geom3::Hull;
+    /// let corners: Vec<[i64; 3]> = (0..8).map(|k| [k & 1, k >> 1 & 1, k >> 2 & 1].map(|b| 3 * b as i64)).collect();
+    /// let b = Hull::<Exact>::of_box(corners.clone());
+    /// let h = Hull::<Exact>::new(corners).unwrap();
+    /// assert_eq!(b.facets.len(), h.facets.len());
+    /// for f in &b.facets {
+    ///     // every facet is a supporting plane with the box behind it
+    ///     let v = &f.vertices;
+    ///     assert!(b.points.iter().all(|p| Exact::orient3d(&b.points[v[0]], &b.points[v[1]], &b.points[v[2]], p) != apart::exact::Sign::Positive));
+    /// }
+    /// ```
+    pub fn of_box(points: Vec<P3<K>>) -> Hull<K> {
+        debug_assert_eq!(points.len(), 8);
+        let facets = [
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+        ]
+        .iter()
+        .map(|f| HullFacet {
+            vertices: f.to_vec(),
+        })
+        .collect();
+        Hull {
+            points,
+            vertices: (0..8).collect(),
+            facets,
+        }
+    }
+
     /// The edges of the hull as pairs of point indices (each once, `a < b`).
     pub fn edges(&self) -> Vec<(usize, usize)> {
         let mut e: Vec<(usize, usize)> = Vec::new();

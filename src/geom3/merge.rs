@@ -98,6 +98,21 @@ impl GBox {
     }
 }
 
+/// The extent `(lo, hi)` of a piece that is an axis-aligned box (its hull vertices are the eight
+/// corners of `[lo, hi]`), `None` otherwise.
+///
+/// ```
+/// use apart::geom3::box_extent;
+/// use num_bigint::BigInt;
+/// let cube: Vec<[BigInt; 3]> =
+///     (0..8).map(|k| [k >> 2 & 1, k >> 1 & 1, k & 1].map(BigInt::from)).collect();
+/// assert_eq!(box_extent(&cube), Some(([0, 0, 0].map(BigInt::from), [1, 1, 1].map(BigInt::from))));
+/// assert_eq!(box_extent(&cube[..7]), None);
+/// ```
+pub fn box_extent(piece: &Piece) -> Option<([BigInt; 3], [BigInt; 3])> {
+    GBox::of(piece).map(|b| (b.lo, b.hi))
+}
+
 /// One pass along axis `t`: boxes with the same extents on the other two axes and touching or
 /// overlapping extents on `t` become one. Returns whether anything merged.
 fn merge_along(boxes: &mut Vec<GBox>, t: usize) -> bool {

@@ -15,8 +15,8 @@ pub use assembly::{
     interior_witness3,
 };
 pub use blocked::{
-    Blocked3, OriginPosition3, blocked_cone, blocked_region, minkowski_points, origin,
-    region_contains,
+    Blocked3, OriginPosition3, blocked_cone, blocked_cone_of, blocked_cone_of_hull, blocked_region,
+    minkowski_points, origin, region_contains,
 };
 pub use hull::{Hull, HullError, HullFacet, P3};
-pub use merge::{MAX_GENERAL_TESTS, MergeCounts, Piece, merge_pieces};
+pub use merge::{MAX_GENERAL_TESTS, MergeCounts, Piece, box_extent, merge_pieces};

@@ -5,7 +5,9 @@
 //! `.obj` files are polyhedral assemblies; JSON files are contact models when they have
 //! `"contacts"`, polyhedral assemblies when their parts have `"pieces"`, planar ones
 //! otherwise. An assembly with more pairs of convex pieces of different parts than
-//! [`Limits::max_piece_pairs`] allows is refused before any planner runs.
+//! [`Limits::max_piece_pairs`] allows is refused before any planner runs (a polyhedral part's
+//! pieces counted once merged by [`crate::geom3::merge_pieces`], as the planner builds them:
+//! a voxel puzzle is as many boxes as its parts need, not one piece per cube).
 
 use super::contact::{ContactJsonError, contact_model_from_json, is_contact_model_json};
 use super::{InputError, assembly2_from_json, assembly3_from_json, parse_json};
@@ -340,9 +342,13 @@ impl Loader {
             Model::Planar(a) => {
                 self.check_pairs(path, a.parts.iter().map(|p| p.pieces.len()), true)
             }
-            Model::Polyhedral(a) => {
-                self.check_pairs(path, a.parts.iter().map(|p| p.pieces.len()), false)
-            }
+            Model::Polyhedral(a) => self.check_pairs(
+                path,
+                a.parts
+                    .iter()
+                    .map(|p| crate::geom3::merge_pieces(&p.pieces).1.after),
+                false,
+            ),
         }
     }
 

@@ -30,7 +30,10 @@
 
 use crate::arrangement::SphericalRegion;
 use crate::exact::{Kernel3, KernelError, Sign};
-use crate::geom3::{Assembly3, Blocked3, Piece, blocked_cone, merge_pieces};
+use crate::geom3::{
+    Assembly3, Blocked3, Hull, P3, Piece, blocked_cone, blocked_cone_of_hull, box_extent,
+    merge_pieces,
+};
 use std::collections::HashSet;
 
 /// Which reductions [`prepare_regions`] applies (both, by default; without them it computes the
@@ -118,11 +121,39 @@ fn prune<K: Kernel3>(cones: &[Cone<K::Dir>]) -> Vec<bool> {
     keep
 }
 
+/// A piece in kernel coordinates, with its extent when it is an axis-aligned box.
+struct KPiece<K: Kernel3> {
+    vertices: Vec<P3<K>>,
+    extent: Option<(P3<K>, P3<K>)>,
+}
+
+/// For two boxes, the eight corners of their Minkowski difference `fixed ⊖ moving`, the box
+/// `[lo_f − hi_m, hi_f − lo_m]` (corner `k` high on axis `t` iff bit `t` of `k` is set, as
+/// [`Hull::of_box`] takes them); `None` unless both are boxes.
+fn difference<K: Kernel3>(fixed: &KPiece<K>, moving: &KPiece<K>) -> Option<Vec<P3<K>>> {
+    let ((flo, fhi), (mlo, mhi)) = (fixed.extent.as_ref()?, moving.extent.as_ref()?);
+    let lo: P3<K> = [0, 1, 2].map(|t| K::sub(&flo[t], &mhi[t]));
+    let hi: P3<K> = [0, 1, 2].map(|t| K::sub(&fhi[t], &mlo[t]));
+    Some(
+        (0..8)
+            .map(|k: usize| {
+                [0, 1, 2].map(|t| {
+                    if k >> t & 1 == 0 {
+                        lo[t].clone()
+                    } else {
+                        hi[t].clone()
+                    }
+                })
+            })
+            .collect(),
+    )
+}
+
 /// The pieces of every part in kernel coordinates, merged first when `merge` is set.
 fn pieces_of<K: Kernel3>(
     asm: &Assembly3,
     merge: bool,
-) -> Result<(Vec<Vec<Vec<[K::Coord; 3]>>>, usize), KernelError> {
+) -> Result<(Vec<Vec<KPiece<K>>>, usize), KernelError> {
     let mut after = 0;
     let mut out = Vec::with_capacity(asm.parts.len());
     for part in &asm.parts {
@@ -132,20 +163,25 @@ fn pieces_of<K: Kernel3>(
             part.pieces.clone()
         };
         after += pieces.len();
+        let point = |p: &[num_bigint::BigInt; 3]| -> Result<P3<K>, KernelError> {
+            let r = asm.rational(p);
+            Ok([
+                K::coord(&p[0], &r[0])?,
+                K::coord(&p[1], &r[1])?,
+                K::coord(&p[2], &r[2])?,
+            ])
+        };
         let converted = pieces
             .iter()
             .map(|piece| {
-                piece
-                    .iter()
-                    .map(|p| {
-                        let r = asm.rational(p);
-                        Ok([
-                            K::coord(&p[0], &r[0])?,
-                            K::coord(&p[1], &r[1])?,
-                            K::coord(&p[2], &r[2])?,
-                        ])
-                    })
-                    .collect::<Result<Vec<_>, KernelError>>()
+                let extent = match box_extent(piece) {
+                    Some((lo, hi)) => Some((point(&lo)?, point(&hi)?)),
+                    None => None,
+                };
+                Ok(KPiece {
+                    vertices: piece.iter().map(point).collect::<Result<Vec<_>, _>>()?,
+                    extent,
+                })
             })
             .collect::<Result<Vec<_>, KernelError>>()?;
         out.push(converted);
@@ -200,7 +236,11 @@ pub fn prepare_regions<K: Kernel3>(
             for pa in &pieces[i] {
                 for pb in &pieces[j] {
                     counts.piece_pairs += 1;
-                    match blocked_cone::<K>(pb, pa) {
+                    let cone = match difference(pb, pa) {
+                        Some(corners) => blocked_cone_of_hull::<K>(&Hull::of_box(corners)),
+                        None => blocked_cone::<K>(&pb.vertices, &pa.vertices),
+                    };
+                    match cone {
                         (_, Blocked3::Region(h), generators) => {
                             let mut key: Vec<K::DirKey> = h.iter().map(K::key3).collect();
                             key.sort_unstable();
