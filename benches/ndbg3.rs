@@ -65,5 +65,44 @@ fn bench_ndbg3(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_ndbg3);
+/// Voxel puzzles (issue 12): `ndbg3/{kernel}/polycube_5x5x5_{3,5}` (random partitions of the
+/// 5×5×5 cube, seed 1) and `ndbg3/{kernel}/burr6_{key,random1}` (six-piece burrs), from the
+/// generators of `apart generate polycube` / `burr`, one unit-cube piece per voxel: NDBG and
+/// every split, pieces merged and contained regions pruned.
+fn bench_voxels(c: &mut Criterion) {
+    use apart::families::{BurrDesign, burr6, random_polycube};
+    let mut g = c.benchmark_group("ndbg3");
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    let cases = [
+        ("polycube_5x5x5_3", random_polycube(5, 3, 1)),
+        ("polycube_5x5x5_5", random_polycube(5, 5, 1)),
+        (
+            "burr6_key",
+            burr6(&BurrDesign::Named("key".into())).unwrap(),
+        ),
+        (
+            "burr6_random1",
+            burr6(&BurrDesign::Random {
+                seed: 1,
+                holes_percent: 0,
+            })
+            .unwrap(),
+        ),
+    ];
+    for (name, puzzle) in cases {
+        let asm = Assembly3::new(None, puzzle.parts_input()).expect("a valid puzzle");
+        g.bench_with_input(BenchmarkId::new("exact", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<Exact>(a)))
+        });
+        g.bench_with_input(BenchmarkId::new("robust", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<RobustF64>(a)))
+        });
+        g.bench_with_input(BenchmarkId::new("naive", name), &asm, |b, a| {
+            b.iter(|| black_box(splits::<NaiveF64>(a)))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_ndbg3, bench_voxels);
 criterion_main!(benches);

@@ -3,7 +3,7 @@
 //! each stage: `cargo run --release --example voxel_counts -- FILE…` (proofs/voxel_puzzles.md).
 
 use apart::blocking::PartSet;
-use apart::exact::Exact;
+use apart::exact::{Exact, Kernel3, NaiveF64};
 use apart::io::load::{Model, load_model};
 use apart::plan::{
     PiecePreparation, TranslationNdbg3, disassemble, partition_all, prepare_regions,
@@ -13,7 +13,7 @@ use std::time::Instant;
 
 fn main() {
     println!(
-        "file | parts | pieces | merged | piece pairs raw → merged | regions distinct → kept | prepare ms | NDBG ms | partition --all ms | sequence ms | cells | splits"
+        "file | parts | pieces | merged | piece pairs raw → merged | regions distinct → kept | prepare ms | NDBG ms | partition --all ms | naive partition --all ms | sequence ms | cells | splits"
     );
     for f in std::env::args().skip(1) {
         let asm = match load_model(Path::new(&f)) {
@@ -46,13 +46,14 @@ fn main() {
             .splits
             .len();
         let part = build + t.elapsed().as_secs_f64() * 1e3;
+        let naive = time_all::<NaiveF64>(&asm);
         let t = Instant::now();
         let ndbg2 = TranslationNdbg3::<Exact>::new(&asm).expect("coordinates");
         let _ = disassemble(&ndbg2, &all).expect("planner");
         let seq = t.elapsed().as_secs_f64() * 1e3;
         let c = p.counts;
         println!(
-            "{} | {} | {} | {} | {} → {} | {} → {} | {prepare:.1} | {build:.1} | {part:.1} | {seq:.1} | {} | {splits}",
+            "{} | {} | {} | {} | {} → {} | {} → {} | {prepare:.1} | {build:.1} | {part:.1} | {naive:.1} | {seq:.1} | {} | {splits}",
             Path::new(&f)
                 .file_name()
                 .and_then(|n| n.to_str())
@@ -67,4 +68,12 @@ fn main() {
             apart::blocking::Ndbg::cell_count(&ndbg),
         );
     }
+}
+
+/// Milliseconds of the NDBG and every split on kernel `K`.
+fn time_all<K: Kernel3>(asm: &apart::geom3::Assembly3) -> f64 {
+    let t = Instant::now();
+    let ndbg = TranslationNdbg3::<K>::new(asm).expect("coordinates");
+    let _ = partition_all(&ndbg, &PartSet::full(asm.parts.len()), 10_000).expect("planner");
+    t.elapsed().as_secs_f64() * 1e3
 }

@@ -199,3 +199,37 @@ fn sgal_split_star_decompositions_agree() {
     assert_eq!(answers[0], answers[2]);
     assert_eq!(answers[0]["partitionable"], true);
 }
+
+/// Voxel puzzles (`fixtures/3d/voxels`, issue 12): each file is what `apart generate` writes
+/// for its generator's arguments, and its expected answer carries axis probes decided by a
+/// sweep over the unit cubes (see `tests/props3d/voxels.rs` for the same check on random
+/// puzzles and the comparison with the unmerged, unpruned blocked sets).
+#[test]
+fn voxel_puzzles_on_every_kernel() {
+    use apart::families::{BurrDesign, burr6, random_polycube};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/3d/voxels");
+    for (file, puzzle) in [
+        ("polycube_3x3x3_3.obj", random_polycube(3, 3, 1)),
+        ("polycube_4x4x4_4.obj", random_polycube(4, 4, 2)),
+        (
+            "burr6_key.obj",
+            burr6(&BurrDesign::Named("key".into())).unwrap(),
+        ),
+        (
+            "burr6_hollow.obj",
+            burr6(&BurrDesign::Named("hollow".into())).unwrap(),
+        ),
+    ] {
+        let text = std::fs::read_to_string(dir.join(file)).unwrap();
+        assert_eq!(
+            text,
+            apart::io::obj_text(&puzzle.name, &puzzle.parts_input()),
+            "{file}: not the generator's output"
+        );
+    }
+    let files = fixtures("fixtures/3d/voxels");
+    assert_eq!(files.len(), 4, "{files:?}");
+    for f in files {
+        check(&f);
+    }
+}

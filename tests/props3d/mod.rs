@@ -23,6 +23,7 @@
 
 mod oracle;
 mod regressions;
+mod voxels;
 
 use apart::arrangement::S2Arrangement;
 use apart::blocking::{Ndbg, PartSet};
