@@ -13,10 +13,13 @@ use std::time::Instant;
 
 fn main() {
     println!(
-        "file | parts | pieces | merged | piece pairs raw → merged | regions distinct → kept | prepare ms | NDBG ms | partition --all ms | naive partition --all ms | sequence ms | cells | splits"
+        "file | parts | pieces | merged | load ms | piece pairs raw → merged | regions distinct → kept | prepare ms | NDBG ms | partition --all ms | naive partition --all ms | sequence ms | cells | splits"
     );
     for f in std::env::args().skip(1) {
-        let asm = match load_model(Path::new(&f)) {
+        let t = Instant::now();
+        let loaded = load_model(Path::new(&f));
+        let load = t.elapsed().as_secs_f64() * 1e3;
+        let asm = match loaded {
             Ok(Model::Polyhedral(a)) => a,
             Ok(Model::Planar(_)) => {
                 eprintln!("{f}: planar");
@@ -53,7 +56,7 @@ fn main() {
         let seq = t.elapsed().as_secs_f64() * 1e3;
         let c = p.counts;
         println!(
-            "{} | {} | {} | {} | {} → {} | {} → {} | {prepare:.1} | {build:.1} | {part:.1} | {naive:.1} | {seq:.1} | {} | {splits}",
+            "{} | {} | {} | {} | {load:.1} | {} → {} | {} → {} | {prepare:.1} | {build:.1} | {part:.1} | {naive:.1} | {seq:.1} | {} | {splits}",
             Path::new(&f)
                 .file_name()
                 .and_then(|n| n.to_str())

@@ -149,11 +149,15 @@ fn difference<K: Kernel3>(fixed: &KPiece<K>, moving: &KPiece<K>) -> Option<Vec<P
     )
 }
 
-/// The pieces of every part in kernel coordinates, merged first when `merge` is set.
+/// The pieces of every part (`[part][piece]`).
+type PartPieces<K> = Vec<Vec<KPiece<K>>>;
+
+/// The pieces of every part in kernel coordinates, merged first when `merge` is set, and their
+/// number.
 fn pieces_of<K: Kernel3>(
     asm: &Assembly3,
     merge: bool,
-) -> Result<(Vec<Vec<KPiece<K>>>, usize), KernelError> {
+) -> Result<(PartPieces<K>, usize), KernelError> {
     let mut after = 0;
     let mut out = Vec::with_capacity(asm.parts.len());
     for part in &asm.parts {
