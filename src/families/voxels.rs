@@ -231,10 +231,11 @@ pub enum BurrDesign {
     },
 }
 
-/// The named six-piece burr designs of [`burr6`]: `(name, what it is)`. In all of them every
-/// stick keeps the contested cubes of its *outer layer* (the layer of its 2×2 cross-section
-/// farthest from the centre: 4 cubes, 24 in all), which keeps every stick connected; they
-/// differ in the 8 cubes of the central 2×2×2 core. They are rules of this generator, not
+/// The named six-piece burr designs of [`burr6`]: `(name, what it is)`. Outside the central
+/// 2×2×2 core every contested cube lies on the *outer layer* of exactly one of the sticks that
+/// could hold it (the layer of its 2×2 cross-section farthest from the centre: 4 cubes a stick,
+/// 24 in all) and goes to that stick, which keeps every stick connected (`key` gives X1 its
+/// cubes first); the designs differ in the 8 cubes of the core. They are rules of this generator, not
 /// designs from the burr literature; their answers are checked independently
 /// (`tests/fixtures3d`, axis sweeps over the cubes).
 pub const BURR_DESIGNS: [(&str, &str); 3] = [
