@@ -170,7 +170,7 @@ impl<K: Kernel3> Hull<K> {
     /// six facets are known, no predicate is evaluated.
     ///
     /// ```
-    /// use apart::exact::Exact;
+    /// use apart::exact::{Exact, Kernel3, Sign};
     /// use apart::geom3::Hull;
     /// let corners: Vec<[i64; 3]> = (0..8).map(|k| [k & 1, k >> 1 & 1, k >> 2 & 1].map(|b| 3 * b as i64)).collect();
     /// let b = Hull::<Exact>::of_box(corners.clone());
@@ -179,7 +179,7 @@ impl<K: Kernel3> Hull<K> {
     /// for f in &b.facets {
     ///     // every facet is a supporting plane with the box behind it
     ///     let v = &f.vertices;
-    ///     assert!(b.points.iter().all(|p| Exact::orient3d(&b.points[v[0]], &b.points[v[1]], &b.points[v[2]], p) != apart::exact::Sign::Positive));
+    ///     assert!(b.points.iter().all(|p| Exact::orient3d(&b.points[v[0]], &b.points[v[1]], &b.points[v[2]], p) != Sign::Positive));
     /// }
     /// ```
     pub fn of_box(points: Vec<P3<K>>) -> Hull<K> {

@@ -107,7 +107,7 @@ impl GBox {
 /// let cube: Vec<[BigInt; 3]> =
 ///     (0..8).map(|k| [k >> 2 & 1, k >> 1 & 1, k & 1].map(BigInt::from)).collect();
 /// assert_eq!(box_extent(&cube), Some(([0, 0, 0].map(BigInt::from), [1, 1, 1].map(BigInt::from))));
-/// assert_eq!(box_extent(&cube[..7]), None);
+/// assert_eq!(box_extent(&cube[..7].to_vec()), None);
 /// ```
 pub fn box_extent(piece: &Piece) -> Option<([BigInt; 3], [BigInt; 3])> {
     GBox::of(piece).map(|b| (b.lo, b.hi))
