@@ -1,10 +1,14 @@
 //! `apart generate wall|random …`: the planar assemblies the benches and experiments use,
 //! written in the planar JSON format (exact coordinates); `apart generate sticks …`: the
-//! SGAL stick maze with round pins of N segments, written as OBJ.
+//! SGAL stick maze with round pins of N segments; `apart generate polycube|burr …`: voxel
+//! puzzles (one `o` per part, one `g` unit cube per voxel) — both written as OBJ.
 
 use super::{Error, Outcome, write_output};
 use crate::families::sticks::{Circle, StickMaze};
-use crate::families::{BoundsError, Generated, bounded_random, bounded_wall};
+use crate::families::{
+    BoundsError, Generated, VoxelBoundsError, VoxelPuzzle, bounded_burr, bounded_polycube,
+    bounded_random, bounded_wall,
+};
 use crate::geom3::Assembly3;
 use crate::io::{assembly2_text, write_obj};
 use std::path::PathBuf;
@@ -64,6 +68,31 @@ enum What {
         #[arg(long)]
         exact_circle: bool,
     },
+    /// A random partition of the n×n×n cube into connected polycubes (OBJ, one cube a piece).
+    Polycube {
+        /// Cubes per side (2 to 10).
+        #[arg(long)]
+        n: usize,
+        /// Number of pieces (2 to n³).
+        #[arg(long, default_value_t = 3)]
+        pieces: usize,
+        /// Seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
+    /// A six-piece burr of 2×2×6 sticks (OBJ, one cube a piece): a named design, or random
+    /// notches from --seed.
+    Burr {
+        /// key, core-z or hollow (without it: random notches from --seed).
+        #[arg(long)]
+        design: Option<String>,
+        /// Seed of the random notches.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Percentage of contested cubes left empty in a random design.
+        #[arg(long, default_value_t = 0)]
+        holes: u32,
+    },
 }
 
 /// Runs `apart generate`.
@@ -91,9 +120,21 @@ pub fn run(args: &GenerateArgs) -> Result<Outcome, Error> {
                 .map_err(|e| Error::new(e.to_string()))?;
             sticks_obj(&maze)?
         }
+        What::Polycube { n, pieces, seed } => voxels(bounded_polycube(*n, *pieces, *seed))?,
+        What::Burr {
+            design,
+            seed,
+            holes,
+        } => voxels(bounded_burr(design.as_deref(), *seed, *holes))?,
     };
     write_output(&args.output, &text)?;
     Ok(Outcome::Yes)
+}
+
+/// A voxel puzzle as OBJ (its name as the first comment line).
+fn voxels(v: Result<VoxelPuzzle, VoxelBoundsError>) -> Result<String, Error> {
+    let v = v.map_err(|e| Error::new(e.to_string()))?;
+    write_obj(&v.name, &v.parts_input()).map_err(|e| Error::new(format!("generate: {e}")))
 }
 
 /// The planar JSON of a generated planar assembly, after validating it.

@@ -15,7 +15,9 @@
 //!   15-digit decimals reproduced exactly (`sticks/float.rs`) or exactly rational circles
 //!   (`sticks/rational_circle.rs`);
 //! - `cnf.rs`: seeded random k-SAT formulas;
-//! - `bounded.rs`: the planar generators of `apart generate` within their bounds.
+//! - `bounded.rs`: the planar generators of `apart generate` within their bounds;
+//! - `voxels.rs`: voxel puzzles (random polycube partitions of a cube, six-piece burrs) and
+//!   `apart generate polycube` / `burr` within their bounds.
 //!
 //! May depend on `exact`, `geom2`, `geom3`, `contact`, `hardness::cnf`; nothing here prints.
 
@@ -28,6 +30,7 @@ mod planar;
 mod rng;
 mod spatial;
 pub mod sticks;
+mod voxels;
 
 pub use bounded::{BoundsError, MAX_RANDOM_PARTS, MAX_WALL_BRICKS, bounded_random, bounded_wall};
 pub use cnf::random_ksat;
@@ -42,4 +45,9 @@ pub use spatial::{
     BoxGridParams, GridBox, box_stack, brick_wall, cube_slab, is_axis_permutation,
     parts_from_boxes, quaternion_matrix, random_box_assembly, random_box_layout, random_quaternion,
     scale_parts, transform_parts,
+};
+pub use voxels::{
+    BURR_DESIGNS, BurrDesign, BurrError, MAX_BURR_DRAWS, MAX_POLYCUBE_SIDE, UNIT_CUBE_FACES,
+    VoxelBoundsError, VoxelPart, VoxelPuzzle, bounded_burr, bounded_polycube, burr6,
+    random_polycube, unit_cube_piece,
 };

@@ -24,6 +24,7 @@
 mod filter;
 mod oracle;
 mod regressions;
+mod voxels;
 
 use apart::arrangement::S2Arrangement;
 use apart::blocking::{Ndbg, PartSet};
