@@ -4,10 +4,11 @@
 //! Section 3): for every ordered pair of parts `(i, j)` and every pair of their
 //! convex pieces, the blocked arc of `i`'s piece among `j`'s
 //! ([`crate::geom2::blocked_arc`] of the Minkowski difference); the arcs of
-//! `(j, i)` are the antipodal ones. All arc endpoints are sorted exactly on S¹
-//! ([`S1Arrangement`]); a sweep then maintains, per ordered pair, how many of
-//! its arcs cover the current cell, so the DBG is updated by O(1) bit flips per
-//! arc endpoint.
+//! `(j, i)` are the antipodal ones. All arc endpoints are sorted exactly on S¹, once
+//! ([`S1Arrangement::symmetric`]: the antipodes' order follows from the arcs' own), and
+//! the arcs are kept by row (the moving part) by a counting sort on the labels; a sweep
+//! then maintains, per ordered pair, how many of its arcs cover the current cell, so the
+//! DBG is updated by O(1) bit flips per arc endpoint.
 //!
 //! Only some cells are handed to the planners: the DBG of a critical direction
 //! is contained in the DBGs of the two open arcs beside it (blocked arcs are
@@ -21,7 +22,7 @@
 //! sorted in O(A log A); each visit of a subassembly with `a` relevant arcs
 //! costs O(a log a) plus O(m²/64) per strong-connectivity test of an m-part DBG.
 
-use crate::arrangement::{S1Arrangement, in_closed_arc};
+use crate::arrangement::{IndexArc, S1Arrangement, in_closed_arc};
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::exact::{Kernel, KernelError};
 use crate::geom2::{Assembly2, Blocked, OpenArc, blocked_arc, minkowski_difference};
@@ -92,7 +93,11 @@ impl<K: Kernel> TranslationNdbg2<K> {
         let pieces = asm.pieces_in::<K>()?;
         let n = pieces.len();
         let total = n * (n - 1) / 2;
-        let mut arcs: Vec<(u32, OpenArc<K::Coord>)> = Vec::with_capacity(2 * total);
+        assert!(
+            n <= 1 << 16,
+            "arc labels i·n + j are u32: at most 65,536 parts"
+        );
+        let mut arcs: Vec<(u32, u32, OpenArc<K::Coord>)> = Vec::with_capacity(total);
         let mut full = Vec::new();
         let mut piece_pairs = 0usize;
         let mut done = 0usize;
@@ -104,9 +109,7 @@ impl<K: Kernel> TranslationNdbg2<K> {
                         piece_pairs += 1;
                         match blocked_arc::<K>(&minkowski_difference::<K>(pb, pa)).1 {
                             Blocked::Arc(a) => {
-                                let back = a.antipodal::<K>();
-                                arcs.push(((i * n + j) as u32, a));
-                                arcs.push(((j * n + i) as u32, back));
+                                arcs.push(((i * n + j) as u32, (j * n + i) as u32, a))
                             }
                             Blocked::Full => is_full = true,
                         }
@@ -123,15 +126,20 @@ impl<K: Kernel> TranslationNdbg2<K> {
             }
         }
         progress(total, total);
-        let mut arrangement = S1Arrangement::<K>::new(arcs);
-        arrangement.arcs.sort_unstable_by_key(|a| a.label);
-        let mut row_start = vec![0usize; n + 1];
-        for a in &arrangement.arcs {
-            row_start[a.label as usize / n + 1] += 1;
-        }
-        for i in 0..n {
-            row_start[i + 1] += row_start[i];
-        }
+        let mut arrangement = S1Arrangement::<K>::symmetric(arcs);
+        // by row, stably: the pairs are listed by (i, j), so within row i the arcs of the
+        // pairs (i, j < i) (antipodes) come before those of (i, j > i), each by j
+        let (order, row_start) = counting_order(&arrangement.arcs, n, |a| a.label as usize / n);
+        arrangement.arcs = order
+            .iter()
+            .map(|&x| arrangement.arcs[x as usize])
+            .collect();
+        debug_assert!(
+            arrangement
+                .arcs
+                .windows(2)
+                .all(|w| w[0].label <= w[1].label)
+        );
         Ok(TranslationNdbg2 {
             n,
             arrangement,
@@ -273,6 +281,29 @@ impl<K: Kernel> TranslationNdbg2<K> {
         }
         (counts, dbg, events)
     }
+}
+
+/// The indices of `arcs` in increasing `key` (`0..keys`), stable, and where each key starts.
+fn counting_order(
+    arcs: &[IndexArc],
+    keys: usize,
+    key: impl Fn(&IndexArc) -> usize,
+) -> (Vec<u32>, Vec<usize>) {
+    let mut start = vec![0usize; keys + 1];
+    for a in arcs {
+        start[key(a) + 1] += 1;
+    }
+    for k in 0..keys {
+        start[k + 1] += start[k];
+    }
+    let mut next = start.clone();
+    let mut order = vec![0u32; arcs.len()];
+    for (x, a) in arcs.iter().enumerate() {
+        let slot = &mut next[key(a)];
+        order[*slot] = x as u32;
+        *slot += 1;
+    }
+    (order, start)
 }
 
 impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
