@@ -5,22 +5,24 @@
 //! convex pieces, the blocked arc of `i`'s piece among `j`'s
 //! ([`crate::geom2::blocked_arc`] of the Minkowski difference); the arcs of
 //! `(j, i)` are the antipodal ones. All arc endpoints are sorted exactly on S¹, once
-//! ([`S1Arrangement::symmetric`]: the antipodes' order follows from the arcs' own), and
-//! the arcs are kept by row (the moving part) by a counting sort on the labels; a sweep
-//! then maintains, per ordered pair, how many of its arcs cover the current cell, so the
-//! DBG is updated by O(1) bit flips per arc endpoint.
+//! ([`S1Arrangement::symmetric`]: the antipodes' order follows from the arcs' own);
+//! the arcs are then kept by row (the moving part), a counting sort on the labels.
 //!
 //! Only some cells are handed to the planners: the DBG of a critical direction
 //! is contained in the DBGs of the two open arcs beside it (blocked arcs are
 //! open), so every free subassembly of a cell is free at a direction where the
-//! DBG is a local minimum. The sweep visits a direction only when the DBG has
-//! shrunk since the last growth and is about to grow (each minimal plateau
-//! once). Subassemblies are handled by restriction: only arcs between their own
-//! parts take part.
+//! DBG is a local minimum. The sweep (`sweep.rs`) carries one DBG around the circle,
+//! updated by O(1) bit flips per arc endpoint (`002` §3: adjacent cells' DBGs differ by
+//! a few arcs), and visits a direction only when the DBG has shrunk since the last
+//! growth and is about to grow (each minimal plateau once). Subassemblies are handled by
+//! restriction: only arcs between their own parts take part.
 //!
 //! Complexity: O(N² q²) blocked arcs for N parts of at most q convex pieces,
-//! sorted in O(A log A); each visit of a subassembly with `a` relevant arcs
-//! costs O(a log a) plus O(m²/64) per strong-connectivity test of an m-part DBG.
+//! sorted once in O(A log A); each visit of a subassembly with `a` relevant arcs
+//! costs O(a + k) for `k` critical directions (O(a log a) when `a` is small) plus
+//! O(m²/64) per strong-connectivity test of an m-part DBG.
+
+mod sweep;
 
 use crate::arrangement::{IndexArc, S1Arrangement, in_closed_arc};
 use crate::blocking::{Dbg, Ndbg, PartSet};
@@ -73,6 +75,7 @@ pub struct TranslationNdbg2<K: Kernel> {
     /// The arrangement of all blocked arcs; arc labels are ordered pairs `i·n + j`
     /// (`i` moving, `j` fixed), and arcs are sorted by label.
     pub arrangement: S1Arrangement<K>,
+    /// The arcs of part `i` moving are `arrangement.arcs[row_start[i]..row_start[i + 1]]`.
     row_start: Vec<usize>,
     full: Vec<(u32, u32)>,
     /// Number of convex-piece pairs examined.
@@ -204,82 +207,26 @@ impl<K: Kernel> TranslationNdbg2<K> {
     /// `0..cell_count()` (cell `2t` = direction `t`, `2t + 1` = the open arc after it).
     pub fn cell_blocked(&self) -> Vec<bool> {
         let k = self.arrangement.directions.len();
-        let all = PartSet::full(self.n);
-        let (mut counts, mut dbg, events) = self.sweep_state(&all);
+        let mut sweep = self.sweep(&PartSet::full(self.n));
         if k == 0 {
-            return vec![dbg.is_strongly_connected()];
+            return vec![sweep.dbg.is_strongly_connected()];
         }
+        let events = std::mem::take(&mut sweep.events);
         let mut result = vec![true; 2 * k];
         let mut e = 0usize;
-        let m = self.n;
         for t in 0..k as u32 {
-            while e < events.len() && events[e].0 == t && !events[e].1 {
-                let (_, _, i, j) = events[e];
-                let c = &mut counts[i as usize * m + j as usize];
-                *c -= 1;
-                if *c == 0 {
-                    dbg.remove_arc(i as usize, j as usize);
-                }
+            while e < events.len() && events[e].0 == 2 * t {
+                sweep.leave(events[e].1);
                 e += 1;
             }
-            result[2 * t as usize] = dbg.is_strongly_connected();
-            while e < events.len() && events[e].0 == t {
-                let (_, _, i, j) = events[e];
-                let c = &mut counts[i as usize * m + j as usize];
-                *c += 1;
-                if *c == 1 {
-                    dbg.add_arc(i as usize, j as usize);
-                }
+            result[2 * t as usize] = sweep.dbg.is_strongly_connected();
+            while e < events.len() && events[e].0 == 2 * t + 1 {
+                sweep.enter(events[e].1);
                 e += 1;
             }
-            result[2 * t as usize + 1] = dbg.is_strongly_connected();
+            result[2 * t as usize + 1] = sweep.dbg.is_strongly_connected();
         }
         result
-    }
-
-    /// Counts, DBG of the open cell before direction 0, and sorted events
-    /// `(direction, is_start, local i, local j)` (ends before starts) for a subassembly.
-    #[allow(clippy::type_complexity)]
-    fn sweep_state(&self, sub: &PartSet) -> (Vec<u32>, Dbg, Vec<(u32, bool, u32, u32)>) {
-        let n = self.n;
-        let parts = sub.to_vec();
-        let m = parts.len();
-        let mut local = vec![u32::MAX; n];
-        for (k, &p) in parts.iter().enumerate() {
-            local[p] = k as u32;
-        }
-        let mut counts = vec![0u32; m * m];
-        let mut events = Vec::new();
-        for &i in &parts {
-            let li = local[i];
-            for arc in &self.arrangement.arcs[self.row_start[i]..self.row_start[i + 1]] {
-                let lj = local[arc.label as usize % n];
-                if lj == u32::MAX {
-                    continue;
-                }
-                events.push((arc.from, true, li, lj));
-                events.push((arc.to, false, li, lj));
-                if arc.from > arc.to {
-                    counts[li as usize * m + lj as usize] += 1;
-                }
-            }
-        }
-        for &(i, j) in &self.full {
-            let (li, lj) = (local[i as usize], local[j as usize]);
-            if li != u32::MAX && lj != u32::MAX {
-                counts[li as usize * m + lj as usize] += 1;
-            }
-        }
-        events.sort_unstable();
-        let mut dbg = Dbg::new(parts);
-        for i in 0..m {
-            for j in 0..m {
-                if counts[i * m + j] > 0 {
-                    dbg.add_arc(i, j);
-                }
-            }
-        }
-        (counts, dbg, events)
     }
 }
 
@@ -328,10 +275,10 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
         if sub.len() < 2 {
             return Ok(());
         }
-        let (mut counts, mut dbg, events) = self.sweep_state(sub);
-        let m = dbg.len();
+        let mut sweep = self.sweep(sub);
+        let events = std::mem::take(&mut sweep.events);
         if events.is_empty() {
-            let _ = visitor(S1Cell::Circle, &dbg);
+            let _ = visitor(S1Cell::Circle, &sweep.dbg);
             return Ok(());
         }
         let mut pending = false;
@@ -340,39 +287,28 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
         for pass in 0..2 {
             let mut e = 0usize;
             while e < events.len() {
-                let t = events[e].0;
+                let t = events[e].0 / 2;
                 let mut dropped = false;
-                while e < events.len() && events[e].0 == t && !events[e].1 {
-                    let (_, _, i, j) = events[e];
-                    let c = &mut counts[i as usize * m + j as usize];
-                    *c -= 1;
-                    if *c == 0 {
-                        dbg.remove_arc(i as usize, j as usize);
-                        dropped = true;
-                    }
+                while e < events.len() && events[e].0 == 2 * t {
+                    dropped |= sweep.leave(events[e].1);
                     e += 1;
                 }
                 pending |= dropped;
                 let starts = e;
                 let mut grows = false;
-                while e < events.len() && events[e].0 == t {
-                    let (_, _, i, j) = events[e];
-                    grows |= counts[i as usize * m + j as usize] == 0;
+                while e < events.len() && events[e].0 == 2 * t + 1 {
+                    grows |= sweep.absent(events[e].1);
                     e += 1;
                 }
                 if grows && pending {
                     pending = false;
                     visited_any = true;
-                    if visitor(S1Cell::Direction(t), &dbg).is_break() {
+                    if visitor(S1Cell::Direction(t), &sweep.dbg).is_break() {
                         return Ok(());
                     }
                 }
-                for &(_, _, i, j) in &events[starts..e] {
-                    let c = &mut counts[i as usize * m + j as usize];
-                    *c += 1;
-                    if *c == 1 {
-                        dbg.add_arc(i as usize, j as usize);
-                    }
+                for &(_, pair) in &events[starts..e] {
+                    sweep.enter(pair);
                 }
                 if pass == 1 && grows {
                     return Ok(());
@@ -380,7 +316,7 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
             }
             if pass == 0 && !visited_any && !pending {
                 // no pair of `sub` ever changes: one DBG everywhere
-                let _ = visitor(S1Cell::Direction(events[0].0), &dbg);
+                let _ = visitor(S1Cell::Direction(events[0].0 / 2), &sweep.dbg);
                 return Ok(());
             }
         }
