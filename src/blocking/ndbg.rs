@@ -58,6 +58,24 @@ pub trait Ndbg {
     /// (the other parts of the assembly are ignored).
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> Self::FreeSet;
 
+    /// The free sets of several splits `(moving, rest)`, in order: element `k` is
+    /// `free_set(splits[k].0, splits[k].1)`. `progress(k, splits.len())` is called before
+    /// split `k`. Motion spaces may share work between consecutive splits (on S¹: the
+    /// coverage of the circle, updated by the parts that changed sides); the default calls
+    /// [`Ndbg::free_set`] on each.
+    fn free_sets(
+        &self,
+        splits: &[(&PartSet, &PartSet)],
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Vec<Self::FreeSet> {
+        (splits.iter().enumerate())
+            .map(|(k, (moving, rest))| {
+                progress(k, splits.len());
+                self.free_set(moving, rest)
+            })
+            .collect()
+    }
+
     /// Whether a free set is empty.
     fn free_set_is_empty(&self, free: &Self::FreeSet) -> bool;
 

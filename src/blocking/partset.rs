@@ -85,6 +85,17 @@ impl PartSet {
         PartSet(s)
     }
 
+    /// The number of parts in exactly one of `self` and `other`.
+    pub fn symmetric_difference_count(&self, other: &PartSet) -> usize {
+        let (a, b) = (self.0.as_slice(), other.0.as_slice());
+        let common = a.len().min(b.len());
+        let both: u32 = a.iter().zip(b).map(|(x, y)| (x ^ y).count_ones()).sum();
+        let tail: u32 = (a[common..].iter().chain(&b[common..]))
+            .map(|x| x.count_ones())
+            .sum();
+        (both + tail) as usize
+    }
+
     /// `self ∪ other`.
     pub fn union(&self, other: &PartSet) -> PartSet {
         let mut s = self.0.clone();
@@ -133,5 +144,10 @@ mod tests {
         assert_eq!(b.first(), Some(2));
         assert!(PartSet::empty(5).is_empty());
         assert_ne!(PartSet::empty(5), PartSet::empty(6));
+        assert_eq!(a.symmetric_difference_count(&b), 3);
+        let wide = PartSet::from_indices(200, [3, 70, 199]);
+        let other = PartSet::from_indices(200, [3, 71]);
+        assert_eq!(wide.symmetric_difference_count(&other), 3);
+        assert_eq!(wide.symmetric_difference_count(&wide), 0);
     }
 }

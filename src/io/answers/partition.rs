@@ -66,13 +66,10 @@ impl<'a, N: Describe> PartitionAnswer<'a, N> {
         if total >= 2 {
             progress.stage("free directions of each split");
         }
-        let splits = (splits.into_iter().enumerate())
-            .map(|(k, s)| {
-                progress.update(k, total);
-                let free = ndbg.free_set(&s.moving, &s.rest);
-                (s, free)
-            })
-            .collect();
+        let sides: Vec<(&PartSet, &PartSet)> =
+            splits.iter().map(|s| (&s.moving, &s.rest)).collect();
+        let free = ndbg.free_sets(&sides, &mut |k, total| progress.update(k, total));
+        let splits = splits.into_iter().zip(free).collect();
         progress.finish();
         Ok(PartitionAnswer {
             ndbg,

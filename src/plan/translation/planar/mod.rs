@@ -6,7 +6,8 @@
 //! ([`crate::geom2::blocked_arc`] of the Minkowski difference); the arcs of
 //! `(j, i)` are the antipodal ones. All arc endpoints are sorted exactly on S¹, once
 //! ([`S1Arrangement::symmetric`]: the antipodes' order follows from the arcs' own);
-//! the arcs are then kept by row (the moving part), a counting sort on the labels.
+//! the arcs are then kept by row (the moving part) and by column (the fixed part),
+//! both counting sorts on the labels.
 //!
 //! Only some cells are handed to the planners: the DBG of a critical direction
 //! is contained in the DBGs of the two open arcs beside it (blocked arcs are
@@ -15,13 +16,15 @@
 //! updated by O(1) bit flips per arc endpoint (`002` §3: adjacent cells' DBGs differ by
 //! a few arcs), and visits a direction only when the DBG has shrunk since the last
 //! growth and is about to grow (each minimal plateau once). Subassemblies are handled by
-//! restriction: only arcs between their own parts take part.
+//! restriction: only arcs between their own parts take part. The free directions of a
+//! split (`cover.rs`) are the cells no arc between its sides covers.
 //!
 //! Complexity: O(N² q²) blocked arcs for N parts of at most q convex pieces,
 //! sorted once in O(A log A); each visit of a subassembly with `a` relevant arcs
 //! costs O(a + k) for `k` critical directions (O(a log a) when `a` is small) plus
 //! O(m²/64) per strong-connectivity test of an m-part DBG.
 
+mod cover;
 mod sweep;
 
 use crate::arrangement::{IndexArc, S1Arrangement, in_closed_arc};
@@ -52,6 +55,19 @@ pub struct S1FreeSet {
     pub circle: bool,
 }
 
+impl S1FreeSet {
+    /// No direction.
+    pub const EMPTY: S1FreeSet = S1FreeSet {
+        runs: Vec::new(),
+        circle: false,
+    };
+    /// Every direction.
+    pub const CIRCLE: S1FreeSet = S1FreeSet {
+        runs: Vec::new(),
+        circle: true,
+    };
+}
+
 /// One exact direction of the output: a free point or a closed free arc.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum FreeDirections {
@@ -77,6 +93,10 @@ pub struct TranslationNdbg2<K: Kernel> {
     pub arrangement: S1Arrangement<K>,
     /// The arcs of part `i` moving are `arrangement.arcs[row_start[i]..row_start[i + 1]]`.
     row_start: Vec<usize>,
+    /// The arcs by fixed part, then moving part, as (index into `arrangement.arcs`, moving
+    /// part): those of part `j` fixed are `column[column_start[j]..column_start[j + 1]]`.
+    column: Vec<(u32, u32)>,
+    column_start: Vec<usize>,
     full: Vec<(u32, u32)>,
     /// Number of convex-piece pairs examined.
     pub piece_pairs: usize,
@@ -143,10 +163,16 @@ impl<K: Kernel> TranslationNdbg2<K> {
                 .windows(2)
                 .all(|w| w[0].label <= w[1].label)
         );
+        let (column, column_start) = counting_order(&arrangement.arcs, n, |a| a.label as usize % n);
+        let column = (column.into_iter())
+            .map(|x| (x, arrangement.arcs[x as usize].label / n as u32))
+            .collect();
         Ok(TranslationNdbg2 {
             n,
             arrangement,
             row_start,
+            column,
+            column_start,
             full,
             piece_pairs,
         })
@@ -161,25 +187,6 @@ impl<K: Kernel> TranslationNdbg2<K> {
     /// exact kernel; a float kernel may see overlaps that are not there).
     pub fn full_pairs(&self) -> &[(u32, u32)] {
         &self.full
-    }
-
-    /// Arcs (as `(from, to)` direction indices) of parts of `a` moving among parts of `b`,
-    /// and whether some pair between them is blocked everywhere.
-    fn arcs_between(&self, a: &PartSet, b: &PartSet) -> (Vec<(u32, u32)>, bool) {
-        let n = self.n;
-        let mut out = Vec::new();
-        for i in a.iter() {
-            for arc in &self.arrangement.arcs[self.row_start[i]..self.row_start[i + 1]] {
-                if b.contains(arc.label as usize % n) {
-                    out.push((arc.from, arc.to));
-                }
-            }
-        }
-        let full = self
-            .full
-            .iter()
-            .any(|&(i, j)| a.contains(i as usize) && b.contains(j as usize));
-        (out, full)
     }
 
     /// The exact free directions of a free set, as primitive integer vectors.
@@ -324,68 +331,15 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
     }
 
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> S1FreeSet {
-        let (arcs, full) = self.arcs_between(moving, rest);
-        if full {
-            return S1FreeSet {
-                runs: Vec::new(),
-                circle: false,
-            };
-        }
-        let k = self.arrangement.directions.len() as u32;
-        if arcs.is_empty() {
-            return S1FreeSet {
-                runs: Vec::new(),
-                circle: true,
-            };
-        }
-        let len = 2 * k; // cells
-        // covered cell intervals [s, e] (inclusive, no wrap)
-        let mut iv: Vec<(u32, u32)> = Vec::with_capacity(arcs.len() + 4);
-        for (a, b) in arcs {
-            let s = 2 * a + 1;
-            let e = (2 * b + len - 1) % len;
-            if s <= e {
-                iv.push((s, e));
-            } else {
-                iv.push((s, len - 1));
-                iv.push((0, e));
-            }
-        }
-        iv.sort_unstable();
-        // uncovered runs of cells
-        let mut free_runs: Vec<(u32, u32)> = Vec::new();
-        let mut next = 0u32; // first cell not yet known covered
-        for (s, e) in iv {
-            if s > next {
-                free_runs.push((next, s - 1));
-            }
-            next = next.max(e + 1);
-        }
-        if next < len {
-            free_runs.push((next, len - 1));
-        }
-        // join a run ending at the last cell with one starting at cell 0
-        if free_runs.len() >= 2
-            && free_runs[0].0 == 0
-            && free_runs[free_runs.len() - 1].1 == len - 1
-        {
-            let last = free_runs.pop().expect("two runs");
-            free_runs[0].0 = last.0;
-        }
-        let runs = free_runs
-            .into_iter()
-            .map(|(s, e)| {
-                debug_assert!(
-                    s % 2 == 0 && e % 2 == 0,
-                    "free runs start and end at directions"
-                );
-                (s / 2, e / 2)
-            })
-            .collect();
-        S1FreeSet {
-            runs,
-            circle: false,
-        }
+        self.free_set_from_scratch(moving, rest)
+    }
+
+    fn free_sets(
+        &self,
+        splits: &[(&PartSet, &PartSet)],
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Vec<S1FreeSet> {
+        self.free_sets_in_order(splits, progress)
     }
 
     fn free_set_is_empty(&self, free: &S1FreeSet) -> bool {
