@@ -76,11 +76,10 @@ impl Iterator for FreeSubassemblies<'_> {
             if i == r {
                 self.stack.pop();
                 if self.count_in > 0 && self.count_in < r {
-                    let mut s: Vec<usize> = (0..r)
-                        .filter(|&k| self.included[k])
-                        .flat_map(|k| self.c.members[k].iter().copied())
+                    // the nodes in increasing order, without sorting
+                    let s: Vec<usize> = (0..self.c.component_of.len())
+                        .filter(|&v| self.included[self.c.component_of[v]])
                         .collect();
-                    s.sort_unstable();
                     return Some(s);
                 }
                 continue;
