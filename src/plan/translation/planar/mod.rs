@@ -290,6 +290,8 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
         }
         let mut pending = false;
         let mut visited_any = false;
+        // whether the first pass visited its first growth
+        let mut first_growth: Option<bool> = None;
         // two passes: the second only until the first growth, to close the circle
         for pass in 0..2 {
             let mut e = 0usize;
@@ -307,12 +309,16 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
                     grows |= sweep.absent(events[e].1);
                     e += 1;
                 }
-                if grows && pending {
+                let visit = grows && pending;
+                if visit {
                     pending = false;
                     visited_any = true;
                     if visitor(S1Cell::Direction(t), &sweep.dbg).is_break() {
                         return Ok(());
                     }
+                }
+                if grows && first_growth.is_none() {
+                    first_growth = Some(visit);
                 }
                 for &(_, pair) in &events[starts..e] {
                     sweep.enter(pair);
@@ -324,6 +330,11 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
             if pass == 0 && !visited_any && !pending {
                 // no pair of `sub` ever changes: one DBG everywhere
                 let _ = visitor(S1Cell::Direction(events[0].0 / 2), &sweep.dbg);
+                return Ok(());
+            }
+            if first_growth == Some(true) {
+                // the second pass would end by visiting that direction again, with the
+                // same DBG (a whole turn restores every count)
                 return Ok(());
             }
         }
