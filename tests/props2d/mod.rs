@@ -3,5 +3,6 @@
 
 mod compare;
 mod generators;
+mod incremental;
 mod oracle;
 mod planner;
