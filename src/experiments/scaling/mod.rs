@@ -49,7 +49,16 @@ impl Space {
     /// The measures whose exponents are fitted.
     pub fn measures(self) -> &'static [&'static str] {
         match self {
-            Space::Planar => &["arcs", "cells", "ms"],
+            Space::Planar => &[
+                "arcs",
+                "cells",
+                "ms",
+                "naive_ms",
+                "all_ms",
+                "naive_all_ms",
+                "sequence_ms",
+                "naive_sequence_ms",
+            ],
             Space::Spatial => &["cells", "ms"],
             Space::Infinitesimal => &[
                 "general_position_cells",
@@ -61,6 +70,15 @@ impl Space {
                 "rays_ms",
                 "search_ms",
             ],
+        }
+    }
+
+    /// Further measures the times (the measures ending in `ms`) are fitted against: the
+    /// size of the arrangement (planar: its arcs and its cells).
+    pub fn also_against(self) -> &'static [&'static str] {
+        match self {
+            Space::Planar => &["arcs", "cells"],
+            Space::Spatial | Space::Infinitesimal => &[],
         }
     }
 
@@ -199,19 +217,30 @@ pub struct ScalingReport {
     pub family: String,
     /// The rows, in growing size.
     pub rows: Rows,
-    /// The exponents of [`Space::measures`], in order.
+    /// The exponents of [`Space::measures`] against [`Space::against`], in order.
     pub fits: Vec<Fit>,
+    /// For each of [`Space::also_against`]: the exponents of the times against it.
+    pub also: Vec<(&'static str, Vec<Fit>)>,
 }
 
 fn fits<R: Row>(space: Space, rows: &[R]) -> Vec<Fit> {
+    fits_against(space.against(), space.measures(), rows)
+}
+
+/// The fits of the times against each of [`Space::also_against`].
+fn also<R: Row>(space: Space, rows: &[R]) -> Vec<(&'static str, Vec<Fit>)> {
+    let times: Vec<&'static str> = (space.measures().iter().copied())
+        .filter(|m| m.ends_with("ms"))
+        .collect();
+    (space.also_against().iter())
+        .map(|&x| (x, fits_against(x, &times, rows)))
+        .collect()
+}
+
+fn fits_against<R: Row>(against: &str, measures: &[&'static str], rows: &[R]) -> Vec<Fit> {
     let points = |key: &str| -> Vec<(f64, f64)> {
         rows.iter()
-            .map(|r| {
-                (
-                    r.value(space.against()).unwrap_or(0.0),
-                    r.value(key).unwrap_or(0.0),
-                )
-            })
+            .map(|r| (r.value(against).unwrap_or(0.0), r.value(key).unwrap_or(0.0)))
             .filter(|(x, y)| *x > 0.0 && *y > 0.0)
             .collect()
     };
@@ -223,8 +252,7 @@ fn fits<R: Row>(space: Space, rows: &[R]) -> Vec<Fit> {
             .then(|| fitted_exponent(&p[p.len() - 2..]))
             .flatten()
     };
-    space
-        .measures()
+    measures
         .iter()
         .map(|&measure| Fit {
             measure,
@@ -243,16 +271,16 @@ pub fn run(settings: &ScalingSettings) -> Result<ScalingReport, ScalingError> {
     } else {
         settings.family.as_str()
     };
-    let (rows, fits) = match space {
+    let (rows, fits, also) = match space {
         Space::Planar => {
             let r = planar::rows(family, settings.max_parts, settings.repeat)?;
-            let f = fits(space, &r);
-            (Rows::Planar(r), f)
+            let (f, a) = (fits(space, &r), also(space, &r));
+            (Rows::Planar(r), f, a)
         }
         Space::Spatial => {
             let r = spatial::rows(family, settings.repeat)?;
-            let f = fits(space, &r);
-            (Rows::Spatial(r), f)
+            let (f, a) = (fits(space, &r), also(space, &r));
+            (Rows::Spatial(r), f, a)
         }
         Space::Infinitesimal => {
             let r = infinitesimal::rows(
@@ -261,8 +289,8 @@ pub fn run(settings: &ScalingSettings) -> Result<ScalingReport, ScalingError> {
                 settings.max_faces,
                 settings.repeat,
             )?;
-            let f = fits(space, &r);
-            (Rows::Infinitesimal(r), f)
+            let (f, a) = (fits(space, &r), also(space, &r));
+            (Rows::Infinitesimal(r), f, a)
         }
     };
     Ok(ScalingReport {
@@ -270,6 +298,7 @@ pub fn run(settings: &ScalingSettings) -> Result<ScalingReport, ScalingError> {
         family: family.to_string(),
         rows,
         fits,
+        also,
     })
 }
 
@@ -308,6 +337,13 @@ mod tests {
         assert!(rows.iter().all(|row| row.partitionable));
         assert_eq!(r.fits.len(), Space::Planar.measures().len());
         assert!(r.fits[0].whole.is_some());
+        // the six times, against arcs and against cells
+        assert_eq!(r.also.len(), 2);
+        assert!(r.also.iter().all(|(_, f)| f.len() == 6));
+        assert!(
+            rows.iter()
+                .all(|row| row.naive_all_ms > 0.0 && row.sequence_ms > 0.0)
+        );
     }
 
     #[test]

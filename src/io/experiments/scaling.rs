@@ -3,7 +3,7 @@
 
 use crate::exact::text::quote_with;
 use crate::experiments::scaling::{
-    InfinitesimalRow, PlanarRow, Rows, ScalingError, ScalingReport, Space, SpatialRow,
+    Fit, InfinitesimalRow, PlanarRow, Rows, ScalingError, ScalingReport, Space, SpatialRow,
     infinitesimal, spatial,
 };
 use serde_json::{Map, Value, json};
@@ -67,7 +67,8 @@ pub fn scaling_error(e: &ScalingError) -> String {
 }
 
 fn planar_json(r: &PlanarRow) -> Value {
-    json!({"parts": r.parts, "vertices": r.vertices, "piece_pairs": r.piece_pairs, "arcs": r.arcs, "cells": r.cells, "partitionable": r.partitionable, "ms": r.ms})
+    json!({"parts": r.parts, "vertices": r.vertices, "piece_pairs": r.piece_pairs, "arcs": r.arcs, "cells": r.cells, "partitionable": r.partitionable, "ms": r.ms,
+        "naive_ms": r.naive_ms, "all_ms": r.all_ms, "naive_all_ms": r.naive_all_ms, "sequence_ms": r.sequence_ms, "naive_sequence_ms": r.naive_sequence_ms})
 }
 
 fn spatial_json(r: &SpatialRow) -> Value {
@@ -109,14 +110,12 @@ pub fn rows_json(rows: &Rows) -> Vec<Value> {
 }
 
 /// The fitted exponents over every size and between the two largest, by measure.
-fn fits_json(r: &ScalingReport) -> (Map<String, Value>, Map<String, Value>) {
-    let whole = r
-        .fits
+fn fits_json(fits: &[Fit]) -> (Map<String, Value>, Map<String, Value>) {
+    let whole = fits
         .iter()
         .map(|f| (f.measure.to_string(), json!(f.whole)))
         .collect();
-    let local = r
-        .fits
+    let local = fits
         .iter()
         .map(|f| (f.measure.to_string(), json!(f.local)))
         .collect();
@@ -124,15 +123,22 @@ fn fits_json(r: &ScalingReport) -> (Map<String, Value>, Map<String, Value>) {
 }
 
 /// The report as JSON: the rows, the fitted exponents, what they are fitted against and
-/// the papers' bound.
+/// the papers' bound; for the planar space also the times' exponents against the
+/// arrangement's arcs and cells (`fitted_exponents_against_cells`, …).
 pub fn report_json(r: &ScalingReport) -> Value {
-    let (fits, locals) = fits_json(r);
+    let (fits, locals) = fits_json(&r.fits);
     let (dim, motion) = match r.space {
         Space::Planar => (2, "translation"),
         Space::Spatial => (3, "translation"),
         Space::Infinitesimal => (6, "infinitesimal"),
     };
-    json!({"dim": dim, "motion": motion, "family": r.family, "rows": rows_json(&r.rows), "fitted_exponents": fits, "local_exponents": locals, "against": r.space.against(), "bound": r.space.bound()})
+    let mut out = json!({"dim": dim, "motion": motion, "family": r.family, "rows": rows_json(&r.rows), "fitted_exponents": fits, "local_exponents": locals, "against": r.space.against(), "bound": r.space.bound()});
+    for (x, f) in &r.also {
+        let (fits, locals) = fits_json(f);
+        out[format!("fitted_exponents_against_{x}")] = Value::Object(fits);
+        out[format!("local_exponents_against_{x}")] = Value::Object(locals);
+    }
+    out
 }
 
 /// The columns of the text table.
@@ -161,6 +167,11 @@ fn columns(space: Space) -> &'static [&'static str] {
             "cells",
             "partitionable",
             "ms",
+            "naive_ms",
+            "all_ms",
+            "naive_all_ms",
+            "sequence_ms",
+            "naive_sequence_ms",
         ],
         Space::Spatial => &[
             "parts",
@@ -181,7 +192,7 @@ fn columns(space: Space) -> &'static [&'static str] {
 /// measured), then the fitted exponents and the bound.
 pub fn report_text(r: &ScalingReport) -> String {
     let rows = rows_json(&r.rows);
-    let (fits, locals) = fits_json(r);
+    let (fits, locals) = fits_json(&r.fits);
     let keys = columns(r.space);
     let mut s = String::new();
     let width = |k: &str| (k.len() + 2).max(14);
@@ -209,12 +220,19 @@ pub fn report_text(r: &ScalingReport) -> String {
             .map(|f| format!("{f:.2}"))
             .unwrap_or_else(|| "n/a".into())
     };
-    for (k, v) in &fits {
-        s.push_str(&format!(
-            "fitted exponent of {k} against {x_key}: {} (between the two largest sizes: {})\n",
-            two(v),
-            two(&locals[k])
-        ));
+    let mut fitted = vec![(x_key, fits, locals)];
+    for (x, f) in &r.also {
+        let (fits, locals) = fits_json(f);
+        fitted.push((x, fits, locals));
+    }
+    for (x_key, fits, locals) in &fitted {
+        for (k, v) in fits {
+            s.push_str(&format!(
+                "fitted exponent of {k} against {x_key}: {} (between the two largest sizes: {})\n",
+                two(v),
+                two(&locals[k])
+            ));
+        }
     }
     s.push_str(&format!("bound: {}\n", r.space.bound()));
     s
