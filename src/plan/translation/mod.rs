@@ -1,5 +1,5 @@
 //! Partitioning by a single translation (Wilson et al., `000` §5; Latombe et al., `002` §3):
-//! the NDBG on the circle of directions S¹ for planar assemblies (`planar.rs`) and on the
+//! the NDBG on the circle of directions S¹ for planar assemblies (`planar/`) and on the
 //! sphere S² for polyhedral ones (`spatial.rs`).
 
 mod planar;
