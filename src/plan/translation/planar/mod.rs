@@ -4,24 +4,30 @@
 //! Section 3): for every ordered pair of parts `(i, j)` and every pair of their
 //! convex pieces, the blocked arc of `i`'s piece among `j`'s
 //! ([`crate::geom2::blocked_arc`] of the Minkowski difference); the arcs of
-//! `(j, i)` are the antipodal ones. All arc endpoints are sorted exactly on S¹
-//! ([`S1Arrangement`]); a sweep then maintains, per ordered pair, how many of
-//! its arcs cover the current cell, so the DBG is updated by O(1) bit flips per
-//! arc endpoint.
+//! `(j, i)` are the antipodal ones. All arc endpoints are sorted exactly on S¹, once
+//! ([`S1Arrangement::symmetric`]: the antipodes' order follows from the arcs' own);
+//! the arcs are then kept by row (the moving part) and by column (the fixed part),
+//! both counting sorts on the labels.
 //!
 //! Only some cells are handed to the planners: the DBG of a critical direction
 //! is contained in the DBGs of the two open arcs beside it (blocked arcs are
 //! open), so every free subassembly of a cell is free at a direction where the
-//! DBG is a local minimum. The sweep visits a direction only when the DBG has
-//! shrunk since the last growth and is about to grow (each minimal plateau
-//! once). Subassemblies are handled by restriction: only arcs between their own
-//! parts take part.
+//! DBG is a local minimum. The sweep (`sweep.rs`) carries one DBG around the circle,
+//! updated by O(1) bit flips per arc endpoint (`002` §3: adjacent cells' DBGs differ by
+//! a few arcs), and visits a direction only when the DBG has shrunk since the last
+//! growth and is about to grow (each minimal plateau once). Subassemblies are handled by
+//! restriction: only arcs between their own parts take part. The free directions of a
+//! split (`cover.rs`) are the cells no arc between its sides covers.
 //!
 //! Complexity: O(N² q²) blocked arcs for N parts of at most q convex pieces,
-//! sorted in O(A log A); each visit of a subassembly with `a` relevant arcs
-//! costs O(a log a) plus O(m²/64) per strong-connectivity test of an m-part DBG.
+//! sorted once in O(A log A); each visit of a subassembly with `a` relevant arcs
+//! costs O(a + k) for `k` critical directions (O(a log a) when `a` is small) plus
+//! O(m²/64) per strong-connectivity test of an m-part DBG.
 
-use crate::arrangement::{S1Arrangement, in_closed_arc};
+mod cover;
+mod sweep;
+
+use crate::arrangement::{IndexArc, S1Arrangement, in_closed_arc};
 use crate::blocking::{Dbg, Ndbg, PartSet};
 use crate::exact::{Kernel, KernelError};
 use crate::geom2::{Assembly2, Blocked, OpenArc, blocked_arc, minkowski_difference};
@@ -49,6 +55,19 @@ pub struct S1FreeSet {
     pub circle: bool,
 }
 
+impl S1FreeSet {
+    /// No direction.
+    pub const EMPTY: S1FreeSet = S1FreeSet {
+        runs: Vec::new(),
+        circle: false,
+    };
+    /// Every direction.
+    pub const CIRCLE: S1FreeSet = S1FreeSet {
+        runs: Vec::new(),
+        circle: true,
+    };
+}
+
 /// One exact direction of the output: a free point or a closed free arc.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum FreeDirections {
@@ -72,7 +91,12 @@ pub struct TranslationNdbg2<K: Kernel> {
     /// The arrangement of all blocked arcs; arc labels are ordered pairs `i·n + j`
     /// (`i` moving, `j` fixed), and arcs are sorted by label.
     pub arrangement: S1Arrangement<K>,
+    /// The arcs of part `i` moving are `arrangement.arcs[row_start[i]..row_start[i + 1]]`.
     row_start: Vec<usize>,
+    /// The arcs by fixed part, then moving part, as (index into `arrangement.arcs`, moving
+    /// part): those of part `j` fixed are `column[column_start[j]..column_start[j + 1]]`.
+    column: Vec<(u32, u32)>,
+    column_start: Vec<usize>,
     full: Vec<(u32, u32)>,
     /// Number of convex-piece pairs examined.
     pub piece_pairs: usize,
@@ -92,7 +116,11 @@ impl<K: Kernel> TranslationNdbg2<K> {
         let pieces = asm.pieces_in::<K>()?;
         let n = pieces.len();
         let total = n * (n - 1) / 2;
-        let mut arcs: Vec<(u32, OpenArc<K::Coord>)> = Vec::with_capacity(2 * total);
+        assert!(
+            n <= 1 << 16,
+            "arc labels i·n + j are u32: at most 65,536 parts"
+        );
+        let mut arcs: Vec<(u32, u32, OpenArc<K::Coord>)> = Vec::with_capacity(total);
         let mut full = Vec::new();
         let mut piece_pairs = 0usize;
         let mut done = 0usize;
@@ -104,9 +132,7 @@ impl<K: Kernel> TranslationNdbg2<K> {
                         piece_pairs += 1;
                         match blocked_arc::<K>(&minkowski_difference::<K>(pb, pa)).1 {
                             Blocked::Arc(a) => {
-                                let back = a.antipodal::<K>();
-                                arcs.push(((i * n + j) as u32, a));
-                                arcs.push(((j * n + i) as u32, back));
+                                arcs.push(((i * n + j) as u32, (j * n + i) as u32, a))
                             }
                             Blocked::Full => is_full = true,
                         }
@@ -123,19 +149,30 @@ impl<K: Kernel> TranslationNdbg2<K> {
             }
         }
         progress(total, total);
-        let mut arrangement = S1Arrangement::<K>::new(arcs);
-        arrangement.arcs.sort_unstable_by_key(|a| a.label);
-        let mut row_start = vec![0usize; n + 1];
-        for a in &arrangement.arcs {
-            row_start[a.label as usize / n + 1] += 1;
-        }
-        for i in 0..n {
-            row_start[i + 1] += row_start[i];
-        }
+        let mut arrangement = S1Arrangement::<K>::symmetric(arcs);
+        // by row, stably: the pairs are listed by (i, j), so within row i the arcs of the
+        // pairs (i, j < i) (antipodes) come before those of (i, j > i), each by j
+        let (order, row_start) = counting_order(&arrangement.arcs, n, |a| a.label as usize / n);
+        arrangement.arcs = order
+            .iter()
+            .map(|&x| arrangement.arcs[x as usize])
+            .collect();
+        debug_assert!(
+            arrangement
+                .arcs
+                .windows(2)
+                .all(|w| w[0].label <= w[1].label)
+        );
+        let (column, column_start) = counting_order(&arrangement.arcs, n, |a| a.label as usize % n);
+        let column = (column.into_iter())
+            .map(|x| (x, arrangement.arcs[x as usize].label / n as u32))
+            .collect();
         Ok(TranslationNdbg2 {
             n,
             arrangement,
             row_start,
+            column,
+            column_start,
             full,
             piece_pairs,
         })
@@ -150,25 +187,6 @@ impl<K: Kernel> TranslationNdbg2<K> {
     /// exact kernel; a float kernel may see overlaps that are not there).
     pub fn full_pairs(&self) -> &[(u32, u32)] {
         &self.full
-    }
-
-    /// Arcs (as `(from, to)` direction indices) of parts of `a` moving among parts of `b`,
-    /// and whether some pair between them is blocked everywhere.
-    fn arcs_between(&self, a: &PartSet, b: &PartSet) -> (Vec<(u32, u32)>, bool) {
-        let n = self.n;
-        let mut out = Vec::new();
-        for i in a.iter() {
-            for arc in &self.arrangement.arcs[self.row_start[i]..self.row_start[i + 1]] {
-                if b.contains(arc.label as usize % n) {
-                    out.push((arc.from, arc.to));
-                }
-            }
-        }
-        let full = self
-            .full
-            .iter()
-            .any(|&(i, j)| a.contains(i as usize) && b.contains(j as usize));
-        (out, full)
     }
 
     /// The exact free directions of a free set, as primitive integer vectors.
@@ -196,83 +214,50 @@ impl<K: Kernel> TranslationNdbg2<K> {
     /// `0..cell_count()` (cell `2t` = direction `t`, `2t + 1` = the open arc after it).
     pub fn cell_blocked(&self) -> Vec<bool> {
         let k = self.arrangement.directions.len();
-        let all = PartSet::full(self.n);
-        let (mut counts, mut dbg, events) = self.sweep_state(&all);
+        let mut sweep = self.sweep(&PartSet::full(self.n));
         if k == 0 {
-            return vec![dbg.is_strongly_connected()];
+            return vec![sweep.dbg.is_strongly_connected()];
         }
+        let events = std::mem::take(&mut sweep.events);
         let mut result = vec![true; 2 * k];
         let mut e = 0usize;
-        let m = self.n;
         for t in 0..k as u32 {
-            while e < events.len() && events[e].0 == t && !events[e].1 {
-                let (_, _, i, j) = events[e];
-                let c = &mut counts[i as usize * m + j as usize];
-                *c -= 1;
-                if *c == 0 {
-                    dbg.remove_arc(i as usize, j as usize);
-                }
+            while e < events.len() && events[e].0 == 2 * t {
+                sweep.leave(events[e].1);
                 e += 1;
             }
-            result[2 * t as usize] = dbg.is_strongly_connected();
-            while e < events.len() && events[e].0 == t {
-                let (_, _, i, j) = events[e];
-                let c = &mut counts[i as usize * m + j as usize];
-                *c += 1;
-                if *c == 1 {
-                    dbg.add_arc(i as usize, j as usize);
-                }
+            result[2 * t as usize] = sweep.dbg.is_strongly_connected();
+            while e < events.len() && events[e].0 == 2 * t + 1 {
+                sweep.enter(events[e].1);
                 e += 1;
             }
-            result[2 * t as usize + 1] = dbg.is_strongly_connected();
+            result[2 * t as usize + 1] = sweep.dbg.is_strongly_connected();
         }
         result
     }
+}
 
-    /// Counts, DBG of the open cell before direction 0, and sorted events
-    /// `(direction, is_start, local i, local j)` (ends before starts) for a subassembly.
-    #[allow(clippy::type_complexity)]
-    fn sweep_state(&self, sub: &PartSet) -> (Vec<u32>, Dbg, Vec<(u32, bool, u32, u32)>) {
-        let n = self.n;
-        let parts = sub.to_vec();
-        let m = parts.len();
-        let mut local = vec![u32::MAX; n];
-        for (k, &p) in parts.iter().enumerate() {
-            local[p] = k as u32;
-        }
-        let mut counts = vec![0u32; m * m];
-        let mut events = Vec::new();
-        for &i in &parts {
-            let li = local[i];
-            for arc in &self.arrangement.arcs[self.row_start[i]..self.row_start[i + 1]] {
-                let lj = local[arc.label as usize % n];
-                if lj == u32::MAX {
-                    continue;
-                }
-                events.push((arc.from, true, li, lj));
-                events.push((arc.to, false, li, lj));
-                if arc.from > arc.to {
-                    counts[li as usize * m + lj as usize] += 1;
-                }
-            }
-        }
-        for &(i, j) in &self.full {
-            let (li, lj) = (local[i as usize], local[j as usize]);
-            if li != u32::MAX && lj != u32::MAX {
-                counts[li as usize * m + lj as usize] += 1;
-            }
-        }
-        events.sort_unstable();
-        let mut dbg = Dbg::new(parts);
-        for i in 0..m {
-            for j in 0..m {
-                if counts[i * m + j] > 0 {
-                    dbg.add_arc(i, j);
-                }
-            }
-        }
-        (counts, dbg, events)
+/// The indices of `arcs` in increasing `key` (`0..keys`), stable, and where each key starts.
+fn counting_order(
+    arcs: &[IndexArc],
+    keys: usize,
+    key: impl Fn(&IndexArc) -> usize,
+) -> (Vec<u32>, Vec<usize>) {
+    let mut start = vec![0usize; keys + 1];
+    for a in arcs {
+        start[key(a) + 1] += 1;
     }
+    for k in 0..keys {
+        start[k + 1] += start[k];
+    }
+    let mut next = start.clone();
+    let mut order = vec![0u32; arcs.len()];
+    for (x, a) in arcs.iter().enumerate() {
+        let slot = &mut next[key(a)];
+        order[*slot] = x as u32;
+        *slot += 1;
+    }
+    (order, start)
 }
 
 impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
@@ -297,51 +282,46 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
         if sub.len() < 2 {
             return Ok(());
         }
-        let (mut counts, mut dbg, events) = self.sweep_state(sub);
-        let m = dbg.len();
+        let mut sweep = self.sweep(sub);
+        let events = std::mem::take(&mut sweep.events);
         if events.is_empty() {
-            let _ = visitor(S1Cell::Circle, &dbg);
+            let _ = visitor(S1Cell::Circle, &sweep.dbg);
             return Ok(());
         }
         let mut pending = false;
         let mut visited_any = false;
+        // whether the first pass visited its first growth
+        let mut first_growth: Option<bool> = None;
         // two passes: the second only until the first growth, to close the circle
         for pass in 0..2 {
             let mut e = 0usize;
             while e < events.len() {
-                let t = events[e].0;
+                let t = events[e].0 / 2;
                 let mut dropped = false;
-                while e < events.len() && events[e].0 == t && !events[e].1 {
-                    let (_, _, i, j) = events[e];
-                    let c = &mut counts[i as usize * m + j as usize];
-                    *c -= 1;
-                    if *c == 0 {
-                        dbg.remove_arc(i as usize, j as usize);
-                        dropped = true;
-                    }
+                while e < events.len() && events[e].0 == 2 * t {
+                    dropped |= sweep.leave(events[e].1);
                     e += 1;
                 }
                 pending |= dropped;
                 let starts = e;
                 let mut grows = false;
-                while e < events.len() && events[e].0 == t {
-                    let (_, _, i, j) = events[e];
-                    grows |= counts[i as usize * m + j as usize] == 0;
+                while e < events.len() && events[e].0 == 2 * t + 1 {
+                    grows |= sweep.absent(events[e].1);
                     e += 1;
                 }
-                if grows && pending {
+                let visit = grows && pending;
+                if visit {
                     pending = false;
                     visited_any = true;
-                    if visitor(S1Cell::Direction(t), &dbg).is_break() {
+                    if visitor(S1Cell::Direction(t), &sweep.dbg).is_break() {
                         return Ok(());
                     }
                 }
-                for &(_, _, i, j) in &events[starts..e] {
-                    let c = &mut counts[i as usize * m + j as usize];
-                    *c += 1;
-                    if *c == 1 {
-                        dbg.add_arc(i as usize, j as usize);
-                    }
+                if grows && first_growth.is_none() {
+                    first_growth = Some(visit);
+                }
+                for &(_, pair) in &events[starts..e] {
+                    sweep.enter(pair);
                 }
                 if pass == 1 && grows {
                     return Ok(());
@@ -349,7 +329,12 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
             }
             if pass == 0 && !visited_any && !pending {
                 // no pair of `sub` ever changes: one DBG everywhere
-                let _ = visitor(S1Cell::Direction(events[0].0), &dbg);
+                let _ = visitor(S1Cell::Direction(events[0].0 / 2), &sweep.dbg);
+                return Ok(());
+            }
+            if first_growth == Some(true) {
+                // the second pass would end by visiting that direction again, with the
+                // same DBG (a whole turn restores every count)
                 return Ok(());
             }
         }
@@ -357,68 +342,15 @@ impl<K: Kernel> Ndbg for TranslationNdbg2<K> {
     }
 
     fn free_set(&self, moving: &PartSet, rest: &PartSet) -> S1FreeSet {
-        let (arcs, full) = self.arcs_between(moving, rest);
-        if full {
-            return S1FreeSet {
-                runs: Vec::new(),
-                circle: false,
-            };
-        }
-        let k = self.arrangement.directions.len() as u32;
-        if arcs.is_empty() {
-            return S1FreeSet {
-                runs: Vec::new(),
-                circle: true,
-            };
-        }
-        let len = 2 * k; // cells
-        // covered cell intervals [s, e] (inclusive, no wrap)
-        let mut iv: Vec<(u32, u32)> = Vec::with_capacity(arcs.len() + 4);
-        for (a, b) in arcs {
-            let s = 2 * a + 1;
-            let e = (2 * b + len - 1) % len;
-            if s <= e {
-                iv.push((s, e));
-            } else {
-                iv.push((s, len - 1));
-                iv.push((0, e));
-            }
-        }
-        iv.sort_unstable();
-        // uncovered runs of cells
-        let mut free_runs: Vec<(u32, u32)> = Vec::new();
-        let mut next = 0u32; // first cell not yet known covered
-        for (s, e) in iv {
-            if s > next {
-                free_runs.push((next, s - 1));
-            }
-            next = next.max(e + 1);
-        }
-        if next < len {
-            free_runs.push((next, len - 1));
-        }
-        // join a run ending at the last cell with one starting at cell 0
-        if free_runs.len() >= 2
-            && free_runs[0].0 == 0
-            && free_runs[free_runs.len() - 1].1 == len - 1
-        {
-            let last = free_runs.pop().expect("two runs");
-            free_runs[0].0 = last.0;
-        }
-        let runs = free_runs
-            .into_iter()
-            .map(|(s, e)| {
-                debug_assert!(
-                    s % 2 == 0 && e % 2 == 0,
-                    "free runs start and end at directions"
-                );
-                (s / 2, e / 2)
-            })
-            .collect();
-        S1FreeSet {
-            runs,
-            circle: false,
-        }
+        self.free_set_from_scratch(moving, rest)
+    }
+
+    fn free_sets(
+        &self,
+        splits: &[(&PartSet, &PartSet)],
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Vec<S1FreeSet> {
+        self.free_sets_in_order(splits, progress)
     }
 
     fn free_set_is_empty(&self, free: &S1FreeSet) -> bool {
